@@ -1,0 +1,182 @@
+//! `alphashade bench`: per-stage wall times on seeded uniform points, the numbers the
+//! performance targets are checked against (never timed asserts in tests).
+
+use std::io::Write;
+use std::time::Instant;
+
+use alphashade::io::read::{read_points_file, InputFormat};
+use alphashade::io::write::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::{Alpha, AlphaShape, Classification, Mode, Shape, Triangulation};
+use clap::Args;
+
+use crate::Failure;
+
+/// `alphashade bench`.
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// Point counts, comma-separated (1e4 style accepted).
+    #[arg(long, default_value = "1e4,1e5,1e6", value_delimiter = ',')]
+    pub points: Vec<String>,
+    /// Seed of the uniform generator.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// α radius as a multiple of 1/√n.
+    #[arg(long, default_value_t = 1.0)]
+    pub alpha_factor: f64,
+    /// regularized (default) or general.
+    #[arg(long, default_value = "regularized", value_parser = |s: &str| s.parse::<Mode>())]
+    pub mode: Mode,
+    /// Repetitions of the per-α query (classify + shape), reporting the median.
+    #[arg(long, default_value_t = 5)]
+    pub queries: usize,
+    /// Also print the table as JSON lines.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn parse_count(s: &str) -> Result<usize, Failure> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| Failure::User(format!("--points: '{s}' is not a number")))?;
+    if !(1.0..=1e9).contains(&v) {
+        return Err(Failure::User(format!(
+            "--points: {s} is out of range (1 … 1e9)"
+        )));
+    }
+    Ok(v as usize)
+}
+
+fn ms(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Peak resident memory of this process so far (Linux), in MiB.
+fn peak_rss_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
+pub fn run(args: BenchArgs) -> Result<(), Failure> {
+    let sizes = args
+        .points
+        .iter()
+        .map(|s| parse_count(s))
+        .collect::<Result<Vec<_>, _>>()?;
+    let dir = std::env::temp_dir().join(format!("alphashade-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).map_err(|e| Failure::User(format!("{}: {e}", dir.display())))?;
+    println!(
+        "{:>9} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9} {:>8} {:>9} {:>9} {:>9}",
+        "points",
+        "read",
+        "triang",
+        "filtr",
+        "classify",
+        "shape",
+        "write",
+        "total",
+        "new-α",
+        "MiB-heap",
+        "MiB-peak"
+    );
+    let result = (|| -> Result<(), Failure> {
+        for &n in &sizes {
+            let points = alphashade::generate::uniform(n, args.seed);
+            let path = dir.join(format!("uniform_{n}.txt"));
+            {
+                let mut w = std::io::BufWriter::new(
+                    std::fs::File::create(&path).map_err(|e| Failure::User(e.to_string()))?,
+                );
+                for p in &points {
+                    writeln!(w, "{:?} {:?}", p[0], p[1])
+                        .map_err(|e| Failure::User(e.to_string()))?;
+                }
+            }
+            drop(points);
+            let alpha = Alpha::radius(args.alpha_factor / (n as f64).sqrt())?;
+
+            let t_all = Instant::now();
+            let t = Instant::now();
+            let points = read_points_file(&path, Some(InputFormat::Text))?;
+            let read = ms(t);
+            let t = Instant::now();
+            let tri = Triangulation::new(&points)?;
+            let triang = ms(t);
+            let t = Instant::now();
+            let family = AlphaShape::from_triangulation(tri);
+            let filtr = ms(t);
+            let t = Instant::now();
+            let c = Classification::new(
+                family.triangulation(),
+                family.filtration(),
+                alpha,
+                args.mode,
+            );
+            let classify = ms(t);
+            let t = Instant::now();
+            let shape = Shape::from_classification(family.triangulation(), &c, alpha, args.mode);
+            let shape_ms = ms(t);
+            let t = Instant::now();
+            let out = dir.join("shape.json");
+            {
+                let mut w = std::io::BufWriter::with_capacity(
+                    1 << 20,
+                    std::fs::File::create(&out).map_err(|e| Failure::User(e.to_string()))?,
+                );
+                let doc = ShapeDocument {
+                    shape: &shape,
+                    points: &points,
+                    unique_points: family.triangulation().unique_points(),
+                    duplicates: family.triangulation().duplicate_groups(),
+                    backend: "cpu",
+                    adapter: None,
+                };
+                write_shape(&doc, OutputFormat::Json, &mut w)
+                    .map_err(|e| Failure::User(e.to_string()))?;
+                w.flush().map_err(|e| Failure::User(e.to_string()))?;
+            }
+            let write = ms(t);
+            let total = ms(t_all);
+            // A new α on the built filtration: classification + shape, median of runs.
+            let queries: Vec<f64> = (0..args.queries.max(1))
+                .map(|i| {
+                    let a = Alpha::radius(
+                        args.alpha_factor * (1.0 + 0.01 * (i + 1) as f64) / (n as f64).sqrt(),
+                    )
+                    .unwrap_or(alpha);
+                    let t = Instant::now();
+                    let s = family.at(a, args.mode);
+                    std::hint::black_box(&s);
+                    ms(t)
+                })
+                .collect();
+            let new_alpha = median(queries);
+            let heap = family.heap_bytes() as f64 / (1024.0 * 1024.0);
+            let peak = peak_rss_mib().unwrap_or(f64::NAN);
+            println!(
+                "{n:>9} {read:>8.1} {triang:>8.1} {filtr:>9.1} {classify:>9.1} {shape_ms:>9.1} {write:>9.1} {total:>8.1} {new_alpha:>9.1} {heap:>9.1} {peak:>9.1}"
+            );
+            if args.json {
+                println!(
+                    "{}",
+                    serde_json::json!({"points": n, "read_ms": read, "triangulate_ms": triang, "filtration_ms": filtr,
+                        "classify_ms": classify, "shape_ms": shape_ms, "write_ms": write, "total_ms": total,
+                        "new_alpha_ms": new_alpha, "heap_mib": heap, "peak_rss_mib": peak,
+                        "triangles": shape.triangles.len(), "regions": shape.regions})
+                );
+            }
+            let _ = std::fs::remove_file(&path);
+        }
+        Ok(())
+    })();
+    let _ = std::fs::remove_dir_all(&dir);
+    println!("(milliseconds; shape = lists + regions + polygons + Betti; new-α = classify + shape at another α, median; MiB-peak = process peak RSS so far)");
+    result
+}

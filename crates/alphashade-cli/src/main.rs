@@ -1,0 +1,88 @@
+//! `alphashade`: α-shapes of point files from the command line (headless batch).
+//! The interface is the contract in `design/CLI.md`; exit codes: 0 success, 1 internal error
+//! (a bug), 2 bad input or usage, 3 backend unavailable.
+
+mod bench;
+mod commands;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// α-shapes and α-filtrations of 2D point sets.
+#[derive(Parser, Debug)]
+#[command(name = "alphashade", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// The α-shape at one α: triangles, boundary and singular edges, polygons with holes,
+    /// area, perimeter, regions, Betti numbers.
+    Shape(commands::ShapeArgs),
+    /// The whole filtration: critical radii, persistence pairs, optimal α.
+    Spectrum(commands::SpectrumArgs),
+    /// Per-stage timings on seeded uniform points.
+    Bench(bench::BenchArgs),
+}
+
+/// A failure, with the exit code it maps to.
+#[derive(Debug)]
+pub enum Failure {
+    /// Bad input or usage: exit 2.
+    User(String),
+    /// The demanded backend is unavailable: exit 3.
+    Backend(String),
+    /// A bug: exit 1.
+    Internal(String),
+}
+
+impl From<alphashade::Error> for Failure {
+    fn from(e: alphashade::Error) -> Self {
+        if e.is_user_error() {
+            Failure::User(e.to_string())
+        } else {
+            Failure::Internal(e.to_string())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    // Nothing a user types may end in a panic's backtrace: a panic is a bug, reported as one.
+    std::panic::set_hook(Box::new(|info| {
+        eprintln!("alphashade: internal error (a bug, please report it): {info}");
+    }));
+    let result = std::panic::catch_unwind(|| match cli.command {
+        Command::Shape(args) => commands::shape(args),
+        Command::Spectrum(args) => commands::spectrum(args),
+        Command::Bench(args) => bench::run(args),
+    });
+    match result {
+        Ok(Ok(())) => ExitCode::SUCCESS,
+        Ok(Err(Failure::User(m))) => {
+            eprintln!("alphashade: {m}");
+            ExitCode::from(2)
+        }
+        Ok(Err(Failure::Backend(m))) => {
+            eprintln!("alphashade: {m}");
+            ExitCode::from(3)
+        }
+        Ok(Err(Failure::Internal(m))) => {
+            eprintln!("alphashade: internal error (a bug, please report it): {m}");
+            ExitCode::from(1)
+        }
+        Err(_) => ExitCode::from(1),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn command_line_definition_is_consistent() {
+        use clap::CommandFactory;
+        super::Cli::command().debug_assert();
+    }
+}

@@ -1,0 +1,125 @@
+//! The α parameter in the four conventions users arrive with.
+//!
+//! alphashade's public parameter is the **radius** `r` of the empty disk. Internally every
+//! value is a **squared radius** `r²` (as in CGAL and GUDHI). A simplex belongs to the
+//! complex at α iff its value ≤ `r²` (closed, as CGAL).
+
+use crate::error::{Error, Result};
+
+/// An α value. Stored as the squared radius; built from any of the four conventions.
+///
+/// ```
+/// use alphashade_core::Alpha;
+/// let a = Alpha::radius(0.5).unwrap();
+/// assert_eq!(a.squared_radius(), 0.25);
+/// assert_eq!(Alpha::squared(0.25).unwrap(), a);        // CGAL, GUDHI, PostGIS
+/// assert_eq!(Alpha::inverse(2.0).unwrap(), a);         // 1/r: Python `alphashape`
+/// assert_eq!(Alpha::inverse_squared(4.0).unwrap(), a); // 1/r²: BurstTriangulator
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, PartialOrd)]
+pub struct Alpha {
+    squared_radius: f64,
+}
+
+impl Alpha {
+    /// α from the radius `r ≥ 0` of the empty disk (`+∞` allowed: the convex hull).
+    pub fn radius(r: f64) -> Result<Self> {
+        check("radius", r)?;
+        Ok(Alpha {
+            squared_radius: r * r,
+        })
+    }
+
+    /// α from the squared radius `r² ≥ 0` (CGAL, GUDHI and PostGIS convention).
+    pub fn squared(r_squared: f64) -> Result<Self> {
+        check("squared radius", r_squared)?;
+        Ok(Alpha {
+            squared_radius: r_squared,
+        })
+    }
+
+    /// α from the inverse radius `1/r > 0` (Python `alphashape`, the 1983 paper).
+    /// `0` means an infinite radius.
+    pub fn inverse(inverse_radius: f64) -> Result<Self> {
+        check("inverse radius", inverse_radius)?;
+        Ok(Alpha {
+            squared_radius: 1.0 / (inverse_radius * inverse_radius),
+        })
+    }
+
+    /// α from the inverse squared radius `1/r² > 0` (BurstTriangulator's `alpha`).
+    /// `0` means an infinite radius.
+    pub fn inverse_squared(inverse_squared_radius: f64) -> Result<Self> {
+        check("inverse squared radius", inverse_squared_radius)?;
+        Ok(Alpha {
+            squared_radius: 1.0 / inverse_squared_radius,
+        })
+    }
+
+    /// The squared radius `r²`: the value simplices are compared with.
+    pub fn squared_radius(self) -> f64 {
+        self.squared_radius
+    }
+
+    /// The radius `r`.
+    pub fn radius_value(self) -> f64 {
+        self.squared_radius.sqrt()
+    }
+
+    /// `1/r`.
+    pub fn inverse_radius(self) -> f64 {
+        1.0 / self.radius_value()
+    }
+
+    /// `1/r²`.
+    pub fn inverse_squared_radius(self) -> f64 {
+        1.0 / self.squared_radius
+    }
+}
+
+fn check(what: &str, v: f64) -> Result<()> {
+    if v.is_nan() || v < 0.0 {
+        return Err(Error::InvalidAlpha(format!(
+            "the {what} must be a non-negative number, got {v}"
+        )));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn conventions_agree() {
+        let r = 0.3_f64;
+        let a = Alpha::radius(r).unwrap();
+        assert!(
+            (Alpha::squared(r * r).unwrap().squared_radius() - a.squared_radius()).abs() < 1e-16
+        );
+        assert!(
+            (Alpha::inverse(1.0 / r).unwrap().squared_radius() - a.squared_radius()).abs() < 1e-15
+        );
+        assert!(
+            (Alpha::inverse_squared(1.0 / (r * r))
+                .unwrap()
+                .squared_radius()
+                - a.squared_radius())
+            .abs()
+                < 1e-15
+        );
+        assert!((a.inverse_radius() - 1.0 / r).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rejects_negative_and_nan() {
+        assert!(Alpha::radius(-1.0).is_err());
+        assert!(Alpha::squared(f64::NAN).is_err());
+        assert!(Alpha::inverse(-0.5).is_err());
+        assert_eq!(Alpha::inverse(0.0).unwrap().squared_radius(), f64::INFINITY);
+        assert_eq!(
+            Alpha::radius(f64::INFINITY).unwrap().squared_radius(),
+            f64::INFINITY
+        );
+    }
+}

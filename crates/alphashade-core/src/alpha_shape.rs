@@ -1,0 +1,110 @@
+//! [`AlphaShape`]: the whole family of α-shapes of a point set (CGAL's model: every simplex
+//! knows the α at which it enters), queried at any α without redoing the triangulation or
+//! the filtration.
+
+use crate::alpha::Alpha;
+use crate::classification::{Classification, Mode};
+use crate::error::Result;
+use crate::filtration::{Filtration, Simplex};
+use crate::shape::Shape;
+use crate::topology::{self, OptimalAlpha, PersistencePair};
+use crate::triangulation::Triangulation;
+
+/// The α-filtration of a point set: build once, then ask for the shape at any α.
+///
+/// ```
+/// use alphashade_core::{Alpha, AlphaShape, Mode};
+/// // A unit square with its centre.
+/// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+/// let family = AlphaShape::new(&points).unwrap();
+/// let shape = family.at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+/// assert_eq!(shape.triangles.len(), 4);
+/// assert!((shape.area - 1.0).abs() < 1e-15);
+/// assert_eq!(shape.polygons[0].exterior, vec![0, 1, 2, 3]);
+/// // Below the smallest circumradius (0.5) nothing is left in this mode.
+/// assert!(family.at(Alpha::radius(0.4).unwrap(), Mode::Regularized).triangles.is_empty());
+/// ```
+#[derive(Debug)]
+pub struct AlphaShape {
+    triangulation: Triangulation,
+    filtration: Filtration,
+}
+
+impl AlphaShape {
+    /// Triangulates `points` (input order; duplicates merged) and computes the filtration.
+    pub fn new(points: &[[f64; 2]]) -> Result<Self> {
+        Ok(Self::from_triangulation(Triangulation::new(points)?))
+    }
+
+    /// Computes the filtration of an existing triangulation.
+    pub fn from_triangulation(triangulation: Triangulation) -> Self {
+        let filtration = Filtration::new(&triangulation);
+        AlphaShape {
+            triangulation,
+            filtration,
+        }
+    }
+
+    /// The triangulation.
+    pub fn triangulation(&self) -> &Triangulation {
+        &self.triangulation
+    }
+
+    /// The filtration values.
+    pub fn filtration(&self) -> &Filtration {
+        &self.filtration
+    }
+
+    /// The class of every simplex at `alpha`.
+    pub fn classify(&self, alpha: Alpha, mode: Mode) -> Classification {
+        Classification::new(&self.triangulation, &self.filtration, alpha, mode)
+    }
+
+    /// The α-shape at `alpha` in `mode`.
+    pub fn at(&self, alpha: Alpha, mode: Mode) -> Shape {
+        let c = self.classify(alpha, mode);
+        Shape::from_classification(&self.triangulation, &c, alpha, mode)
+    }
+
+    /// The ascending distinct positive critical **radii** at which the shape in `mode`
+    /// changes: GENERAL, the triangle and edge values; REGULARIZED, the triangle values.
+    /// Values that differ by no more than 4 ulps are one value (exactly equal values, such
+    /// as the two triangles of a cocircular square, come out of the circumradius formula as
+    /// neighbouring doubles).
+    pub fn spectrum(&self, mode: Mode) -> Vec<f64> {
+        let mut squared: Vec<f64> = self
+            .filtration
+            .order()
+            .iter()
+            .filter(|(v, s)| {
+                *v > 0.0 && (mode == Mode::General || matches!(s, Simplex::Triangle(_)))
+            })
+            .map(|&(v, _)| v)
+            .collect();
+        squared.dedup_by(|b, a| *b <= *a * (1.0 + 4.0 * f64::EPSILON));
+        let mut radii: Vec<f64> = squared.into_iter().map(f64::sqrt).collect();
+        radii.dedup();
+        radii
+    }
+
+    /// Persistence pairs (dimensions 0 and 1) of the GENERAL filtration, as radii.
+    pub fn persistence(&self) -> Vec<PersistencePair> {
+        topology::persistence(&self.triangulation, &self.filtration)
+    }
+
+    /// The automatic α values: every point covered, and one region.
+    pub fn optimal_alpha(&self) -> OptimalAlpha {
+        topology::optimal_alpha(&self.triangulation, &self.filtration)
+    }
+
+    /// The smallest α at which the regularized shape covers every point in at most `k`
+    /// regions (`None` if it never does).
+    pub fn optimal_alpha_for_components(&self, k: usize) -> Option<Alpha> {
+        topology::optimal_alpha_for_components(&self.triangulation, &self.filtration, k)
+    }
+
+    /// Heap memory held by the triangulation and filtration, in bytes.
+    pub fn heap_bytes(&self) -> usize {
+        self.triangulation.heap_bytes() + self.filtration.heap_bytes()
+    }
+}

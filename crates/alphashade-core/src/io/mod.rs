@@ -1,0 +1,4 @@
+//! Reading point sets and writing shapes.
+
+pub mod read;
+pub mod write;

@@ -1,0 +1,500 @@
+//! Point readers: plain text / CSV (streaming), GeoJSON (Point and MultiPoint features) and
+//! PLY (ascii and binary little-endian). Every error names the source and the line (or
+//! feature); indices are 0-based over the points in input order.
+
+use std::io::{BufRead, Read};
+use std::path::Path;
+
+use crate::error::{Error, Result};
+use crate::triangulation::check_coordinate;
+
+/// Input formats.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputFormat {
+    /// `x y` or `x,y` per line (also `;` and tabs); blank and `#` lines skipped; a
+    /// non-numeric first line is a header; extra columns ignored.
+    Text,
+    /// GeoJSON: Point and MultiPoint geometries, features or collections of them.
+    GeoJson,
+    /// PLY with a `vertex` element carrying `x` and `y` properties.
+    Ply,
+}
+
+impl InputFormat {
+    /// The format a file name's extension suggests (text when unknown).
+    pub fn from_path(path: &Path) -> InputFormat {
+        match path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(|e| e.to_ascii_lowercase())
+            .as_deref()
+        {
+            Some("geojson") | Some("json") => InputFormat::GeoJson,
+            Some("ply") => InputFormat::Ply,
+            _ => InputFormat::Text,
+        }
+    }
+}
+
+impl std::str::FromStr for InputFormat {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "text" | "txt" | "csv" | "xy" => Ok(InputFormat::Text),
+            "geojson" | "json" => Ok(InputFormat::GeoJson),
+            "ply" => Ok(InputFormat::Ply),
+            _ => Err(format!(
+                "unknown input format '{s}' (expected text, csv, geojson or ply)"
+            )),
+        }
+    }
+}
+
+/// Reads the points of a file (`-` is standard input) in `format` (by extension if `None`).
+pub fn read_points_file(path: &Path, format: Option<InputFormat>) -> Result<Vec<[f64; 2]>> {
+    if path.as_os_str() == "-" {
+        let stdin = std::io::stdin();
+        return read_points(stdin.lock(), "<stdin>", format.unwrap_or(InputFormat::Text));
+    }
+    let name = path.display().to_string();
+    if path.is_dir() {
+        return Err(Error::Usage(format!(
+            "{name}: is a directory, not a point file"
+        )));
+    }
+    let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+    let reader = std::io::BufReader::with_capacity(1 << 20, file);
+    read_points(
+        reader,
+        &name,
+        format.unwrap_or_else(|| InputFormat::from_path(path)),
+    )
+}
+
+/// Reads points from any reader. `source_name` appears in error messages.
+///
+/// ```
+/// use alphashade_core::io::read::{read_points, InputFormat};
+/// let text = "x,y\n0,0\n# a comment\n1,0\n\n0.5,1,extra columns are ignored\n";
+/// let pts = read_points(text.as_bytes(), "example", InputFormat::Text).unwrap();
+/// assert_eq!(pts, vec![[0.0, 0.0], [1.0, 0.0], [0.5, 1.0]]);
+/// let err = read_points("0 0\n1 one\n".as_bytes(), "example", InputFormat::Text).unwrap_err();
+/// assert_eq!(err.to_string(), "example:2: '1 one' is not a pair of numbers");
+/// ```
+pub fn read_points<R: BufRead>(
+    reader: R,
+    source_name: &str,
+    format: InputFormat,
+) -> Result<Vec<[f64; 2]>> {
+    let points = match format {
+        InputFormat::Text => read_text(reader, source_name)?,
+        InputFormat::GeoJson => read_geojson(reader, source_name)?,
+        InputFormat::Ply => read_ply(reader, source_name)?,
+    };
+    if points.is_empty() {
+        return Err(Error::NoPoints {
+            source_name: source_name.into(),
+        });
+    }
+    Ok(points)
+}
+
+fn parse_error(source_name: &str, line: usize, message: impl Into<String>) -> Error {
+    Error::Parse {
+        source_name: source_name.into(),
+        line,
+        message: message.into(),
+    }
+}
+
+fn checked(source_name: &str, line: usize, x: f64, y: f64) -> Result<[f64; 2]> {
+    check_coordinate(x).map_err(|e| e.at(source_name, line))?;
+    check_coordinate(y).map_err(|e| e.at(source_name, line))?;
+    // +0.0: -0.0 and 0.0 are one position.
+    Ok([x + 0.0, y + 0.0])
+}
+
+/// What a line was shown as in a message: at most 60 characters.
+fn shown(s: &str) -> String {
+    let mut out: String = s.chars().take(60).collect();
+    if out.len() < s.len() {
+        out.push('…');
+    }
+    out
+}
+
+fn read_text<R: BufRead>(mut reader: R, source_name: &str) -> Result<Vec<[f64; 2]>> {
+    let mut points = Vec::new();
+    let mut buf = Vec::with_capacity(256);
+    let mut line_no = 0usize;
+    let mut seen_data = false;
+    loop {
+        buf.clear();
+        let n = reader
+            .read_until(b'\n', &mut buf)
+            .map_err(|e| Error::io(source_name, e))?;
+        if n == 0 {
+            break;
+        }
+        line_no += 1;
+        let line = std::str::from_utf8(&buf).map_err(|_| {
+            parse_error(
+                source_name,
+                line_no,
+                "not UTF-8 text (is this a binary file?)",
+            )
+        })?;
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let mut fields = line
+            .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+            .filter(|f| !f.is_empty());
+        let (fx, fy) = (fields.next(), fields.next());
+        let parsed = match (fx, fy) {
+            (Some(a), Some(b)) => (a.parse::<f64>(), b.parse::<f64>()),
+            _ => {
+                return Err(parse_error(
+                    source_name,
+                    line_no,
+                    format!(
+                        "expected two coordinates 'x y' or 'x,y', got '{}'",
+                        shown(line)
+                    ),
+                ))
+            }
+        };
+        match parsed {
+            (Ok(x), Ok(y)) => {
+                seen_data = true;
+                points.push(checked(source_name, line_no, x, y)?);
+            }
+            _ if !seen_data && points.is_empty() && is_header(line) => {
+                seen_data = true; // a header: only the first non-comment line may be one
+            }
+            _ => {
+                return Err(parse_error(
+                    source_name,
+                    line_no,
+                    format!("'{}' is not a pair of numbers", shown(line)),
+                ))
+            }
+        }
+    }
+    Ok(points)
+}
+
+/// A header names its columns: no field of it parses as a number.
+fn is_header(line: &str) -> bool {
+    line.split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+        .filter(|f| !f.is_empty())
+        .all(|f| f.parse::<f64>().is_err() && f.chars().any(|c| c.is_alphabetic()))
+}
+
+fn read_geojson<R: Read>(mut reader: R, source_name: &str) -> Result<Vec<[f64; 2]>> {
+    let mut text = String::new();
+    reader
+        .read_to_string(&mut text)
+        .map_err(|e| parse_error(source_name, 1, format!("cannot read GeoJSON: {e}")))?;
+    let gj: geojson::GeoJson = text
+        .parse()
+        .map_err(|e| parse_error(source_name, 1, format!("invalid GeoJSON: {e}")))?;
+    let mut points = Vec::new();
+    let push_geometry = |g: &geojson::Geometry,
+                         item: usize,
+                         points: &mut Vec<[f64; 2]>|
+     -> Result<()> {
+        let position = |p: &Vec<f64>, points: &mut Vec<[f64; 2]>| -> Result<()> {
+            if p.len() < 2 {
+                return Err(parse_error(
+                    source_name,
+                    item,
+                    "a position needs two coordinates",
+                ));
+            }
+            points.push(checked(source_name, item, p[0], p[1])?);
+            Ok(())
+        };
+        match &g.value {
+            geojson::Value::Point(p) => position(p, points),
+            geojson::Value::MultiPoint(ps) => ps.iter().try_for_each(|p| position(p, points)),
+            other => Err(parse_error(
+                source_name,
+                item,
+                format!(
+                    "feature {item}: geometry type {} is not supported (expected Point or MultiPoint)",
+                    other.type_name()
+                ),
+            )),
+        }
+    };
+    match &gj {
+        geojson::GeoJson::Geometry(g) => push_geometry(g, 1, &mut points)?,
+        geojson::GeoJson::Feature(f) => {
+            if let Some(g) = &f.geometry {
+                push_geometry(g, 1, &mut points)?;
+            }
+        }
+        geojson::GeoJson::FeatureCollection(fc) => {
+            for (i, f) in fc.features.iter().enumerate() {
+                if let Some(g) = &f.geometry {
+                    push_geometry(g, i + 1, &mut points)?;
+                }
+            }
+        }
+    }
+    Ok(points)
+}
+
+#[derive(Clone, Copy)]
+enum PlyType {
+    I8,
+    U8,
+    I16,
+    U16,
+    I32,
+    U32,
+    F32,
+    F64,
+}
+
+impl PlyType {
+    fn parse(s: &str) -> Option<PlyType> {
+        Some(match s {
+            "char" | "int8" => PlyType::I8,
+            "uchar" | "uint8" => PlyType::U8,
+            "short" | "int16" => PlyType::I16,
+            "ushort" | "uint16" => PlyType::U16,
+            "int" | "int32" => PlyType::I32,
+            "uint" | "uint32" => PlyType::U32,
+            "float" | "float32" => PlyType::F32,
+            "double" | "float64" => PlyType::F64,
+            _ => return None,
+        })
+    }
+    fn size(self) -> usize {
+        match self {
+            PlyType::I8 | PlyType::U8 => 1,
+            PlyType::I16 | PlyType::U16 => 2,
+            PlyType::I32 | PlyType::U32 | PlyType::F32 => 4,
+            PlyType::F64 => 8,
+        }
+    }
+    fn read_le(self, b: &[u8]) -> f64 {
+        match self {
+            PlyType::I8 => b[0] as i8 as f64,
+            PlyType::U8 => b[0] as f64,
+            PlyType::I16 => i16::from_le_bytes([b[0], b[1]]) as f64,
+            PlyType::U16 => u16::from_le_bytes([b[0], b[1]]) as f64,
+            PlyType::I32 => i32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            PlyType::U32 => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            PlyType::F32 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            PlyType::F64 => f64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]),
+        }
+    }
+}
+
+fn read_ply<R: BufRead>(mut reader: R, source_name: &str) -> Result<Vec<[f64; 2]>> {
+    let mut line = String::new();
+    let mut line_no = 0usize;
+    let next_line = |reader: &mut R, line: &mut String, line_no: &mut usize| -> Result<bool> {
+        line.clear();
+        *line_no += 1;
+        let mut raw = Vec::new();
+        let n = reader
+            .read_until(b'\n', &mut raw)
+            .map_err(|e| Error::io(source_name, e))?;
+        *line = String::from_utf8(raw)
+            .map_err(|_| parse_error(source_name, *line_no, "PLY header is not text"))?;
+        Ok(n > 0)
+    };
+    if !next_line(&mut reader, &mut line, &mut line_no)? || line.trim() != "ply" {
+        return Err(parse_error(
+            source_name,
+            1,
+            "not a PLY file (first line must be 'ply')",
+        ));
+    }
+    let mut binary = false;
+    let mut vertex_count: Option<usize> = None;
+    let mut in_vertex = false;
+    let mut vertex_first = true;
+    let mut props: Vec<(String, PlyType)> = Vec::new();
+    loop {
+        if !next_line(&mut reader, &mut line, &mut line_no)? {
+            return Err(parse_error(
+                source_name,
+                line_no,
+                "PLY header has no end_header",
+            ));
+        }
+        let words: Vec<&str> = line.split_whitespace().collect();
+        match words.as_slice() {
+            ["format", "ascii", _] => binary = false,
+            ["format", "binary_little_endian", _] => binary = true,
+            ["format", f, _] => {
+                return Err(parse_error(
+                    source_name,
+                    line_no,
+                    format!("PLY format '{f}' is not supported (ascii or binary_little_endian)"),
+                ))
+            }
+            ["element", name, count] => {
+                in_vertex = *name == "vertex";
+                if in_vertex {
+                    vertex_count = Some(count.parse().map_err(|_| {
+                        parse_error(source_name, line_no, format!("bad vertex count '{count}'"))
+                    })?);
+                } else if vertex_count.is_none() {
+                    vertex_first = false;
+                }
+            }
+            ["property", "list", ..] if in_vertex => {
+                return Err(parse_error(
+                    source_name,
+                    line_no,
+                    "list properties on vertices are not supported",
+                ))
+            }
+            ["property", ty, name] if in_vertex => {
+                let ty = PlyType::parse(ty).ok_or_else(|| {
+                    parse_error(source_name, line_no, format!("unknown PLY type '{ty}'"))
+                })?;
+                props.push((name.to_string(), ty));
+            }
+            ["end_header"] => break,
+            _ => {}
+        }
+    }
+    let count = vertex_count
+        .ok_or_else(|| parse_error(source_name, line_no, "PLY has no vertex element"))?;
+    if !vertex_first {
+        return Err(parse_error(
+            source_name,
+            line_no,
+            "the vertex element must come first",
+        ));
+    }
+    let col = |n: &str| props.iter().position(|(p, _)| p == n);
+    let (Some(ix), Some(iy)) = (col("x"), col("y")) else {
+        return Err(parse_error(
+            source_name,
+            line_no,
+            "PLY vertices need x and y properties",
+        ));
+    };
+    let mut points = Vec::with_capacity(count.min(1 << 24));
+    if binary {
+        let stride: usize = props.iter().map(|p| p.1.size()).sum();
+        let offset = |i: usize| props[..i].iter().map(|p| p.1.size()).sum::<usize>();
+        let (ox, oy) = (offset(ix), offset(iy));
+        let mut rec = vec![0u8; stride];
+        for v in 0..count {
+            reader.read_exact(&mut rec).map_err(|_| {
+                parse_error(
+                    source_name,
+                    line_no + 1,
+                    format!("PLY ends after {v} of {count} vertices"),
+                )
+            })?;
+            let x = props[ix].1.read_le(&rec[ox..]);
+            let y = props[iy].1.read_le(&rec[oy..]);
+            points.push(checked(source_name, v + 1, x, y)?);
+        }
+    } else {
+        for v in 0..count {
+            if !next_line(&mut reader, &mut line, &mut line_no)? {
+                return Err(parse_error(
+                    source_name,
+                    line_no,
+                    format!("PLY ends after {v} of {count} vertices"),
+                ));
+            }
+            let fields: Vec<&str> = line.split_whitespace().collect();
+            let get = |i: usize| -> Result<f64> {
+                fields
+                    .get(i)
+                    .and_then(|f| f.parse::<f64>().ok())
+                    .ok_or_else(|| {
+                        parse_error(
+                            source_name,
+                            line_no,
+                            format!("'{}' is not a PLY vertex", shown(line.trim())),
+                        )
+                    })
+            };
+            points.push(checked(source_name, line_no, get(ix)?, get(iy)?)?);
+        }
+    }
+    Ok(points)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn text(s: &str) -> Result<Vec<[f64; 2]>> {
+        read_points(s.as_bytes(), "t", InputFormat::Text)
+    }
+
+    #[test]
+    fn text_forms() {
+        assert_eq!(text("1 2\n3\t4\r\n5,6\n7;8\n").unwrap().len(), 4);
+        assert_eq!(text("x y z\n1 2 3\n").unwrap(), vec![[1.0, 2.0]]);
+        assert_eq!(text("# c\n\n -0 0\n").unwrap(), vec![[0.0, 0.0]]);
+        assert!(text("-0 0\n").unwrap()[0][0].is_sign_positive());
+    }
+
+    #[test]
+    fn text_errors_name_the_line() {
+        let e = text("1 2\n3 x\n").unwrap_err().to_string();
+        assert!(e.contains("t:2:"), "{e}");
+        let e = text("1 2\nnan 4\n").unwrap_err().to_string();
+        assert!(e.contains("t:2:") && e.contains("not a finite"), "{e}");
+        let e = text("1 2\n3\n").unwrap_err().to_string();
+        assert!(e.contains("t:2:"), "{e}");
+        assert!(text("").unwrap_err().to_string().contains("no points"));
+        assert!(text("x y\n").is_err());
+        let e =
+            read_points(&[0x31, 0x20, 0xff, 0xfe, 0x0a][..], "b", InputFormat::Text).unwrap_err();
+        assert!(e.to_string().contains("b:1:"));
+        // A header only on the first line.
+        assert!(text("1 2\nx y\n").is_err());
+        assert!(text("1 2\ninf 3\n").is_err());
+    }
+
+    #[test]
+    fn geojson_points() {
+        let gj = r#"{"type":"FeatureCollection","features":[
+            {"type":"Feature","geometry":{"type":"Point","coordinates":[1,2]},"properties":{}},
+            {"type":"Feature","geometry":{"type":"MultiPoint","coordinates":[[3,4],[5,6]]},"properties":{}}]}"#;
+        let p = read_points(gj.as_bytes(), "g", InputFormat::GeoJson).unwrap();
+        assert_eq!(p, vec![[1.0, 2.0], [3.0, 4.0], [5.0, 6.0]]);
+        let bad = r#"{"type":"FeatureCollection","features":[
+            {"type":"Feature","geometry":{"type":"LineString","coordinates":[[1,2],[3,4]]},"properties":{}}]}"#;
+        let e = read_points(bad.as_bytes(), "g", InputFormat::GeoJson)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("LineString"), "{e}");
+        assert!(read_points("{".as_bytes(), "g", InputFormat::GeoJson).is_err());
+    }
+
+    #[test]
+    fn ply_ascii_and_binary() {
+        let a = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n4 5 6\n";
+        assert_eq!(
+            read_points(a.as_bytes(), "p", InputFormat::Ply).unwrap(),
+            vec![[1.0, 2.0], [4.0, 5.0]]
+        );
+        let mut b = b"ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty double x\nproperty double y\nend_header\n".to_vec();
+        for v in [1.5f64, 2.5, 3.5, 4.5] {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+        assert_eq!(
+            read_points(&b[..], "p", InputFormat::Ply).unwrap(),
+            vec![[1.5, 2.5], [3.5, 4.5]]
+        );
+        assert!(read_points(&b[..b.len() - 3], "p", InputFormat::Ply).is_err());
+    }
+}

@@ -1,0 +1,476 @@
+//! Shape writers: JSON (the CLI contract), GeoJSON and WKT (through the `geojson` and `wkt`
+//! crates on geo-types), SVG, and OBJ / PLY meshes. Every writer streams to a `Write`;
+//! [`write_file_atomically`] gives the "never a half-written file" guarantee.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use crate::classification::Mode;
+use crate::error::{Error, Result};
+use crate::polygons::Polygon;
+use crate::shape::Shape;
+
+/// Output formats.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutputFormat {
+    /// The CLI contract's JSON document.
+    Json,
+    /// A GeoJSON FeatureCollection: the polygons (MultiPolygon) with the measures as
+    /// properties, plus singular edges and vertices in GENERAL mode.
+    GeoJson,
+    /// WKT: a MULTIPOLYGON (a GEOMETRYCOLLECTION with the singular parts in GENERAL mode).
+    Wkt,
+    /// An SVG picture (y up, like the data).
+    Svg,
+    /// A Wavefront OBJ mesh of the interior triangles (z = 0).
+    Obj,
+    /// An ascii PLY mesh of the interior triangles (z = 0).
+    Ply,
+}
+
+impl OutputFormat {
+    /// The format named by a file's extension, if any.
+    pub fn from_path(path: &Path) -> Option<OutputFormat> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        ext.parse().ok()
+    }
+}
+
+impl std::str::FromStr for OutputFormat {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        Ok(match s {
+            "json" => OutputFormat::Json,
+            "geojson" => OutputFormat::GeoJson,
+            "wkt" => OutputFormat::Wkt,
+            "svg" => OutputFormat::Svg,
+            "obj" => OutputFormat::Obj,
+            "ply" => OutputFormat::Ply,
+            _ => {
+                return Err(format!(
+                    "unknown output format '{s}' (expected json, geojson, wkt, svg, obj or ply)"
+                ))
+            }
+        })
+    }
+}
+
+/// A shape with what a document about it needs besides: the input coordinates (by input
+/// index), the point counts and duplicate groups, and which backend computed it.
+#[derive(Debug, Clone, Copy)]
+pub struct ShapeDocument<'a> {
+    /// The shape.
+    pub shape: &'a Shape,
+    /// Input coordinates, by input index.
+    pub points: &'a [[f64; 2]],
+    /// Number of unique points.
+    pub unique_points: usize,
+    /// Groups of identical input points.
+    pub duplicates: &'a [Vec<u32>],
+    /// `"cpu"` or `"gpu"`.
+    pub backend: &'a str,
+    /// The GPU adapter's name, if the GPU computed it.
+    pub adapter: Option<&'a str>,
+}
+
+#[derive(Serialize)]
+struct AlphaJson {
+    radius: f64,
+    squared: f64,
+}
+
+#[derive(Serialize)]
+struct ShapeJson<'a> {
+    alpha: AlphaJson,
+    mode: &'a str,
+    backend: &'a str,
+    adapter: Option<&'a str>,
+    input_points: usize,
+    unique_points: usize,
+    duplicates: &'a [Vec<u32>],
+    triangles: &'a [[u32; 3]],
+    regular_edges: &'a [[u32; 2]],
+    singular_edges: &'a [[u32; 2]],
+    singular_vertices: &'a [u32],
+    polygons: &'a [Polygon],
+    area: f64,
+    perimeter: f64,
+    regions: usize,
+    holes: usize,
+    betti: [usize; 2],
+}
+
+impl Serialize for Polygon {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("Polygon", 2)?;
+        st.serialize_field("exterior", &self.exterior)?;
+        st.serialize_field("holes", &self.holes)?;
+        st.end()
+    }
+}
+
+/// Writes `doc` in `format`.
+pub fn write_shape<W: Write + ?Sized>(
+    doc: &ShapeDocument<'_>,
+    format: OutputFormat,
+    out: &mut W,
+) -> std::io::Result<()> {
+    match format {
+        OutputFormat::Json => write_json(doc, out),
+        OutputFormat::GeoJson => write_geojson(doc, out),
+        OutputFormat::Wkt => write_wkt(doc, out),
+        OutputFormat::Svg => write_svg(doc, out),
+        OutputFormat::Obj => write_obj(doc, out),
+        OutputFormat::Ply => write_ply(doc, out),
+    }
+}
+
+/// The CLI contract's JSON (see `design/CLI.md`).
+pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
+    let s = doc.shape;
+    let json = ShapeJson {
+        alpha: AlphaJson {
+            radius: s.alpha.radius_value(),
+            squared: s.alpha.squared_radius(),
+        },
+        mode: s.mode.name(),
+        backend: doc.backend,
+        adapter: doc.adapter,
+        input_points: doc.points.len(),
+        unique_points: doc.unique_points,
+        duplicates: doc.duplicates,
+        triangles: &s.triangles,
+        regular_edges: &s.regular_edges,
+        singular_edges: &s.singular_edges,
+        singular_vertices: &s.singular_vertices,
+        polygons: &s.polygons,
+        area: s.area,
+        perimeter: s.perimeter,
+        regions: s.regions,
+        holes: s.holes(),
+        betti: s.betti,
+    };
+    serde_json::to_writer(&mut *out, &json)?;
+    out.write_all(b"\n")
+}
+
+fn ring_coords(ring: &[u32], points: &[[f64; 2]]) -> geo_types::LineString<f64> {
+    // geo-types closes the ring (repeats the first coordinate), as OGC wants.
+    ring.iter()
+        .map(|&i| {
+            let p = points[i as usize];
+            geo_types::coord! { x: p[0], y: p[1] }
+        })
+        .collect()
+}
+
+/// The polygons as a geo-types MultiPolygon (exterior counter-clockwise, holes clockwise).
+pub fn to_multi_polygon(shape: &Shape, points: &[[f64; 2]]) -> geo_types::MultiPolygon<f64> {
+    geo_types::MultiPolygon(
+        shape
+            .polygons
+            .iter()
+            .map(|p| {
+                geo_types::Polygon::new(
+                    ring_coords(&p.exterior, points),
+                    p.holes.iter().map(|h| ring_coords(h, points)).collect(),
+                )
+            })
+            .collect(),
+    )
+}
+
+fn singular_lines(shape: &Shape, points: &[[f64; 2]]) -> geo_types::MultiLineString<f64> {
+    geo_types::MultiLineString(
+        shape
+            .singular_edges
+            .iter()
+            .map(|e| ring_coords(e, points))
+            .map(|mut l| {
+                l.0.truncate(2);
+                l
+            })
+            .collect(),
+    )
+}
+
+fn singular_points(shape: &Shape, points: &[[f64; 2]]) -> geo_types::MultiPoint<f64> {
+    shape
+        .singular_vertices
+        .iter()
+        .map(|&i| geo_types::Point::new(points[i as usize][0], points[i as usize][1]))
+        .collect()
+}
+
+fn write_geojson<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
+    let s = doc.shape;
+    let mut properties = geojson::JsonObject::new();
+    properties.insert("part".into(), "polygons".into());
+    properties.insert("alpha_radius".into(), s.alpha.radius_value().into());
+    properties.insert("alpha_squared".into(), s.alpha.squared_radius().into());
+    properties.insert("mode".into(), s.mode.name().into());
+    properties.insert("area".into(), s.area.into());
+    properties.insert("perimeter".into(), s.perimeter.into());
+    properties.insert("regions".into(), s.regions.into());
+    properties.insert("holes".into(), s.holes().into());
+    properties.insert("betti".into(), serde_json::json!(s.betti));
+    let feature = |value: geojson::Value, props: geojson::JsonObject| geojson::Feature {
+        bbox: None,
+        geometry: Some(geojson::Geometry::new(value)),
+        id: None,
+        properties: Some(props),
+        foreign_members: None,
+    };
+    let mut features = vec![feature(
+        geojson::Value::from(&to_multi_polygon(s, doc.points)),
+        properties,
+    )];
+    if s.mode == Mode::General {
+        let part = |name: &str| {
+            let mut p = geojson::JsonObject::new();
+            p.insert("part".into(), name.into());
+            p
+        };
+        features.push(feature(
+            geojson::Value::from(&singular_lines(s, doc.points)),
+            part("singular_edges"),
+        ));
+        features.push(feature(
+            geojson::Value::from(&singular_points(s, doc.points)),
+            part("singular_vertices"),
+        ));
+    }
+    let fc = geojson::FeatureCollection {
+        bbox: None,
+        features,
+        foreign_members: None,
+    };
+    serde_json::to_writer(&mut *out, &fc)?;
+    out.write_all(b"\n")
+}
+
+fn write_wkt<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
+    use wkt::ToWkt;
+    let s = doc.shape;
+    let mp = to_multi_polygon(s, doc.points);
+    let text = if s.mode == Mode::General
+        && (!s.singular_edges.is_empty() || !s.singular_vertices.is_empty())
+    {
+        geo_types::GeometryCollection::new_from(vec![
+            geo_types::Geometry::MultiPolygon(mp),
+            geo_types::Geometry::MultiLineString(singular_lines(s, doc.points)),
+            geo_types::Geometry::MultiPoint(singular_points(s, doc.points)),
+        ])
+        .wkt_string()
+    } else {
+        mp.wkt_string()
+    };
+    out.write_all(text.as_bytes())?;
+    out.write_all(b"\n")
+}
+
+fn write_svg<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
+    let s = doc.shape;
+    let pts = doc.points;
+    let (mut x0, mut y0, mut x1, mut y1) = (
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for p in pts {
+        x0 = x0.min(p[0]);
+        y0 = y0.min(p[1]);
+        x1 = x1.max(p[0]);
+        y1 = y1.max(p[1]);
+    }
+    let span = (x1 - x0).max(y1 - y0).max(f64::MIN_POSITIVE);
+    // Map to a 1000-unit box, y up; coordinates relative to the corner keep precision for
+    // GIS-sized offsets.
+    let size = 1000.0;
+    let margin = 20.0;
+    let w = (x1 - x0) / span * size + 2.0 * margin;
+    let h = (y1 - y0) / span * size + 2.0 * margin;
+    let tx = |p: [f64; 2]| {
+        (
+            (p[0] - x0) / span * size + margin,
+            (y1 - p[1]) / span * size + margin,
+        )
+    };
+    let dot = (size / (pts.len() as f64).sqrt() / 8.0).clamp(0.3, 3.0);
+    writeln!(
+        out,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {w:.2} {h:.2}" width="{w:.0}" height="{h:.0}">"#
+    )?;
+    writeln!(
+        out,
+        "<title>alpha-shape, radius {} ({}), area {}, {} regions, betti {:?}</title>",
+        s.alpha.radius_value(),
+        s.mode.name(),
+        s.area,
+        s.regions,
+        s.betti
+    )?;
+    writeln!(
+        out,
+        r##"<rect width="100%" height="100%" fill="#ffffff"/>"##
+    )?;
+    writeln!(
+        out,
+        r##"<g fill="#4a90d9" fill-opacity="0.55" stroke="#1d4f91" stroke-width="1" stroke-linejoin="round" fill-rule="evenodd">"##
+    )?;
+    for poly in &s.polygons {
+        out.write_all(b"<path d=\"")?;
+        for ring in std::iter::once(&poly.exterior).chain(&poly.holes) {
+            for (k, &i) in ring.iter().enumerate() {
+                let (x, y) = tx(pts[i as usize]);
+                write!(out, "{}{x:.2} {y:.2} ", if k == 0 { 'M' } else { 'L' })?;
+            }
+            out.write_all(b"Z ")?;
+        }
+        out.write_all(b"\"/>\n")?;
+    }
+    writeln!(out, "</g>")?;
+    if !s.singular_edges.is_empty() {
+        writeln!(out, r##"<g stroke="#d9534f" stroke-width="1.2">"##)?;
+        for e in &s.singular_edges {
+            let (ax, ay) = tx(pts[e[0] as usize]);
+            let (bx, by) = tx(pts[e[1] as usize]);
+            writeln!(
+                out,
+                r#"<line x1="{ax:.2}" y1="{ay:.2}" x2="{bx:.2}" y2="{by:.2}"/>"#
+            )?;
+        }
+        writeln!(out, "</g>")?;
+    }
+    writeln!(out, r##"<g fill="#333333">"##)?;
+    for &p in pts {
+        let (x, y) = tx(p);
+        writeln!(out, r#"<circle cx="{x:.2}" cy="{y:.2}" r="{dot:.2}"/>"#)?;
+    }
+    writeln!(out, "</g>")?;
+    if !s.singular_vertices.is_empty() {
+        writeln!(out, r##"<g fill="#d9534f">"##)?;
+        for &i in &s.singular_vertices {
+            let (x, y) = tx(pts[i as usize]);
+            writeln!(
+                out,
+                r#"<circle cx="{x:.2}" cy="{y:.2}" r="{:.2}"/>"#,
+                dot * 1.6
+            )?;
+        }
+        writeln!(out, "</g>")?;
+    }
+    writeln!(out, "</svg>")
+}
+
+/// The mesh of the interior triangles: used input indices in ascending order, and the
+/// triangles re-indexed onto them.
+fn mesh(shape: &Shape, points: &[[f64; 2]]) -> (Vec<[f64; 2]>, Vec<[u32; 3]>) {
+    let mut used: Vec<u32> = shape.triangles.iter().flatten().copied().collect();
+    used.sort_unstable();
+    used.dedup();
+    let mut local = std::collections::HashMap::with_capacity(used.len());
+    for (k, &i) in used.iter().enumerate() {
+        local.insert(i, k as u32);
+    }
+    let positions = used.iter().map(|&i| points[i as usize]).collect();
+    let faces = shape
+        .triangles
+        .iter()
+        .map(|t| t.map(|i| local[&i]))
+        .collect();
+    (positions, faces)
+}
+
+fn write_obj<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
+    let (positions, faces) = mesh(doc.shape, doc.points);
+    writeln!(
+        out,
+        "# alphashade: alpha radius {}, {} mode",
+        doc.shape.alpha.radius_value(),
+        doc.shape.mode.name()
+    )?;
+    for p in &positions {
+        writeln!(out, "v {} {} 0", p[0], p[1])?;
+    }
+    for f in &faces {
+        writeln!(out, "f {} {} {}", f[0] + 1, f[1] + 1, f[2] + 1)?;
+    }
+    Ok(())
+}
+
+fn write_ply<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
+    let (positions, faces) = mesh(doc.shape, doc.points);
+    writeln!(
+        out,
+        "ply\nformat ascii 1.0\ncomment alphashade: alpha radius {}, {} mode",
+        doc.shape.alpha.radius_value(),
+        doc.shape.mode.name()
+    )?;
+    writeln!(
+        out,
+        "element vertex {}\nproperty double x\nproperty double y\nproperty double z",
+        positions.len()
+    )?;
+    writeln!(
+        out,
+        "element face {}\nproperty list uchar uint vertex_indices\nend_header",
+        faces.len()
+    )?;
+    for p in &positions {
+        writeln!(out, "{} {} 0", p[0], p[1])?;
+    }
+    for f in &faces {
+        writeln!(out, "3 {} {} {}", f[0], f[1], f[2])?;
+    }
+    Ok(())
+}
+
+/// Writes a file through a temporary file in the same directory and a rename, so a reader
+/// never sees a half-written file and a failure leaves nothing behind. Refuses to write over
+/// any of `inputs` or onto a directory.
+pub fn write_file_atomically(
+    path: &Path,
+    inputs: &[PathBuf],
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<()> {
+    if path.is_dir() {
+        return Err(Error::Usage(format!("{}: is a directory", path.display())));
+    }
+    if let Ok(target) = path.canonicalize() {
+        for input in inputs {
+            if input.canonicalize().map(|i| i == target).unwrap_or(false) {
+                return Err(Error::Usage(format!(
+                    "{}: refusing to overwrite the input file",
+                    path.display()
+                )));
+            }
+        }
+    }
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let result = (|| -> std::io::Result<()> {
+        let file = std::fs::File::create(&tmp)?;
+        let mut w = std::io::BufWriter::with_capacity(1 << 20, file);
+        write(&mut w)?;
+        let file = w.into_inner().map_err(|e| e.into_error())?;
+        file.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if let Err(e) = result {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(Error::io(path, e));
+    }
+    Ok(())
+}

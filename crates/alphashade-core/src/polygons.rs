@@ -1,0 +1,225 @@
+//! Regions and polygons with holes, from the interior triangles by adjacency alone.
+//!
+//! A *region* is an edge-connected component of interior triangles. Its boundary is made of
+//! the half-edges of its triangles whose other side is not in the region. Each boundary
+//! half-edge has the region on its left, so rings come out counter-clockwise around the
+//! region and clockwise around its holes.
+//!
+//! At a *pinch* vertex (several wedges of interior triangles meet at one vertex) a ring
+//! continues with the first boundary edge of the same region found by turning
+//! counter-clockwise through the complement — it stays in the same complement sector. So
+//! every ring is simple (it visits each vertex once): a hole touching the exterior at a
+//! vertex is its own ring, as valid OGC geometry requires, and two regions that touch at a
+//! vertex never share a ring. The exterior ring of a region is the one through its
+//! lexicographically smallest vertex that leaves it in the most clockwise direction (the
+//! sector facing −x); the rest are its holes. No point-in-polygon test is involved.
+
+use crate::geometry::orientation;
+use crate::triangulation::{Triangulation, NONE};
+use crate::union_find::DisjointSets;
+
+/// A polygon: one counter-clockwise exterior ring and clockwise holes, each ring a list of
+/// representative input indices, the first not repeated at the end.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Polygon {
+    /// The outer ring, counter-clockwise.
+    pub exterior: Vec<u32>,
+    /// The holes, each clockwise.
+    pub holes: Vec<Vec<u32>>,
+}
+
+/// The region of each triangle ([`NONE`] when not interior) and the number of regions.
+/// Region ids follow the smallest triangle id in each region.
+pub fn regions(t: &Triangulation, interior: &[bool]) -> (Vec<u32>, usize) {
+    let mut sets = DisjointSets::new(t.triangles().len());
+    for sides in t.edge_triangles() {
+        let [a, b] = *sides;
+        if a != NONE && b != NONE && interior[a as usize] && interior[b as usize] {
+            sets.union(a, b);
+        }
+    }
+    let mut label = vec![NONE; t.triangles().len()];
+    let mut region = vec![NONE; t.triangles().len()];
+    let mut count = 0u32;
+    for tri in 0..t.triangles().len() as u32 {
+        if !interior[tri as usize] {
+            continue;
+        }
+        let root = sets.find(tri) as usize;
+        if label[root] == NONE {
+            label[root] = count;
+            count += 1;
+        }
+        region[tri as usize] = label[root];
+    }
+    (region, count as usize)
+}
+
+/// Half-edge `3·t + k` runs from corner `k` of triangle `t` to corner `k + 1`.
+struct HalfEdges<'a> {
+    t: &'a Triangulation,
+}
+
+impl HalfEdges<'_> {
+    #[inline]
+    fn triangle(h: u32) -> u32 {
+        h / 3
+    }
+    #[inline]
+    fn next(h: u32) -> u32 {
+        h - h % 3 + (h % 3 + 1) % 3
+    }
+    #[inline]
+    fn prev(h: u32) -> u32 {
+        h - h % 3 + (h % 3 + 2) % 3
+    }
+    #[inline]
+    fn tail(&self, h: u32) -> u32 {
+        self.t.triangles()[(h / 3) as usize][(h % 3) as usize]
+    }
+    #[inline]
+    fn head(&self, h: u32) -> u32 {
+        self.tail(Self::next(h))
+    }
+    /// The opposite half-edge in the neighbouring triangle, [`NONE`] on the hull.
+    #[inline]
+    fn twin(&self, h: u32) -> u32 {
+        let (tri, k) = (h / 3, (h % 3) as usize);
+        let e = self.t.triangle_edges()[tri as usize][k];
+        let [a, b] = self.t.edge_triangles()[e as usize];
+        let other = if a == tri { b } else { a };
+        if other == NONE {
+            return NONE;
+        }
+        let es = self.t.triangle_edges()[other as usize];
+        let k2 = es.iter().position(|&x| x == e).unwrap_or(0);
+        3 * other + k2 as u32
+    }
+}
+
+/// The polygons of every region, sorted by exterior ring, holes sorted, each ring starting
+/// at its smallest index.
+pub fn polygons(t: &Triangulation, region: &[u32], regions: usize) -> Vec<Polygon> {
+    let he = HalfEdges { t };
+    let in_region = |h: u32, r: u32| h != NONE && region[HalfEdges::triangle(h) as usize] == r;
+    let is_boundary = |h: u32| {
+        let r = region[HalfEdges::triangle(h) as usize];
+        r != NONE && !in_region(he.twin(h), r)
+    };
+    // The boundary half-edge that follows `h` around its region (see the module docs).
+    let next_boundary = |h: u32| -> u32 {
+        let r = region[HalfEdges::triangle(h) as usize];
+        let mut c = he.twin(h);
+        loop {
+            if c == NONE {
+                // Past the hull: wrap round the outer face to v's clockwise-most corner.
+                let mut cur = HalfEdges::next(h);
+                loop {
+                    let tw = he.twin(cur);
+                    if tw == NONE {
+                        break;
+                    }
+                    cur = HalfEdges::next(tw);
+                }
+                c = cur;
+            }
+            if in_region(c, r) {
+                return c;
+            }
+            c = he.twin(HalfEdges::prev(c));
+        }
+    };
+
+    let mut visited = vec![false; 3 * t.triangles().len()];
+    let mut rings_of: Vec<Vec<Vec<u32>>> = vec![Vec::new(); regions];
+    for tri in 0..t.triangles().len() as u32 {
+        if region[tri as usize] == NONE {
+            continue;
+        }
+        for k in 0..3 {
+            let h0 = 3 * tri + k;
+            if visited[h0 as usize] || !is_boundary(h0) {
+                continue;
+            }
+            let mut ring = Vec::new();
+            let mut h = h0;
+            loop {
+                visited[h as usize] = true;
+                ring.push(h);
+                h = next_boundary(h);
+                if h == h0 {
+                    break;
+                }
+            }
+            rings_of[region[tri as usize] as usize].push(ring);
+        }
+    }
+
+    let reps = t.vertex_input();
+    let as_indices = |ring: &[u32]| -> Vec<u32> {
+        let mut v: Vec<u32> = ring.iter().map(|&h| reps[he.tail(h) as usize]).collect();
+        if let Some(start) = (0..v.len()).min_by_key(|&i| v[i]) {
+            v.rotate_left(start);
+        }
+        v
+    };
+    let mut out: Vec<Polygon> = rings_of
+        .iter()
+        .filter(|rings| !rings.is_empty())
+        .map(|rings| {
+            let outer = exterior_ring(&he, rings);
+            let mut holes: Vec<Vec<u32>> = rings
+                .iter()
+                .enumerate()
+                .filter(|&(i, _)| i != outer)
+                .map(|(_, r)| as_indices(r))
+                .collect();
+            holes.sort_unstable();
+            Polygon {
+                exterior: as_indices(&rings[outer]),
+                holes,
+            }
+        })
+        .collect();
+    out.sort_unstable();
+    out
+}
+
+/// Which of a region's rings is its exterior: the one leaving the region's lexicographically
+/// smallest vertex in the most clockwise direction.
+fn exterior_ring(he: &HalfEdges<'_>, rings: &[Vec<u32>]) -> usize {
+    if rings.len() == 1 {
+        return 0;
+    }
+    let t = he.t;
+    let lex = |v: u32| {
+        let p = t.vertex(v);
+        (p[0], p[1])
+    };
+    let mut lowest = he.tail(rings[0][0]);
+    for ring in rings {
+        for &h in ring {
+            let v = he.tail(h);
+            if lex(v).partial_cmp(&lex(lowest)) == Some(std::cmp::Ordering::Less) {
+                lowest = v;
+            }
+        }
+    }
+    let origin = t.vertex(lowest);
+    let mut best: Option<(usize, u32)> = None;
+    for (i, ring) in rings.iter().enumerate() {
+        for &h in ring {
+            if he.tail(h) != lowest {
+                continue;
+            }
+            let candidate = t.vertex(he.head(h));
+            best = match best {
+                // All directions from the lowest vertex lie in a half-plane, where
+                // "clockwise of" is a strict order decided by an exact orientation.
+                Some((_, b)) if orientation(origin, candidate, t.vertex(b)) <= 0.0 => best,
+                _ => Some((i, he.head(h))),
+            };
+        }
+    }
+    best.map_or(0, |(i, _)| i)
+}

@@ -1,0 +1,199 @@
+//! Topology of the α-complex: Betti numbers at one α, and (over the whole filtration)
+//! persistence pairs and the optimal α values, all with union-find in filtration order.
+
+use crate::alpha::Alpha;
+use crate::classification::{Class, Classification, Mode};
+use crate::filtration::{Filtration, Simplex};
+use crate::triangulation::{Triangulation, NONE};
+use crate::union_find::DisjointSets;
+
+/// `[b0, b1]` of the complex: in GENERAL mode all vertices, the non-exterior edges and the
+/// interior triangles; in REGULARIZED mode only the interior triangles and their faces.
+/// `b0` by union-find, `b1` from the Euler characteristic `V − E + T = b0 − b1` (the complex
+/// is planar, so `b2 = 0`).
+pub fn betti(t: &Triangulation, c: &Classification, mode: Mode) -> [usize; 2] {
+    let in_complex_edge = |k: Class| match mode {
+        Mode::General => k != Class::Exterior,
+        Mode::Regularized => k == Class::Regular || k == Class::Interior,
+    };
+    let vertices = c
+        .vertices
+        .iter()
+        .filter(|&&k| mode == Mode::General || k != Class::Exterior)
+        .count();
+    let triangles = c
+        .triangles
+        .iter()
+        .filter(|&&k| k == Class::Interior)
+        .count();
+    let mut sets = DisjointSets::new(t.unique_points());
+    let mut edges = 0usize;
+    let mut merges = 0usize;
+    for (e, &k) in c.edges.iter().enumerate() {
+        if in_complex_edge(k) {
+            edges += 1;
+            let [a, b] = t.edges()[e];
+            if sets.union(a, b).is_some() {
+                merges += 1;
+            }
+        }
+    }
+    let b0 = vertices - merges;
+    // V − E + T = b0 − b1.
+    let b1 = (b0 + edges) - (vertices + triangles);
+    [b0, b1]
+}
+
+/// One persistence pair of the GENERAL α-filtration, as radii; `death: None` is infinite.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PersistencePair {
+    /// Homology dimension (0: components, 1: holes).
+    pub dimension: usize,
+    /// Radius at which the class is born.
+    pub birth: f64,
+    /// Radius at which it dies (`None`: never).
+    pub death: Option<f64>,
+}
+
+/// Persistence pairs of dimensions 0 and 1 of the GENERAL filtration (like GUDHI), in
+/// O(n α(n)) after the sort:
+/// - H0: union-find over vertices in filtration order; an edge joining two components kills
+///   one (all vertices are born at 0).
+/// - H1: by planar duality, an edge that does not merge vertex components creates a cycle;
+///   going backwards over the triangles (the outer face first, born at +∞), the edge merges
+///   two dual components and the younger one — the smaller top value — is the triangle that
+///   kills its cycle.
+///
+/// Zero-length pairs are dropped. Radii, not squared radii.
+pub fn persistence(t: &Triangulation, f: &Filtration) -> Vec<PersistencePair> {
+    let order = f.order();
+    let mut out = Vec::new();
+    let mut vertices = DisjointSets::new(t.unique_points());
+    let mut creates_cycle = vec![false; t.edges().len()];
+    for &(value, s) in order {
+        if let Simplex::Edge(e) = s {
+            let [a, b] = t.edges()[e as usize];
+            if vertices.union(a, b).is_some() {
+                if value > 0.0 {
+                    out.push(PersistencePair {
+                        dimension: 0,
+                        birth: 0.0,
+                        death: Some(value.sqrt()),
+                    });
+                }
+            } else {
+                creates_cycle[e as usize] = true;
+            }
+        }
+    }
+    let components = (0..t.unique_points() as u32)
+        .filter(|&v| vertices.find(v) == v)
+        .count();
+    out.extend((0..components).map(|_| PersistencePair {
+        dimension: 0,
+        birth: 0.0,
+        death: None,
+    }));
+
+    // Dual union-find: nodes are the triangles plus the outer face (index T). The root of a
+    // dual set is its oldest member in reverse time (largest value; the outer face oldest).
+    let outer = t.triangles().len() as u32;
+    let mut dual = DisjointSets::new(t.triangles().len() + 1);
+    let mut top = f.triangle_squared().to_vec();
+    top.push(f64::INFINITY);
+    for &(value, s) in order.iter().rev() {
+        match s {
+            Simplex::Edge(e) if creates_cycle[e as usize] => {
+                let [a, b] =
+                    t.edge_triangles()[e as usize].map(|x| if x == NONE { outer } else { x });
+                let (ra, rb) = (dual.find(a), dual.find(b));
+                if ra == rb {
+                    continue; // cannot happen in a planar triangulation; stay robust
+                }
+                let (elder, younger) = if (top[ra as usize], ra) >= (top[rb as usize], rb) {
+                    (ra, rb)
+                } else {
+                    (rb, ra)
+                };
+                let death = top[younger as usize];
+                dual.attach(elder, younger);
+                if death > value && death.is_finite() {
+                    out.push(PersistencePair {
+                        dimension: 1,
+                        birth: value.sqrt(),
+                        death: Some(death.sqrt()),
+                    });
+                }
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The automatic α values of the REGULARIZED shape (squared radii; `None` when the shape
+/// never qualifies, e.g. with fewer than 3 non-collinear points).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OptimalAlpha {
+    /// The smallest α at which every point lies on an interior triangle (CGAL's
+    /// `find_alpha_solid`).
+    pub all_points: Option<Alpha>,
+    /// The smallest spectrum value ≥ `all_points` at which the interior triangles form one
+    /// region (CGAL 5.5's `find_optimal_alpha(1)` returns one spectrum value too far).
+    pub one_region: Option<Alpha>,
+}
+
+/// The smallest α ≥ `all_points` at which the regularized shape has at most `k` regions
+/// (every point covered), by one union-find sweep over the triangles in filtration order.
+pub fn optimal_alpha_for_components(t: &Triangulation, f: &Filtration, k: usize) -> Option<Alpha> {
+    let all_points = all_points_squared(f)?;
+    let order = f.order();
+    let mut sets = DisjointSets::new(t.triangles().len());
+    let mut interior = vec![false; t.triangles().len()];
+    let mut regions = 0usize;
+    let mut i = 0;
+    while i < order.len() {
+        let value = order[i].0;
+        // Add every simplex of this value before looking at the count.
+        while i < order.len() && order[i].0 == value {
+            if let Simplex::Triangle(tri) = order[i].1 {
+                interior[tri as usize] = true;
+                regions += 1;
+                for e in t.triangle_edges()[tri as usize] {
+                    for other in t.edge_triangles()[e as usize] {
+                        if other != NONE
+                            && other != tri
+                            && interior[other as usize]
+                            && sets.union(tri, other).is_some()
+                        {
+                            regions -= 1;
+                        }
+                    }
+                }
+            }
+            i += 1;
+        }
+        if value >= all_points && regions <= k && regions > 0 {
+            return Alpha::squared(value).ok();
+        }
+    }
+    None
+}
+
+/// Both optimal α values.
+pub fn optimal_alpha(t: &Triangulation, f: &Filtration) -> OptimalAlpha {
+    OptimalAlpha {
+        all_points: all_points_squared(f).and_then(|v| Alpha::squared(v).ok()),
+        one_region: optimal_alpha_for_components(t, f, 1),
+    }
+}
+
+/// max over vertices of the smallest value of its triangles.
+fn all_points_squared(f: &Filtration) -> Option<f64> {
+    let v = f
+        .vertex_first_triangle_squared()
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
+    v.is_finite().then_some(v)
+}

@@ -1,0 +1,494 @@
+//! The Delaunay triangulation, built once with spade's exact predicates and flattened into
+//! index arrays (the exchange format of every later stage, CPU and GPU alike).
+//!
+//! Duplicate coordinates are merged: a group's *representative* is its smallest input
+//! index, and every simplex is reported with representatives.
+
+use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation as _};
+
+use crate::error::{Error, Result};
+
+/// "No such element": a hull edge's missing triangle.
+pub const NONE: u32 = u32::MAX;
+
+/// The flattened Delaunay triangulation of the unique input points.
+///
+/// Vertex, edge and triangle ids are dense `u32`s (`0..len`). Triangles are counter-clockwise;
+/// `triangle_edges[t][k]` is the edge from corner `k` to corner `k + 1`;
+/// `edge_triangles[e]` holds the (up to two) triangles beside edge `e`, [`NONE`] for the
+/// outer face of a hull edge.
+///
+/// ```
+/// use alphashade_core::Triangulation;
+/// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 0.0]]).unwrap();
+/// assert_eq!(t.triangles().len(), 1);
+/// assert_eq!(t.edges().len(), 3);
+/// assert_eq!(t.duplicate_groups(), &[vec![1, 3]]); // point 3 repeats point 1
+/// ```
+#[derive(Debug, Clone)]
+pub struct Triangulation {
+    vertices: Vec<[f64; 2]>,
+    vertex_input: Vec<u32>,
+    triangles: Vec<[u32; 3]>,
+    triangle_edges: Vec<[u32; 3]>,
+    edges: Vec<[u32; 2]>,
+    edge_triangles: Vec<[u32; 2]>,
+    input_points: usize,
+    duplicate_groups: Vec<Vec<u32>>,
+}
+
+#[derive(Clone, Copy)]
+struct InputVertex {
+    position: Point2<f64>,
+    input: u32,
+}
+
+impl HasPosition for InputVertex {
+    type Scalar = f64;
+    fn position(&self) -> Point2<f64> {
+        self.position
+    }
+}
+
+impl Triangulation {
+    /// Triangulates `points` (input order). Errors on an empty set, a non-finite coordinate
+    /// or a coordinate outside the range exact predicates support (see [`check_coordinate`]).
+    pub fn new(points: &[[f64; 2]]) -> Result<Self> {
+        if points.is_empty() {
+            return Err(Error::NoPoints {
+                source_name: "<points>".into(),
+            });
+        }
+        if points.len() >= NONE as usize {
+            return Err(Error::Usage(format!(
+                "{} points: at most {} are supported",
+                points.len(),
+                NONE - 1
+            )));
+        }
+        let mut input = Vec::with_capacity(points.len());
+        for (i, p) in points.iter().enumerate() {
+            for &c in p {
+                check_coordinate(c).map_err(|e| e.at("<points>", i + 1))?;
+            }
+            input.push(InputVertex {
+                // +0.0 turns -0.0 into 0.0: the same position for the triangulation and us.
+                position: Point2::new(p[0] + 0.0, p[1] + 0.0),
+                input: i as u32,
+            });
+        }
+        // The fast bulk load (not bulk_load_stable, 60 % slower): the vertex carries its
+        // input index, so the order it picks costs nothing.
+        let dt: DelaunayTriangulation<InputVertex> = DelaunayTriangulation::bulk_load(input)
+            .map_err(|e| Error::Triangulation(format!("{e:?}")))?;
+        let mut t = Self::flatten(&dt, points);
+        drop(dt);
+        t.resolve_cocircular();
+        Ok(t)
+    }
+
+    fn flatten(dt: &DelaunayTriangulation<InputVertex>, points: &[[f64; 2]]) -> Self {
+        let n_vertices = dt.num_vertices();
+        let mut vertices = Vec::with_capacity(n_vertices);
+        let mut vertex_input = Vec::with_capacity(n_vertices);
+        for v in dt.vertices() {
+            let p = v.position();
+            vertices.push([p.x, p.y]);
+            vertex_input.push(v.data().input);
+        }
+        let duplicate_groups = if n_vertices < points.len() {
+            merge_duplicates(points, &mut vertex_input)
+        } else {
+            Vec::new()
+        };
+
+        let n_triangles = dt.num_inner_faces();
+        let mut triangles = Vec::with_capacity(n_triangles);
+        let mut triangle_edges = Vec::with_capacity(n_triangles);
+        for f in dt.inner_faces() {
+            let [e0, e1, e2] = f.adjacent_edges();
+            triangles.push([e0, e1, e2].map(|e| e.from().fix().index() as u32));
+            triangle_edges.push([e0, e1, e2].map(|e| e.fix().as_undirected().index() as u32));
+        }
+        let n_edges = dt.num_undirected_edges();
+        let mut edges = Vec::with_capacity(n_edges);
+        let mut edge_triangles = Vec::with_capacity(n_edges);
+        let face_id =
+            |f: spade::handles::FaceHandle<'_, spade::handles::PossiblyOuterTag, _, _, _, _>| {
+                f.as_inner().map_or(NONE, |f| (f.fix().index() - 1) as u32)
+            };
+        for e in dt.undirected_edges() {
+            let d = e.as_directed();
+            edges.push([d.from().fix().index() as u32, d.to().fix().index() as u32]);
+            edge_triangles.push([face_id(d.face()), face_id(d.rev().face())]);
+        }
+        Triangulation {
+            vertices,
+            vertex_input,
+            triangles,
+            triangle_edges,
+            edges,
+            edge_triangles,
+            input_points: points.len(),
+            duplicate_groups,
+        }
+    }
+
+    /// Makes the triangulation unique where the Delaunay condition alone leaves a choice
+    /// (four or more cocircular points, e.g. every square of a grid): it becomes the Delaunay
+    /// triangulation of CGAL's symbolic perturbation (`Delaunay_triangulation_2`'s
+    /// `side_of_oriented_circle(…, perturb = true)`), so our triangles are CGAL's — whatever
+    /// order spade inserted the points in.
+    ///
+    /// Lawson flips: an edge whose quad is exactly cocircular is flipped when, under the
+    /// perturbation, the far vertex lies inside; the perturbed points are in general
+    /// position, so the flips converge to their unique Delaunay triangulation. Only exactly
+    /// cocircular quads are examined again, so input in general position pays one exact
+    /// (filtered) in-circle test per edge.
+    fn resolve_cocircular(&mut self) {
+        let cocircular = |t: &Triangulation, e: u32| -> Option<Quad> {
+            let q = t.quad(e)?;
+            let [a, b, c, d] = q.vertices.map(|v| coord(t.vertex(v)));
+            (robust::incircle(a, b, c, d) == 0.0).then_some(q)
+        };
+        let candidates: Vec<u32> = {
+            let one = |e: usize| cocircular(self, e as u32).map(|_| e as u32);
+            #[cfg(feature = "parallel")]
+            {
+                use rayon::prelude::*;
+                (0..self.edges.len())
+                    .into_par_iter()
+                    .with_min_len(4096)
+                    .filter_map(one)
+                    .collect()
+            }
+            #[cfg(not(feature = "parallel"))]
+            (0..self.edges.len()).filter_map(one).collect::<Vec<u32>>()
+        };
+        let mut stack = candidates;
+        while let Some(e) = stack.pop() {
+            let Some(q) = cocircular(self, e) else {
+                continue;
+            };
+            let [a, b, c, d] = q.vertices.map(|v| self.vertex(v));
+            if !perturbed_in_circle(a, b, c, d) {
+                continue;
+            }
+            self.flip(e, &q);
+            stack.extend_from_slice(&q.outer_edges);
+        }
+    }
+
+    /// The two triangles beside interior edge `e`: `t0 = (a, b, c)` and `t1 = (b, a, d)`,
+    /// both counter-clockwise, with the four outer edges `bc, ca, ad, db`.
+    fn quad(&self, e: u32) -> Option<Quad> {
+        let [t0, t1] = self.edge_triangles[e as usize];
+        if t0 == NONE || t1 == NONE {
+            return None;
+        }
+        let k0 = self.triangle_edges[t0 as usize]
+            .iter()
+            .position(|&x| x == e)?;
+        let k1 = self.triangle_edges[t1 as usize]
+            .iter()
+            .position(|&x| x == e)?;
+        let (v0, e0) = (
+            self.triangles[t0 as usize],
+            self.triangle_edges[t0 as usize],
+        );
+        let (v1, e1) = (
+            self.triangles[t1 as usize],
+            self.triangle_edges[t1 as usize],
+        );
+        Some(Quad {
+            triangles: [t0, t1],
+            vertices: [v0[k0], v0[(k0 + 1) % 3], v0[(k0 + 2) % 3], v1[(k1 + 2) % 3]],
+            outer_edges: [
+                e0[(k0 + 1) % 3],
+                e0[(k0 + 2) % 3],
+                e1[(k1 + 1) % 3],
+                e1[(k1 + 2) % 3],
+            ],
+        })
+    }
+
+    /// Replaces diagonal `ab` of the quad by `cd`: `t0 = (c, a, d)`, `t1 = (d, b, c)`.
+    fn flip(&mut self, e: u32, q: &Quad) {
+        let [t0, t1] = q.triangles;
+        let [a, b, c, d] = q.vertices;
+        let [bc, ca, ad, db] = q.outer_edges;
+        self.triangles[t0 as usize] = [c, a, d];
+        self.triangle_edges[t0 as usize] = [ca, ad, e];
+        self.triangles[t1 as usize] = [d, b, c];
+        self.triangle_edges[t1 as usize] = [db, bc, e];
+        // t0 holds d→c: it is left of the edge stored as d→c.
+        self.edges[e as usize] = [d, c];
+        self.edge_triangles[e as usize] = [t0, t1];
+        for (edge, from, to) in [(ad, t1, t0), (bc, t0, t1)] {
+            for side in &mut self.edge_triangles[edge as usize] {
+                if *side == from {
+                    *side = to;
+                }
+            }
+        }
+    }
+
+    /// Unique point coordinates by vertex id.
+    pub fn vertices(&self) -> &[[f64; 2]] {
+        &self.vertices
+    }
+    /// The representative input index of each vertex.
+    pub fn vertex_input(&self) -> &[u32] {
+        &self.vertex_input
+    }
+    /// Counter-clockwise vertex ids of each triangle.
+    pub fn triangles(&self) -> &[[u32; 3]] {
+        &self.triangles
+    }
+    /// Edge ids of each triangle: `[k]` runs from corner `k` to corner `k + 1`.
+    pub fn triangle_edges(&self) -> &[[u32; 3]] {
+        &self.triangle_edges
+    }
+    /// Endpoint vertex ids of each edge.
+    pub fn edges(&self) -> &[[u32; 2]] {
+        &self.edges
+    }
+    /// The triangles beside each edge ([`NONE`] for the outer face).
+    pub fn edge_triangles(&self) -> &[[u32; 2]] {
+        &self.edge_triangles
+    }
+    /// Number of input points, duplicates included.
+    pub fn input_points(&self) -> usize {
+        self.input_points
+    }
+    /// Number of unique points (vertices).
+    pub fn unique_points(&self) -> usize {
+        self.vertices.len()
+    }
+    /// Groups of input indices with identical coordinates, each ascending (its first element
+    /// is the representative), groups ordered by representative.
+    pub fn duplicate_groups(&self) -> &[Vec<u32>] {
+        &self.duplicate_groups
+    }
+    /// The Delaunay dimension: 0 (one point), 1 (all points collinear) or 2.
+    pub fn dimension(&self) -> usize {
+        if !self.triangles.is_empty() {
+            2
+        } else if !self.edges.is_empty() {
+            1
+        } else {
+            0
+        }
+    }
+    /// Coordinates of a vertex.
+    #[inline]
+    pub fn vertex(&self, v: u32) -> [f64; 2] {
+        self.vertices[v as usize]
+    }
+    /// Coordinates of a triangle's corners.
+    #[inline]
+    pub fn triangle_points(&self, t: u32) -> [[f64; 2]; 3] {
+        self.triangles[t as usize].map(|v| self.vertices[v as usize])
+    }
+    /// Heap memory held, in bytes.
+    pub fn heap_bytes(&self) -> usize {
+        self.vertices.capacity() * 16
+            + self.vertex_input.capacity() * 4
+            + self.triangles.capacity() * 12
+            + self.triangle_edges.capacity() * 12
+            + self.edges.capacity() * 8
+            + self.edge_triangles.capacity() * 8
+    }
+}
+
+struct Quad {
+    triangles: [u32; 2],
+    vertices: [u32; 4],
+    outer_edges: [u32; 4],
+}
+
+fn coord(p: [f64; 2]) -> robust::Coord<f64> {
+    robust::Coord { x: p[0], y: p[1] }
+}
+
+/// CGAL's perturbed `side_of_oriented_circle(p0, p1, p2, p) == ON_POSITIVE_SIDE` for
+/// counter-clockwise `p0 p1 p2` and `p` exactly on their circle: the points are ranked
+/// lexicographically (x, then y) and the leading non-zero minor of the perturbed
+/// determinant decides (CGAL `Delaunay_triangulation_2.h`).
+fn perturbed_in_circle(p0: [f64; 2], p1: [f64; 2], p2: [f64; 2], p: [f64; 2]) -> bool {
+    let orient =
+        |a: [f64; 2], b: [f64; 2], c: [f64; 2]| robust::orient2d(coord(a), coord(b), coord(c));
+    let lex = |q: &[f64; 2]| (q[0], q[1]);
+    let mut ranked = [(p0, 0), (p1, 1), (p2, 2), (p, 3)];
+    ranked.sort_by(|x, y| {
+        lex(&x.0)
+            .partial_cmp(&lex(&y.0))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    for &(_, who) in ranked[1..].iter().rev() {
+        let o = match who {
+            3 => return false,
+            2 => orient(p0, p1, p),
+            1 => orient(p0, p, p2),
+            _ => orient(p, p1, p2),
+        };
+        if o != 0.0 {
+            return o > 0.0;
+        }
+    }
+    false
+}
+
+/// Accepts a coordinate the exact triangulation can handle: finite, `|c| ≤ 2²⁰¹` and either
+/// zero or `|c| ≥ 2⁻¹⁴²` (spade's documented range; squared values stay inside f64 too).
+pub fn check_coordinate(c: f64) -> std::result::Result<(), CoordinateError> {
+    if !c.is_finite() {
+        Err(CoordinateError::NonFinite(c))
+    } else if c.abs() > spade::MAX_ALLOWED_VALUE || (c != 0.0 && c.abs() < spade::MIN_ALLOWED_VALUE)
+    {
+        Err(CoordinateError::OutOfRange(c))
+    } else {
+        Ok(())
+    }
+}
+
+/// Why a coordinate was refused (see [`check_coordinate`]).
+#[derive(Debug, Clone, Copy)]
+pub enum CoordinateError {
+    /// NaN or ±∞.
+    NonFinite(f64),
+    /// Too large or too tiny for exact predicates.
+    OutOfRange(f64),
+}
+
+impl CoordinateError {
+    /// The error, located at `line` of `source_name`.
+    pub fn at(self, source_name: &str, line: usize) -> Error {
+        match self {
+            CoordinateError::NonFinite(value) => Error::NonFinite {
+                source_name: source_name.into(),
+                line,
+                value,
+            },
+            CoordinateError::OutOfRange(value) => Error::OutOfRange {
+                source_name: source_name.into(),
+                line,
+                value,
+            },
+        }
+    }
+}
+
+/// Groups identical input points (the triangulation kept one of each, with whichever input
+/// index it saw last), makes every vertex carry its group's smallest index and returns the
+/// groups. Runs only when duplicates exist, so the common case pays no sort.
+fn merge_duplicates(points: &[[f64; 2]], vertex_input: &mut [u32]) -> Vec<Vec<u32>> {
+    let key = |i: u32| {
+        let p = points[i as usize];
+        ((p[0] + 0.0).to_bits() as i64, (p[1] + 0.0).to_bits() as i64)
+    };
+    let mut order: Vec<u32> = (0..points.len() as u32).collect();
+    // Any total order that puts equal positions together will do; bits are cheapest.
+    order.sort_unstable_by_key(|&i| (key(i), i));
+    let mut representative = vec![0u32; points.len()];
+    let mut groups = Vec::new();
+    let mut start = 0;
+    while start < order.len() {
+        let k = key(order[start]);
+        let mut end = start + 1;
+        while end < order.len() && key(order[end]) == k {
+            end += 1;
+        }
+        let rep = order[start]; // ascending index within equal keys
+        for &i in &order[start..end] {
+            representative[i as usize] = rep;
+        }
+        if end - start > 1 {
+            groups.push(order[start..end].to_vec());
+        }
+        start = end;
+    }
+    for v in vertex_input.iter_mut() {
+        *v = representative[*v as usize];
+    }
+    groups.sort_unstable_by_key(|g| g[0]);
+    groups
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn square_has_two_triangles_five_edges() {
+        let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+        assert_eq!(t.triangles().len(), 2);
+        assert_eq!(t.edges().len(), 5);
+        for tri in 0..2u32 {
+            let [a, b, c] = t.triangle_points(tri);
+            assert!(
+                crate::geometry::orientation(a, b, c) > 0.0,
+                "counter-clockwise"
+            );
+        }
+        // Every triangle edge knows the triangle.
+        for (ti, es) in t.triangle_edges().iter().enumerate() {
+            for (k, &e) in es.iter().enumerate() {
+                let [a, b] = t.edges()[e as usize];
+                let tv = t.triangles()[ti];
+                let (p, q) = (tv[k], tv[(k + 1) % 3]);
+                assert!((a, b) == (p, q) || (a, b) == (q, p));
+                assert!(t.edge_triangles()[e as usize].contains(&(ti as u32)));
+            }
+        }
+    }
+
+    #[test]
+    fn duplicates_merge_to_smallest_index() {
+        let pts = [
+            [1.0, 1.0],
+            [0.0, 0.0],
+            [1.0, 1.0],
+            [2.0, 0.0],
+            [0.0, 0.0],
+            [-0.0, 0.0],
+        ];
+        let t = Triangulation::new(&pts).unwrap();
+        assert_eq!(t.unique_points(), 3);
+        assert_eq!(t.duplicate_groups(), &[vec![0, 2], vec![1, 4, 5]]);
+        let mut reps = t.vertex_input().to_vec();
+        reps.sort();
+        assert_eq!(reps, vec![0, 1, 3]);
+    }
+
+    #[test]
+    fn cocircular_squares_take_cgal_diagonals() {
+        // A 3×3 grid (row-major): CGAL's perturbation picks, in every unit square, the
+        // diagonal from (x+1, y) to (x, y+1) — whatever order the points arrive in.
+        let grid: Vec<[f64; 2]> = (0..3)
+            .flat_map(|y| (0..3).map(move |x| [x as f64, y as f64]))
+            .collect();
+        for order in [grid.clone(), grid.iter().rev().copied().collect()] {
+            let t = Triangulation::new(&order).unwrap();
+            assert_eq!(t.triangles().len(), 8);
+            for &[a, b] in t.edges() {
+                let (p, q) = (t.vertex(a), t.vertex(b));
+                if p[0] != q[0] && p[1] != q[1] {
+                    // A diagonal: x and y move in opposite directions.
+                    assert!((q[0] - p[0]) * (q[1] - p[1]) < 0.0, "diagonal {p:?}–{q:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn degenerate_dimensions() {
+        assert_eq!(Triangulation::new(&[[1.0, 2.0]]).unwrap().dimension(), 0);
+        let line = Triangulation::new(&[[0.0, 0.0], [2.0, 2.0], [1.0, 1.0]]).unwrap();
+        assert_eq!(line.dimension(), 1);
+        assert_eq!(line.edges().len(), 2);
+        assert!(Triangulation::new(&[]).is_err());
+        assert!(Triangulation::new(&[[f64::NAN, 0.0]]).is_err());
+        assert!(Triangulation::new(&[[1e300, 0.0], [0.0, 1.0], [1.0, 0.0]]).is_err());
+    }
+}

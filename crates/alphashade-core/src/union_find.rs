@@ -1,0 +1,73 @@
+//! Disjoint sets (union by size, path halving): components of vertices, regions of
+//! triangles, and the merges of the persistence computation.
+
+/// A forest of disjoint sets over `0..len`.
+#[derive(Debug, Clone)]
+pub struct DisjointSets {
+    parent: Vec<u32>,
+    size: Vec<u32>,
+}
+
+impl DisjointSets {
+    /// `len` singleton sets.
+    pub fn new(len: usize) -> Self {
+        DisjointSets {
+            parent: (0..len as u32).collect(),
+            size: vec![1; len],
+        }
+    }
+
+    /// The representative of `x`'s set.
+    #[inline]
+    pub fn find(&mut self, mut x: u32) -> u32 {
+        while self.parent[x as usize] != x {
+            let grand = self.parent[self.parent[x as usize] as usize];
+            self.parent[x as usize] = grand;
+            x = grand;
+        }
+        x
+    }
+
+    /// Merges the sets of `a` and `b`; returns the new root, or `None` if already one set.
+    #[inline]
+    pub fn union(&mut self, a: u32, b: u32) -> Option<u32> {
+        let (mut ra, mut rb) = (self.find(a), self.find(b));
+        if ra == rb {
+            return None;
+        }
+        if self.size[ra as usize] < self.size[rb as usize] {
+            std::mem::swap(&mut ra, &mut rb);
+        }
+        self.parent[rb as usize] = ra;
+        self.size[ra as usize] += self.size[rb as usize];
+        Some(ra)
+    }
+
+    /// Merges `child`'s set into `root`'s set keeping `root` as the representative (the
+    /// elder rule of persistence needs to choose who survives).
+    #[inline]
+    pub fn attach(&mut self, root: u32, child: u32) {
+        let (r, c) = (self.find(root), self.find(child));
+        if r != c {
+            self.parent[c as usize] = r;
+            self.size[r as usize] += self.size[c as usize];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sets_merge() {
+        let mut s = DisjointSets::new(5);
+        assert!(s.union(0, 1).is_some());
+        assert!(s.union(3, 4).is_some());
+        assert!(s.union(1, 0).is_none());
+        assert_eq!(s.find(0), s.find(1));
+        assert_ne!(s.find(1), s.find(3));
+        s.attach(2, 4);
+        assert_eq!(s.find(3), 2);
+    }
+}
