@@ -1,0 +1,100 @@
+//! The CPU reference against every golden case of the CGAL/GUDHI oracle: identical lists,
+//! area and perimeter to 1e-9, valid polygons, Betti numbers; spectra, persistence and
+//! optimal α to 1e-9.
+
+mod support;
+
+use std::collections::HashMap;
+
+use alphashade::{Alpha, AlphaShape, Mode};
+
+#[test]
+fn every_golden_shape_matches() {
+    let mut families: HashMap<String, (Vec<[f64; 2]>, AlphaShape)> = HashMap::new();
+    let mut failures = Vec::new();
+    let cases = support::shape_cases();
+    for case in &cases {
+        let (points, family) = families.entry(case.dataset.clone()).or_insert_with(|| {
+            let p = support::load_points(&case.dataset);
+            let f = AlphaShape::new(&p).unwrap();
+            (p, f)
+        });
+        let shape = family.at(Alpha::radius(case.radius).unwrap(), case.mode);
+        let t = family.triangulation();
+        let diffs = support::shape_diffs(
+            &shape,
+            t.unique_points(),
+            t.duplicate_groups(),
+            points,
+            &case.golden,
+        );
+        if !diffs.is_empty() {
+            failures.push(format!("{}:\n  {}", case.name, diffs.join("\n  ")));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases differ:\n{}",
+        failures.len(),
+        cases.len(),
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn every_golden_spectrum_matches() {
+    let mut failures = Vec::new();
+    for (dataset, g) in support::spectrum_cases() {
+        let family = AlphaShape::new(&support::load_points(&dataset)).unwrap();
+        for mode in [Mode::General, Mode::Regularized] {
+            let gold: Vec<f64> = g[mode.name()]["values"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
+            if let Some(d) = support::values_diff(&family.spectrum(mode), &gold) {
+                failures.push(format!("{dataset} {}: {d}", mode.name()));
+            }
+        }
+        let pairs = family.persistence();
+        for dim in 0..2usize {
+            let ours: Vec<(f64, f64)> = pairs
+                .iter()
+                .filter(|p| p.dimension == dim)
+                .map(|p| (p.birth, p.death.unwrap_or(f64::INFINITY)))
+                .collect();
+            let gold: Vec<(f64, f64)> = g["persistence"][dim.to_string()]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| {
+                    (
+                        p[0].as_f64().unwrap(),
+                        p[1].as_f64().unwrap_or(f64::INFINITY),
+                    )
+                })
+                .collect();
+            if let Some(d) = support::pairs_diff(&ours, &gold) {
+                failures.push(format!("{dataset} persistence dim {dim}: {d}"));
+            }
+        }
+        let optimal = family.optimal_alpha();
+        for (name, ours) in [
+            ("one_region", optimal.one_region),
+            ("all_points", optimal.all_points),
+        ] {
+            let ours = ours.map(|a| a.radius_value());
+            let gold = g["optimal"][name].as_f64();
+            let same = match (ours, gold) {
+                (Some(a), Some(b)) => (a - b).abs() <= 1e-9 * b.abs(),
+                (None, None) => true,
+                _ => false,
+            };
+            if !same {
+                failures.push(format!("{dataset} optimal.{name}: {ours:?} vs {gold:?}"));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
