@@ -9,8 +9,13 @@ use std::path::{Path, PathBuf};
 use alphashade::{Mode, Shape};
 use serde_json::Value;
 
+/// The workspace's `tests/` folder (these helpers are shared by crates at several depths).
 pub fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests")
+    let mut dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    while !dir.join("tests/golden").is_dir() {
+        assert!(dir.pop(), "tests/golden not found above {}", env!("CARGO_MANIFEST_DIR"));
+    }
+    dir.join("tests")
 }
 
 pub fn data_path(dataset: &str) -> PathBuf {

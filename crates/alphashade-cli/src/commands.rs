@@ -224,3 +224,54 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
         w.write_all(b"\n")
     })
 }
+
+/// Seeded point sets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Generator {
+    /// Uniform in the unit square.
+    Uniform,
+    /// Uniform in the annulus 0.5 ≤ r ≤ 1.
+    Annulus,
+    /// Eight blobs.
+    Clusters,
+    /// Uniform inside a capital "A".
+    LetterA,
+}
+
+/// `alphashade generate`.
+#[derive(Args, Debug)]
+pub struct GenerateArgs {
+    /// Which point set.
+    #[arg(value_enum)]
+    pub kind: Generator,
+    /// Number of points.
+    #[arg(long, default_value_t = 10_000)]
+    pub points: usize,
+    /// Seed (ChaCha8: the same points everywhere).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Output file (default: standard output).
+    #[arg(short = 'o', long = "output", value_name = "OUT")]
+    pub output: Option<PathBuf>,
+}
+
+pub fn generate(args: GenerateArgs) -> Result<(), Failure> {
+    use alphashade::generate;
+    if args.points == 0 || args.points > 100_000_000 {
+        return Err(Failure::User(format!("--points {}: expected 1 … 100000000", args.points)));
+    }
+    let (n, seed) = (args.points, args.seed);
+    let points = match args.kind {
+        Generator::Uniform => generate::uniform(n, seed),
+        Generator::Annulus => generate::annulus(n, 0.5, 1.0, seed),
+        Generator::Clusters => generate::clusters(n, 8, 0.12, seed),
+        Generator::LetterA => generate::letter_a(n, seed),
+    };
+    emit(&args.output, &PathBuf::new(), |w| {
+        for p in &points {
+            // {:?} prints the shortest representation that round-trips.
+            writeln!(w, "{:?} {:?}", p[0], p[1])?;
+        }
+        Ok(())
+    })
+}

@@ -26,6 +26,8 @@ enum Command {
     Spectrum(commands::SpectrumArgs),
     /// Per-stage timings on seeded uniform points.
     Bench(bench::BenchArgs),
+    /// Writes a seeded point set (uniform, annulus, clusters, letter-a) as text.
+    Generate(commands::GenerateArgs),
 }
 
 /// A failure, with the exit code it maps to.
@@ -59,6 +61,7 @@ fn main() -> ExitCode {
         Command::Shape(args) => commands::shape(args),
         Command::Spectrum(args) => commands::spectrum(args),
         Command::Bench(args) => bench::run(args),
+        Command::Generate(args) => commands::generate(args),
     });
     match result {
         Ok(Ok(())) => ExitCode::SUCCESS,

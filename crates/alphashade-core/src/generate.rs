@@ -50,3 +50,48 @@ pub fn clusters(n: usize, clusters: usize, spread: f64, seed: u64) -> Vec<[f64; 
         })
         .collect()
 }
+
+/// The outline of a capital "A" in the unit box (counter-clockwise), and its triangular hole.
+pub const LETTER_A_OUTLINE: [[f64; 2]; 8] = [
+    [0.0, 0.0],
+    [0.18, 0.0],
+    [0.29, 0.3],
+    [0.71, 0.3],
+    [0.82, 0.0],
+    [1.0, 0.0],
+    [0.6, 1.0],
+    [0.4, 1.0],
+];
+/// The hole of the "A" (clockwise).
+pub const LETTER_A_HOLE: [[f64; 2]; 3] = [[0.36, 0.46], [0.5, 0.82], [0.64, 0.46]];
+
+/// `n` points uniform inside a capital "A" (one region with one hole): the classic
+/// reconstruction example of α-shapes (the BurstTriangulator blog's "letter A").
+///
+/// ```
+/// let pts = alphashade_core::generate::letter_a(500, 1);
+/// assert_eq!(pts.len(), 500);
+/// ```
+pub fn letter_a(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut out = Vec::with_capacity(n);
+    while out.len() < n {
+        let p = [rng.random::<f64>(), rng.random::<f64>()];
+        if inside(&LETTER_A_OUTLINE, p) && !inside(&LETTER_A_HOLE, p) {
+            out.push(p);
+        }
+    }
+    out
+}
+
+/// Even-odd point-in-polygon, for sampling only (shapes themselves never need it).
+fn inside(ring: &[[f64; 2]], p: [f64; 2]) -> bool {
+    let mut inside = false;
+    for i in 0..ring.len() {
+        let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+        if (a[1] > p[1]) != (b[1] > p[1]) && p[0] < a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]) {
+            inside = !inside;
+        }
+    }
+    inside
+}

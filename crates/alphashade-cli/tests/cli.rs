@@ -1,0 +1,214 @@
+//! The `alphashade` binary end to end: the CLI.md contract, every output format, exit codes,
+//! and bad input (exit 2, a message naming the file and line, nothing written).
+
+#[path = "../../../tests/support/mod.rs"]
+mod support;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+use serde_json::Value;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_alphashade"))
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("alphashade runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn data(name: &str) -> String {
+    support::data_path(name).display().to_string()
+}
+
+fn tmp() -> tempfile::TempDir {
+    tempfile::tempdir().unwrap()
+}
+
+fn json_of(o: &Output) -> Value {
+    assert!(o.status.success(), "exit {:?}: {}", o.status.code(), stderr(o));
+    serde_json::from_slice(&o.stdout).expect("stdout is json")
+}
+
+#[test]
+fn shape_json_matches_goldens_through_the_binary() {
+    for case in ["cgal_fin__R30__regularized", "duplicates_1e3x__R0.03__general", "two_points__R0.6__general", "annulus_2e4__R0.02__regularized"] {
+        let g = support::read_gz_json(&support::root().join("golden").join(format!("{case}.json.gz")));
+        let out = run(&[
+            "shape",
+            &data(g["dataset"].as_str().unwrap()),
+            "--alpha",
+            g["R_str"].as_str().unwrap(),
+            "--mode",
+            g["mode"].as_str().unwrap(),
+            "--backend",
+            "cpu",
+        ]);
+        let ours = json_of(&out);
+        for field in ["input_points", "unique_points", "regions", "betti", "mode"] {
+            assert_eq!(ours[field], g[field], "{case}: {field}");
+        }
+        assert_eq!(ours["backend"], "cpu");
+        assert_eq!(ours["adapter"], Value::Null);
+        assert_eq!(ours["alpha"]["radius"], g["alpha"]["radius"]);
+        for list in ["triangles", "regular_edges", "singular_edges", "singular_vertices", "duplicates"] {
+            let n = |v: &Value| v.as_array().map(|a| a.len());
+            assert_eq!(n(&ours[list]), n(&g[list]), "{case}: {list}");
+        }
+        assert!(ours["polygons"].as_array().unwrap().iter().all(|p| p["exterior"].is_array() && p["holes"].is_array()));
+        let rel = |a: &Value, b: &Value| (a.as_f64().unwrap() - b.as_f64().unwrap()).abs() <= 1e-9 * b.as_f64().unwrap().abs();
+        assert!(rel(&ours["area"], &g["area"]) && rel(&ours["perimeter"], &g["perimeter"]), "{case}");
+    }
+}
+
+#[test]
+fn the_four_alpha_conventions_agree() {
+    let f = data("cgal_fin");
+    let a = json_of(&run(&["shape", &f, "--alpha", "30"]));
+    for (flag, v) in [("--alpha-squared", "900"), ("--alpha-inverse", "0.0333333333333333333"), ("--alpha-inverse-squared", "0.00111111111111111111")] {
+        let b = json_of(&run(&["shape", &f, flag, v]));
+        assert_eq!(a["triangles"], b["triangles"], "{flag}");
+    }
+}
+
+#[test]
+fn every_output_format_writes_a_file() {
+    let dir = tmp();
+    let f = data("cgal_fin");
+    for (name, check) in [
+        ("s.json", "\"triangles\""),
+        ("s.geojson", "\"FeatureCollection\""),
+        ("s.wkt", "MULTIPOLYGON"),
+        ("s.svg", "<svg"),
+        ("s.obj", "\nf "),
+        ("s.ply", "element face"),
+    ] {
+        let out = dir.path().join(name);
+        let o = run(&["shape", &f, "--alpha", "30", "--mode", "general", "-o", out.to_str().unwrap()]);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let text = std::fs::read_to_string(&out).unwrap();
+        assert!(text.contains(check), "{name}");
+    }
+    // GeoJSON parses and its polygon count is the regions count.
+    let gj: Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join("s.geojson")).unwrap()).unwrap();
+    assert_eq!(gj["features"][0]["geometry"]["type"], "MultiPolygon");
+    assert_eq!(gj["features"][0]["geometry"]["coordinates"].as_array().unwrap().len(), 14);
+    // --format wins over the extension.
+    let o = run(&["shape", &f, "--alpha", "30", "--format", "wkt"]);
+    assert!(String::from_utf8_lossy(&o.stdout).starts_with("MULTIPOLYGON"));
+}
+
+#[test]
+fn stdin_input_and_auto_alpha() {
+    let mut child = bin()
+        .args(["shape", "-", "--alpha", "1"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    use std::io::Write;
+    child.stdin.take().unwrap().write_all(b"x,y\n0,0\n1,0\n0,1\n").unwrap();
+    let o = child.wait_with_output().unwrap();
+    let v = json_of(&o);
+    assert_eq!(v["triangles"].as_array().unwrap().len(), 1);
+
+    let s = json_of(&run(&["spectrum", &data("cgal_fin")]));
+    let one_region = s["optimal"]["one_region"].as_f64().unwrap();
+    let a = json_of(&run(&["shape", &data("cgal_fin"), "--auto", "one-region"]));
+    assert_eq!(a["regions"], 1);
+    assert_eq!(a["alpha"]["radius"].as_f64().unwrap(), one_region);
+    let k = json_of(&run(&["shape", &data("cgal_fin"), "--auto", "components=3"]));
+    assert!(k["regions"].as_u64().unwrap() <= 3);
+    assert!(k["alpha"]["radius"].as_f64().unwrap() <= one_region);
+}
+
+#[test]
+fn spectrum_document() {
+    let s = json_of(&run(&["spectrum", &data("three_points")]));
+    assert_eq!(s["mode"], "general");
+    assert_eq!(s["values"].as_array().unwrap().len(), 4);
+    assert_eq!(s["persistence"].as_array().unwrap().len(), 4);
+    let r = json_of(&run(&["spectrum", &data("three_points"), "--mode", "regularized"]));
+    assert_eq!(r["values"].as_array().unwrap().len(), 1);
+}
+
+fn assert_bad_input(args: &[&str], expect_in_message: &[&str], out: &Path) {
+    let o = run(args);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+    let msg = stderr(&o);
+    for e in expect_in_message {
+        assert!(msg.contains(e), "{args:?}: message {msg:?} lacks {e:?}");
+    }
+    assert!(!msg.contains("panicked"), "{msg}");
+    assert!(!out.exists(), "{args:?} left an output file");
+    let leftovers: Vec<PathBuf> = std::fs::read_dir(out.parent().unwrap()).unwrap().map(|e| e.unwrap().path()).filter(|p| p.file_name().is_some_and(|n| n.to_string_lossy().ends_with(".tmp"))).collect();
+    assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+}
+
+#[test]
+fn bad_input_exits_2_names_the_line_and_writes_nothing() {
+    let dir = tmp();
+    let out = dir.path().join("out.json");
+    let o = out.to_str().unwrap();
+    let write = |name: &str, bytes: &[u8]| -> String {
+        let p = dir.path().join(name);
+        std::fs::write(&p, bytes).unwrap();
+        p.display().to_string()
+    };
+    let cases: Vec<(String, Vec<&str>)> = vec![
+        (write("malformed.txt", b"0 0\n1 0\n1 zero\n"), vec!["malformed.txt:3:"]),
+        (write("nan.txt", b"0 0\nnan 1\n"), vec!["nan.txt:2:", "not a finite"]),
+        (write("inf.csv", b"x,y\n0,0\n1,inf\n"), vec!["inf.csv:3:"]),
+        (write("short.txt", b"0 0\n5\n"), vec!["short.txt:2:"]),
+        (write("empty.txt", b""), vec!["empty.txt", "no points"]),
+        (write("comments.txt", b"# nothing\n\n"), vec!["no points"]),
+        (write("binary.txt", &[0u8, 159, 146, 150, 10, 255, 1, 2]), vec!["binary.txt:1:"]),
+        (write("huge.txt", b"0 0\n1e300 1\n"), vec!["huge.txt:2:", "out of range"]),
+        (write("line.geojson", br#"{"type":"Feature","geometry":{"type":"LineString","coordinates":[[0,0],[1,1]]},"properties":{}}"#), vec!["line.geojson", "LineString"]),
+        (write("broken.geojson", b"{\"type\":"), vec!["broken.geojson"]),
+        (dir.path().join("missing.txt").display().to_string(), vec!["missing.txt"]),
+        (dir.path().display().to_string(), vec!["directory"]),
+    ];
+    for (input, expect) in &cases {
+        assert_bad_input(&["shape", input, "--alpha", "1", "-o", o], expect, &out);
+    }
+    let good = data("three_points");
+    assert_bad_input(&["shape", &good, "--alpha", "-1", "-o", o], &["alpha"], &out);
+    assert_bad_input(&["shape", &good, "-o", o], &["alpha"], &out);
+    assert_bad_input(&["shape", &good, "--alpha", "1", "--alpha-squared", "1", "-o", o], &[], &out);
+    assert_bad_input(&["shape", &good, "--alpha", "1", "--mode", "weird", "-o", o], &["weird"], &out);
+    assert_bad_input(&["shape", &good, "--alpha", "1", "--format", "bmp", "-o", o], &["bmp"], &out);
+    assert_bad_input(&["shape", &good, "--auto", "components=0", "-o", o], &["components"], &out);
+    assert_bad_input(&["shape", &data("two_points"), "--auto", "one-region", "-o", o], &["no α"], &out);
+}
+
+#[test]
+fn never_overwrites_the_input_and_demanded_gpu_is_exit_3() {
+    let dir = tmp();
+    let input = dir.path().join("points.txt");
+    std::fs::write(&input, "0 0\n1 0\n0 1\n").unwrap();
+    let o = run(&["shape", input.to_str().unwrap(), "--alpha", "1", "-o", input.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("overwrite"));
+    assert_eq!(std::fs::read_to_string(&input).unwrap(), "0 0\n1 0\n0 1\n");
+
+    let out = dir.path().join("s.json");
+    let o = run(&["shape", input.to_str().unwrap(), "--alpha", "1", "--backend", "gpu", "-o", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(!out.exists());
+}
+
+#[test]
+fn bench_prints_the_stage_table() {
+    let o = run(&["bench", "--points", "2000,3000", "--queries", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    for col in ["read", "triang", "filtr", "classify", "shape", "write", "new-α"] {
+        assert!(text.contains(col), "{col}");
+    }
+    assert!(text.lines().any(|l| l.trim_start().starts_with("3000 ")));
+}
