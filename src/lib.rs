@@ -18,3 +18,8 @@
 //! ```
 
 pub use alphashade_core::*;
+
+/// The README's code examples, compiled and run as doctests so that they stay true.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
