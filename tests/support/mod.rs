@@ -13,7 +13,11 @@ use serde_json::Value;
 pub fn root() -> PathBuf {
     let mut dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     while !dir.join("tests/golden").is_dir() {
-        assert!(dir.pop(), "tests/golden not found above {}", env!("CARGO_MANIFEST_DIR"));
+        assert!(
+            dir.pop(),
+            "tests/golden not found above {}",
+            env!("CARGO_MANIFEST_DIR")
+        );
     }
     dir.join("tests")
 }

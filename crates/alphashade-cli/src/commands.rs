@@ -258,7 +258,10 @@ pub struct GenerateArgs {
 pub fn generate(args: GenerateArgs) -> Result<(), Failure> {
     use alphashade::generate;
     if args.points == 0 || args.points > 100_000_000 {
-        return Err(Failure::User(format!("--points {}: expected 1 … 100000000", args.points)));
+        return Err(Failure::User(format!(
+            "--points {}: expected 1 … 100000000",
+            args.points
+        )));
     }
     let (n, seed) = (args.points, args.seed);
     let points = match args.kind {

@@ -30,14 +30,28 @@ fn tmp() -> tempfile::TempDir {
 }
 
 fn json_of(o: &Output) -> Value {
-    assert!(o.status.success(), "exit {:?}: {}", o.status.code(), stderr(o));
+    assert!(
+        o.status.success(),
+        "exit {:?}: {}",
+        o.status.code(),
+        stderr(o)
+    );
     serde_json::from_slice(&o.stdout).expect("stdout is json")
 }
 
 #[test]
 fn shape_json_matches_goldens_through_the_binary() {
-    for case in ["cgal_fin__R30__regularized", "duplicates_1e3x__R0.03__general", "two_points__R0.6__general", "annulus_2e4__R0.02__regularized"] {
-        let g = support::read_gz_json(&support::root().join("golden").join(format!("{case}.json.gz")));
+    for case in [
+        "cgal_fin__R30__regularized",
+        "duplicates_1e3x__R0.03__general",
+        "two_points__R0.6__general",
+        "annulus_2e4__R0.02__regularized",
+    ] {
+        let g = support::read_gz_json(
+            &support::root()
+                .join("golden")
+                .join(format!("{case}.json.gz")),
+        );
         let out = run(&[
             "shape",
             &data(g["dataset"].as_str().unwrap()),
@@ -55,13 +69,28 @@ fn shape_json_matches_goldens_through_the_binary() {
         assert_eq!(ours["backend"], "cpu");
         assert_eq!(ours["adapter"], Value::Null);
         assert_eq!(ours["alpha"]["radius"], g["alpha"]["radius"]);
-        for list in ["triangles", "regular_edges", "singular_edges", "singular_vertices", "duplicates"] {
+        for list in [
+            "triangles",
+            "regular_edges",
+            "singular_edges",
+            "singular_vertices",
+            "duplicates",
+        ] {
             let n = |v: &Value| v.as_array().map(|a| a.len());
             assert_eq!(n(&ours[list]), n(&g[list]), "{case}: {list}");
         }
-        assert!(ours["polygons"].as_array().unwrap().iter().all(|p| p["exterior"].is_array() && p["holes"].is_array()));
-        let rel = |a: &Value, b: &Value| (a.as_f64().unwrap() - b.as_f64().unwrap()).abs() <= 1e-9 * b.as_f64().unwrap().abs();
-        assert!(rel(&ours["area"], &g["area"]) && rel(&ours["perimeter"], &g["perimeter"]), "{case}");
+        assert!(ours["polygons"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|p| p["exterior"].is_array() && p["holes"].is_array()));
+        let rel = |a: &Value, b: &Value| {
+            (a.as_f64().unwrap() - b.as_f64().unwrap()).abs() <= 1e-9 * b.as_f64().unwrap().abs()
+        };
+        assert!(
+            rel(&ours["area"], &g["area"]) && rel(&ours["perimeter"], &g["perimeter"]),
+            "{case}"
+        );
     }
 }
 
@@ -69,7 +98,11 @@ fn shape_json_matches_goldens_through_the_binary() {
 fn the_four_alpha_conventions_agree() {
     let f = data("cgal_fin");
     let a = json_of(&run(&["shape", &f, "--alpha", "30"]));
-    for (flag, v) in [("--alpha-squared", "900"), ("--alpha-inverse", "0.0333333333333333333"), ("--alpha-inverse-squared", "0.00111111111111111111")] {
+    for (flag, v) in [
+        ("--alpha-squared", "900"),
+        ("--alpha-inverse", "0.0333333333333333333"),
+        ("--alpha-inverse-squared", "0.00111111111111111111"),
+    ] {
         let b = json_of(&run(&["shape", &f, flag, v]));
         assert_eq!(a["triangles"], b["triangles"], "{flag}");
     }
@@ -88,15 +121,32 @@ fn every_output_format_writes_a_file() {
         ("s.ply", "element face"),
     ] {
         let out = dir.path().join(name);
-        let o = run(&["shape", &f, "--alpha", "30", "--mode", "general", "-o", out.to_str().unwrap()]);
+        let o = run(&[
+            "shape",
+            &f,
+            "--alpha",
+            "30",
+            "--mode",
+            "general",
+            "-o",
+            out.to_str().unwrap(),
+        ]);
         assert!(o.status.success(), "{name}: {}", stderr(&o));
         let text = std::fs::read_to_string(&out).unwrap();
         assert!(text.contains(check), "{name}");
     }
     // GeoJSON parses and its polygon count is the regions count.
-    let gj: Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join("s.geojson")).unwrap()).unwrap();
+    let gj: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("s.geojson")).unwrap())
+            .unwrap();
     assert_eq!(gj["features"][0]["geometry"]["type"], "MultiPolygon");
-    assert_eq!(gj["features"][0]["geometry"]["coordinates"].as_array().unwrap().len(), 14);
+    assert_eq!(
+        gj["features"][0]["geometry"]["coordinates"]
+            .as_array()
+            .unwrap()
+            .len(),
+        14
+    );
     // --format wins over the extension.
     let o = run(&["shape", &f, "--alpha", "30", "--format", "wkt"]);
     assert!(String::from_utf8_lossy(&o.stdout).starts_with("MULTIPOLYGON"));
@@ -111,7 +161,12 @@ fn stdin_input_and_auto_alpha() {
         .spawn()
         .unwrap();
     use std::io::Write;
-    child.stdin.take().unwrap().write_all(b"x,y\n0,0\n1,0\n0,1\n").unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"x,y\n0,0\n1,0\n0,1\n")
+        .unwrap();
     let o = child.wait_with_output().unwrap();
     let v = json_of(&o);
     assert_eq!(v["triangles"].as_array().unwrap().len(), 1);
@@ -121,7 +176,12 @@ fn stdin_input_and_auto_alpha() {
     let a = json_of(&run(&["shape", &data("cgal_fin"), "--auto", "one-region"]));
     assert_eq!(a["regions"], 1);
     assert_eq!(a["alpha"]["radius"].as_f64().unwrap(), one_region);
-    let k = json_of(&run(&["shape", &data("cgal_fin"), "--auto", "components=3"]));
+    let k = json_of(&run(&[
+        "shape",
+        &data("cgal_fin"),
+        "--auto",
+        "components=3",
+    ]));
     assert!(k["regions"].as_u64().unwrap() <= 3);
     assert!(k["alpha"]["radius"].as_f64().unwrap() <= one_region);
 }
@@ -132,7 +192,12 @@ fn spectrum_document() {
     assert_eq!(s["mode"], "general");
     assert_eq!(s["values"].as_array().unwrap().len(), 4);
     assert_eq!(s["persistence"].as_array().unwrap().len(), 4);
-    let r = json_of(&run(&["spectrum", &data("three_points"), "--mode", "regularized"]));
+    let r = json_of(&run(&[
+        "spectrum",
+        &data("three_points"),
+        "--mode",
+        "regularized",
+    ]));
     assert_eq!(r["values"].as_array().unwrap().len(), 1);
 }
 
@@ -145,7 +210,14 @@ fn assert_bad_input(args: &[&str], expect_in_message: &[&str], out: &Path) {
     }
     assert!(!msg.contains("panicked"), "{msg}");
     assert!(!out.exists(), "{args:?} left an output file");
-    let leftovers: Vec<PathBuf> = std::fs::read_dir(out.parent().unwrap()).unwrap().map(|e| e.unwrap().path()).filter(|p| p.file_name().is_some_and(|n| n.to_string_lossy().ends_with(".tmp"))).collect();
+    let leftovers: Vec<PathBuf> = std::fs::read_dir(out.parent().unwrap())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| {
+            p.file_name()
+                .is_some_and(|n| n.to_string_lossy().ends_with(".tmp"))
+        })
+        .collect();
     assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
 }
 
@@ -177,13 +249,53 @@ fn bad_input_exits_2_names_the_line_and_writes_nothing() {
         assert_bad_input(&["shape", input, "--alpha", "1", "-o", o], expect, &out);
     }
     let good = data("three_points");
-    assert_bad_input(&["shape", &good, "--alpha", "-1", "-o", o], &["alpha"], &out);
+    assert_bad_input(
+        &["shape", &good, "--alpha", "-1", "-o", o],
+        &["alpha"],
+        &out,
+    );
     assert_bad_input(&["shape", &good, "-o", o], &["alpha"], &out);
-    assert_bad_input(&["shape", &good, "--alpha", "1", "--alpha-squared", "1", "-o", o], &[], &out);
-    assert_bad_input(&["shape", &good, "--alpha", "1", "--mode", "weird", "-o", o], &["weird"], &out);
-    assert_bad_input(&["shape", &good, "--alpha", "1", "--format", "bmp", "-o", o], &["bmp"], &out);
-    assert_bad_input(&["shape", &good, "--auto", "components=0", "-o", o], &["components"], &out);
-    assert_bad_input(&["shape", &data("two_points"), "--auto", "one-region", "-o", o], &["no α"], &out);
+    assert_bad_input(
+        &[
+            "shape",
+            &good,
+            "--alpha",
+            "1",
+            "--alpha-squared",
+            "1",
+            "-o",
+            o,
+        ],
+        &[],
+        &out,
+    );
+    assert_bad_input(
+        &["shape", &good, "--alpha", "1", "--mode", "weird", "-o", o],
+        &["weird"],
+        &out,
+    );
+    assert_bad_input(
+        &["shape", &good, "--alpha", "1", "--format", "bmp", "-o", o],
+        &["bmp"],
+        &out,
+    );
+    assert_bad_input(
+        &["shape", &good, "--auto", "components=0", "-o", o],
+        &["components"],
+        &out,
+    );
+    assert_bad_input(
+        &[
+            "shape",
+            &data("two_points"),
+            "--auto",
+            "one-region",
+            "-o",
+            o,
+        ],
+        &["no α"],
+        &out,
+    );
 }
 
 #[test]
@@ -191,13 +303,29 @@ fn never_overwrites_the_input_and_demanded_gpu_is_exit_3() {
     let dir = tmp();
     let input = dir.path().join("points.txt");
     std::fs::write(&input, "0 0\n1 0\n0 1\n").unwrap();
-    let o = run(&["shape", input.to_str().unwrap(), "--alpha", "1", "-o", input.to_str().unwrap()]);
+    let o = run(&[
+        "shape",
+        input.to_str().unwrap(),
+        "--alpha",
+        "1",
+        "-o",
+        input.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("overwrite"));
     assert_eq!(std::fs::read_to_string(&input).unwrap(), "0 0\n1 0\n0 1\n");
 
     let out = dir.path().join("s.json");
-    let o = run(&["shape", input.to_str().unwrap(), "--alpha", "1", "--backend", "gpu", "-o", out.to_str().unwrap()]);
+    let o = run(&[
+        "shape",
+        input.to_str().unwrap(),
+        "--alpha",
+        "1",
+        "--backend",
+        "gpu",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(!out.exists());
 }
@@ -207,7 +335,9 @@ fn bench_prints_the_stage_table() {
     let o = run(&["bench", "--points", "2000,3000", "--queries", "1"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8_lossy(&o.stdout);
-    for col in ["read", "triang", "filtr", "classify", "shape", "write", "new-α"] {
+    for col in [
+        "read", "triang", "filtr", "classify", "shape", "write", "new-α",
+    ] {
         assert!(text.contains(col), "{col}");
     }
     assert!(text.lines().any(|l| l.trim_start().starts_with("3000 ")));
