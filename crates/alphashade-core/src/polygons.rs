@@ -97,15 +97,26 @@ impl HalfEdges<'_> {
     }
 }
 
-/// The polygons of every region, sorted by exterior ring, holes sorted, each ring starting
-/// at its smallest index.
-pub fn polygons(t: &Triangulation, region: &[u32], regions: usize) -> Vec<Polygon> {
+/// The half-edge of interior triangle `tri` that runs along edge `e` (`3·tri + k`).
+pub fn half_edge_of(t: &Triangulation, tri: u32, e: u32) -> u32 {
+    let k = t.triangle_edges()[tri as usize]
+        .iter()
+        .position(|&x| x == e)
+        .unwrap_or(0);
+    3 * tri + k as u32
+}
+
+/// The polygons of every region, traced from the boundary half-edges (one per regular edge,
+/// in the interior triangle, see [`half_edge_of`]); sorted by exterior ring, holes sorted,
+/// each ring starting at its smallest index.
+pub fn polygons(
+    t: &Triangulation,
+    region: &[u32],
+    regions: usize,
+    boundary: &[u32],
+) -> Vec<Polygon> {
     let he = HalfEdges { t };
     let in_region = |h: u32, r: u32| h != NONE && region[HalfEdges::triangle(h) as usize] == r;
-    let is_boundary = |h: u32| {
-        let r = region[HalfEdges::triangle(h) as usize];
-        r != NONE && !in_region(he.twin(h), r)
-    };
     // The boundary half-edge that follows `h` around its region (see the module docs).
     let next_boundary = |h: u32| -> u32 {
         let r = region[HalfEdges::triangle(h) as usize];
@@ -129,30 +140,25 @@ pub fn polygons(t: &Triangulation, region: &[u32], regions: usize) -> Vec<Polygo
             c = he.twin(HalfEdges::prev(c));
         }
     };
+    let edge_of = |h: u32| t.triangle_edges()[(h / 3) as usize][(h % 3) as usize];
 
-    let mut visited = vec![false; 3 * t.triangles().len()];
+    let mut visited = vec![false; t.edges().len()];
     let mut rings_of: Vec<Vec<Vec<u32>>> = vec![Vec::new(); regions];
-    for tri in 0..t.triangles().len() as u32 {
-        if region[tri as usize] == NONE {
+    for &h0 in boundary {
+        if visited[edge_of(h0) as usize] {
             continue;
         }
-        for k in 0..3 {
-            let h0 = 3 * tri + k;
-            if visited[h0 as usize] || !is_boundary(h0) {
-                continue;
+        let mut ring = Vec::new();
+        let mut h = h0;
+        loop {
+            visited[edge_of(h) as usize] = true;
+            ring.push(h);
+            h = next_boundary(h);
+            if h == h0 {
+                break;
             }
-            let mut ring = Vec::new();
-            let mut h = h0;
-            loop {
-                visited[h as usize] = true;
-                ring.push(h);
-                h = next_boundary(h);
-                if h == h0 {
-                    break;
-                }
-            }
-            rings_of[region[tri as usize] as usize].push(ring);
         }
+        rings_of[region[HalfEdges::triangle(h0) as usize] as usize].push(ring);
     }
 
     let reps = t.vertex_input();

@@ -38,6 +38,39 @@ pub struct Shape {
     pub betti: [usize; 2],
 }
 
+/// Triangles (or edges) are assembled in chunks of this many, each chunk on any thread,
+/// the chunks joined in order: the result is the same for any number of threads.
+const CHUNK: usize = 1 << 16;
+
+/// Maps `f` over `0..len` in fixed chunks (in parallel with the `parallel` feature) and
+/// returns the chunk results in order.
+fn chunked<R: Send>(len: usize, f: impl Fn(std::ops::Range<usize>) -> R + Sync) -> Vec<R> {
+    let chunks = len.div_ceil(CHUNK);
+    let range = |i: usize| i * CHUNK..((i + 1) * CHUNK).min(len);
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        (0..chunks).into_par_iter().map(|i| f(range(i))).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    (0..chunks).map(|i| f(range(i))).collect()
+}
+
+fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
+    #[cfg(feature = "parallel")]
+    return rayon::join(a, b);
+    #[cfg(not(feature = "parallel"))]
+    (a(), b())
+}
+
+#[derive(Default)]
+struct EdgeLists {
+    regular: Vec<[u32; 2]>,
+    boundary: Vec<u32>,
+    singular: Vec<[u32; 2]>,
+    perimeter: CompensatedSum,
+}
+
 impl Shape {
     /// Assembles the shape from the class of every simplex.
     pub fn from_classification(
@@ -50,66 +83,100 @@ impl Shape {
         let rep = |v: u32| reps[v as usize];
         let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
 
-        let mut triangles = Vec::new();
-        let mut area = CompensatedSum::default();
-        for (tri, corners) in t.triangles().iter().enumerate() {
-            if !interior[tri] {
-                continue;
+        // Interior triangles (input indices, rotated to start at the smallest) and their area.
+        let triangle_chunks = chunked(t.triangles().len(), |range| {
+            let mut list = Vec::new();
+            let mut area = CompensatedSum::default();
+            for tri in range {
+                if !interior[tri] {
+                    continue;
+                }
+                let corners = t.triangles()[tri];
+                let [a, b, cc] = corners.map(|v| t.vertex(v));
+                area.add(0.5 * orientation(a, b, cc));
+                let mut ids = corners.map(rep);
+                let start = (0..3).min_by_key(|&k| ids[k]).unwrap_or(0);
+                ids.rotate_left(start);
+                list.push(ids);
             }
-            let [a, b, cc] = corners.map(|v| t.vertex(v));
-            area.add(0.5 * orientation(a, b, cc));
-            let mut ids = corners.map(rep);
-            let start = (0..3).min_by_key(|&k| ids[k]).unwrap_or(0);
-            ids.rotate_left(start);
-            triangles.push(ids);
-        }
-
-        let mut regular_edges = Vec::new();
-        let mut singular_edges = Vec::new();
-        let mut perimeter = CompensatedSum::default();
-        for (e, &class) in c.edges.iter().enumerate() {
-            let [a, b] = t.edges()[e];
-            match class {
-                Class::Regular => {
-                    perimeter
-                        .add(crate::geometry::squared_distance(t.vertex(a), t.vertex(b)).sqrt());
-                    // Side 0 is the triangle left of a→b.
-                    let left = t.edge_triangles()[e][0];
-                    if left != NONE && interior[left as usize] {
-                        regular_edges.push([rep(a), rep(b)]);
-                    } else {
-                        regular_edges.push([rep(b), rep(a)]);
+            (list, area)
+        });
+        // Regular edges (interior on the left), their half-edges, singular edges, perimeter.
+        let edge_chunks = chunked(c.edges.len(), |range| {
+            let mut out = EdgeLists::default();
+            for e in range {
+                let [a, b] = t.edges()[e];
+                match c.edges[e] {
+                    Class::Regular => {
+                        out.perimeter.add(
+                            crate::geometry::squared_distance(t.vertex(a), t.vertex(b)).sqrt(),
+                        );
+                        // Side 0 is the triangle left of a→b.
+                        let [left, right] = t.edge_triangles()[e];
+                        if left != NONE && interior[left as usize] {
+                            out.regular.push([rep(a), rep(b)]);
+                            out.boundary.push(polygons::half_edge_of(t, left, e as u32));
+                        } else {
+                            out.regular.push([rep(b), rep(a)]);
+                            out.boundary
+                                .push(polygons::half_edge_of(t, right, e as u32));
+                        }
                     }
+                    Class::Singular => {
+                        let (p, q) = (rep(a), rep(b));
+                        out.singular.push([p.min(q), p.max(q)]);
+                    }
+                    _ => {}
                 }
-                Class::Singular => {
-                    let (p, q) = (rep(a), rep(b));
-                    singular_edges.push([p.min(q), p.max(q)]);
-                }
-                _ => {}
             }
-        }
-        let mut singular_vertices: Vec<u32> = c
-            .vertices
-            .iter()
-            .enumerate()
-            .filter(|&(_, &k)| k == Class::Singular)
-            .map(|(v, _)| rep(v as u32))
-            .collect();
-        singular_vertices.sort_unstable();
+            out
+        });
 
-        let (region, regions) = polygons::regions(t, &interior);
-        let polygons = polygons::polygons(t, &region, regions);
-        let betti = topology::betti(t, c, mode);
+        let mut triangles = Vec::with_capacity(triangle_chunks.iter().map(|c| c.0.len()).sum());
+        let mut area = CompensatedSum::default();
+        for (list, a) in triangle_chunks {
+            triangles.extend_from_slice(&list);
+            area.add(a.value());
+        }
+        let mut edges = EdgeLists::default();
+        for chunk in edge_chunks {
+            edges.regular.extend_from_slice(&chunk.regular);
+            edges.boundary.extend_from_slice(&chunk.boundary);
+            edges.singular.extend_from_slice(&chunk.singular);
+            edges.perimeter.add(chunk.perimeter.value());
+        }
+
+        // Regions and rings on one thread, Betti numbers and singular vertices on the other.
+        let ((regions, polygons), (betti, singular_vertices)) = join(
+            || {
+                let (region, regions) = polygons::regions(t, &interior);
+                (
+                    regions,
+                    polygons::polygons(t, &region, regions, &edges.boundary),
+                )
+            },
+            || {
+                let mut singular: Vec<u32> = c
+                    .vertices
+                    .iter()
+                    .enumerate()
+                    .filter(|&(_, &k)| k == Class::Singular)
+                    .map(|(v, _)| rep(v as u32))
+                    .collect();
+                singular.sort_unstable();
+                (topology::betti(t, c, mode), singular)
+            },
+        );
         Shape {
             alpha,
             mode,
             triangles,
-            regular_edges,
-            singular_edges,
+            regular_edges: edges.regular,
+            singular_edges: edges.singular,
             singular_vertices,
             polygons,
             area: area.value(),
-            perimeter: perimeter.value(),
+            perimeter: edges.perimeter.value(),
             regions,
             betti,
         }

@@ -84,6 +84,7 @@ impl Triangulation {
         let mut t = Self::flatten(&dt, points);
         drop(dt);
         t.resolve_cocircular();
+        t.renumber_spatially();
         Ok(t)
     }
 
@@ -177,6 +178,87 @@ impl Triangulation {
             self.flip(e, &q);
             stack.extend_from_slice(&q.outer_edges);
         }
+    }
+
+    /// Renumbers vertices along a Hilbert curve, and triangles and edges by their smallest
+    /// vertex, so that neighbours have nearby ids. Every later pass (classification, regions,
+    /// rings, Betti numbers, the GPU kernels) then walks memory mostly in order instead of
+    /// missing the cache on each neighbour. The ids stay deterministic for given points.
+    fn renumber_spatially(&mut self) {
+        let n = self.vertices.len();
+        if n < 2 {
+            return;
+        }
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in &self.vertices {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let span = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+        let scale = if span > 0.0 { 65535.0 / span } else { 0.0 };
+        let mut keyed: Vec<u64> = self
+            .vertices
+            .iter()
+            .enumerate()
+            .map(|(v, p)| {
+                let q = |k: usize| (((p[k] - lo[k]) * scale) as u32).min(65535);
+                (hilbert_index(q(0), q(1)) << 32) | v as u64
+            })
+            .collect();
+        sort_keys(&mut keyed);
+        let mut vertex_new = vec![0u32; n];
+        for (new, &k) in keyed.iter().enumerate() {
+            vertex_new[(k & 0xffff_ffff) as usize] = new as u32;
+        }
+        self.vertices = keyed
+            .iter()
+            .map(|&k| self.vertices[(k & 0xffff_ffff) as usize])
+            .collect();
+        self.vertex_input = keyed
+            .iter()
+            .map(|&k| self.vertex_input[(k & 0xffff_ffff) as usize])
+            .collect();
+        drop(keyed);
+
+        // Triangles by smallest corner, edges by smaller end.
+        let order_by = |items: &mut dyn Iterator<Item = u32>| -> (Vec<u32>, Vec<u32>) {
+            let mut keyed: Vec<u64> = items
+                .enumerate()
+                .map(|(i, v)| ((v as u64) << 32) | i as u64)
+                .collect();
+            sort_keys(&mut keyed);
+            let old_of: Vec<u32> = keyed.iter().map(|&k| (k & 0xffff_ffff) as u32).collect();
+            let mut new_of = vec![0u32; old_of.len()];
+            for (new, &old) in old_of.iter().enumerate() {
+                new_of[old as usize] = new as u32;
+            }
+            (old_of, new_of)
+        };
+        for tri in &mut self.triangles {
+            *tri = tri.map(|v| vertex_new[v as usize]);
+        }
+        for e in &mut self.edges {
+            *e = e.map(|v| vertex_new[v as usize]);
+        }
+        let (tri_old, tri_new) =
+            order_by(&mut self.triangles.iter().map(|t| t[0].min(t[1]).min(t[2])));
+        let (edge_old, edge_new) = order_by(&mut self.edges.iter().map(|e| e[0].min(e[1])));
+        let remap_t = |t: u32| if t == NONE { NONE } else { tri_new[t as usize] };
+        self.triangles = tri_old
+            .iter()
+            .map(|&t| self.triangles[t as usize])
+            .collect();
+        self.triangle_edges = tri_old
+            .iter()
+            .map(|&t| self.triangle_edges[t as usize].map(|e| edge_new[e as usize]))
+            .collect();
+        self.edges = edge_old.iter().map(|&e| self.edges[e as usize]).collect();
+        self.edge_triangles = edge_old
+            .iter()
+            .map(|&e| self.edge_triangles[e as usize].map(remap_t))
+            .collect();
     }
 
     /// The two triangles beside interior edge `e`: `t0 = (a, b, c)` and `t1 = (b, a, d)`,
@@ -299,6 +381,37 @@ impl Triangulation {
             + self.edges.capacity() * 8
             + self.edge_triangles.capacity() * 8
     }
+}
+
+/// The position of `(x, y)` on the Hilbert curve filling the 2¹⁶ × 2¹⁶ grid.
+fn hilbert_index(mut x: u32, mut y: u32) -> u64 {
+    let n: u32 = 1 << 16;
+    let mut d = 0u64;
+    let mut s = n / 2;
+    while s > 0 {
+        let rx = u32::from(x & s > 0);
+        let ry = u32::from(y & s > 0);
+        d += (s as u64) * (s as u64) * u64::from((3 * rx) ^ ry);
+        if ry == 0 {
+            if rx == 1 {
+                x = n - 1 - x;
+                y = n - 1 - y;
+            }
+            std::mem::swap(&mut x, &mut y);
+        }
+        s /= 2;
+    }
+    d
+}
+
+fn sort_keys(keys: &mut [u64]) {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::slice::ParallelSliceMut;
+        keys.par_sort_unstable();
+    }
+    #[cfg(not(feature = "parallel"))]
+    keys.sort_unstable();
 }
 
 struct Quad {
