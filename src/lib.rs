@@ -23,3 +23,7 @@ pub use alphashade_core::*;
 #[doc = include_str!("../README.md")]
 #[cfg(doctest)]
 pub struct ReadmeDoctests;
+
+/// The WGSL compute pipeline (feature `gpu`): see [`gpu::GpuAlphaShape`].
+#[cfg(feature = "gpu")]
+pub use alphashade_gpu as gpu;

@@ -58,6 +58,25 @@ impl Filtration {
         }
     }
 
+    /// A filtration from values computed elsewhere (the GPU `thresholds` kernel): the vertex
+    /// intervals are derived here. `refined_triangles` is how many were refined exactly.
+    pub fn from_values(
+        t: &Triangulation,
+        triangle_squared: Vec<f64>,
+        edge_squared: Vec<f64>,
+        refined_triangles: usize,
+    ) -> Self {
+        let (first, last) = vertex_intervals(t, &triangle_squared);
+        Filtration {
+            triangle_squared,
+            edge_squared,
+            vertex_first_triangle_squared: first,
+            vertex_last_triangle_squared: last,
+            refined_triangles,
+            order: OnceLock::new(),
+        }
+    }
+
     /// Squared circumradius of each triangle.
     pub fn triangle_squared(&self) -> &[f64] {
         &self.triangle_squared
@@ -123,71 +142,77 @@ impl Filtration {
     }
 }
 
+/// The squared circumradius of triangle `tri`, and whether it needed the exact determinant.
+#[inline]
+pub fn triangle_value(t: &Triangulation, tri: u32) -> (f64, bool) {
+    let [a, b, c] = t.triangle_points(tri);
+    let (ux, uy) = (b[0] - a[0], b[1] - a[1]);
+    let (vx, vy) = (c[0] - a[0], c[1] - a[1]);
+    let (l, r) = (ux * vy, uy * vx);
+    let det = l - r;
+    let refine = is_ill_conditioned(det, l, r);
+    let d = if refine {
+        crate::geometry::exact_orientation(a, b, c)
+    } else {
+        det
+    };
+    (squared_circumradius_with(a, b, c, d), refine)
+}
+
 /// The squared circumradius of every triangle, and whether it needed the exact determinant.
 /// This is the CPU mirror of the GPU `thresholds` kernel's triangle half.
 pub fn triangle_values(t: &Triangulation) -> Vec<(f64, bool)> {
-    let one = |tri: &[u32; 3]| {
-        let [a, b, c] = tri.map(|v| t.vertex(v));
-        let (ux, uy) = (b[0] - a[0], b[1] - a[1]);
-        let (vx, vy) = (c[0] - a[0], c[1] - a[1]);
-        let (l, r) = (ux * vy, uy * vx);
-        let det = l - r;
-        let refine = is_ill_conditioned(det, l, r);
-        let d = if refine {
-            crate::geometry::exact_orientation(a, b, c)
-        } else {
-            det
-        };
-        (squared_circumradius_with(a, b, c, d), refine)
-    };
+    let one = |tri: u32| triangle_value(t, tri);
+    let n = t.triangles().len() as u32;
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;
-        t.triangles()
-            .par_iter()
-            .with_min_len(4096)
-            .map(one)
-            .collect()
+        (0..n).into_par_iter().with_min_len(4096).map(one).collect()
     }
     #[cfg(not(feature = "parallel"))]
-    t.triangles().iter().map(one).collect()
+    (0..n).map(one).collect()
+}
+
+/// The value of edge `e`: `(|ab|/2)²` for a Gabriel edge, else the (smaller) value of the
+/// attaching triangle.
+#[inline]
+pub fn edge_value(t: &Triangulation, triangle_squared: &[f64], e: usize) -> f64 {
+    let ab = t.edges()[e];
+    let (a, b) = (t.vertex(ab[0]), t.vertex(ab[1]));
+    let mut attached = f64::INFINITY;
+    for tri in t.edge_triangles()[e] {
+        if tri == NONE {
+            continue;
+        }
+        let [p, q, r] = t.triangles()[tri as usize];
+        // The corner that is neither endpoint.
+        let opposite = (p as u64 + q as u64 + r as u64 - ab[0] as u64 - ab[1] as u64) as u32;
+        if in_diametral_circle(a, b, t.vertex(opposite)) {
+            attached = attached.min(triangle_squared[tri as usize]);
+        }
+    }
+    if attached.is_finite() {
+        attached
+    } else {
+        squared_distance(a, b) / 4.0
+    }
 }
 
 /// The value of every edge: `(|ab|/2)²` for a Gabriel edge, else the (smaller) value of the
 /// attaching triangle. The CPU mirror of the GPU `thresholds` kernel's edge half.
 pub fn edge_values(t: &Triangulation, triangle_squared: &[f64]) -> Vec<f64> {
-    let one = |(e, ab): (usize, &[u32; 2])| {
-        let (a, b) = (t.vertex(ab[0]), t.vertex(ab[1]));
-        let mut attached = f64::INFINITY;
-        for tri in t.edge_triangles()[e] {
-            if tri == NONE {
-                continue;
-            }
-            let [p, q, r] = t.triangles()[tri as usize];
-            // The corner that is neither endpoint.
-            let opposite = (p as u64 + q as u64 + r as u64 - ab[0] as u64 - ab[1] as u64) as u32;
-            if in_diametral_circle(a, b, t.vertex(opposite)) {
-                attached = attached.min(triangle_squared[tri as usize]);
-            }
-        }
-        if attached.is_finite() {
-            attached
-        } else {
-            squared_distance(a, b) / 4.0
-        }
-    };
+    let one = |e: usize| edge_value(t, triangle_squared, e);
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;
-        t.edges()
-            .par_iter()
-            .enumerate()
+        (0..t.edges().len())
+            .into_par_iter()
             .with_min_len(4096)
             .map(one)
             .collect()
     }
     #[cfg(not(feature = "parallel"))]
-    t.edges().iter().enumerate().map(one).collect()
+    (0..t.edges().len()).map(one).collect()
 }
 
 /// Per vertex: the smallest and largest value of its triangles (∞ when it has none), the

@@ -1,1 +1,38 @@
-pub fn placeholder() {}
+//! # alphashade-gpu — the WGSL compute pipeline
+//!
+//! The triangulation (built on the CPU by `alphashade-core`) is uploaded once; WGSL compute
+//! kernels evaluate the α value of every simplex (`thresholds`), classify every simplex at an
+//! α (`classify`) and compact the marked ones for a small read-back (`compact`). One Rust
+//! module per kernel, named like its `.wgsl`; each kernel's CPU mirror lives in
+//! `alphashade-core` and the tests hold them equal.
+//!
+//! - Adapter: Vulkan first; `ALPHASHADE_ADAPTER` (a substring of the name) overrides.
+//! - Precision: f64 kernels where the adapter has `SHADER_F64`, else f32 on normalised
+//!   coordinates; ill-conditioned values are flagged and refined on the CPU.
+//! - Bring your own device: [`GpuContext::from_device`] takes the host's device and queue
+//!   (eframe's, a game engine's) and [`GpuAlphaShape::resident`] exposes the buffers.
+//! - Errors: validation and out-of-memory errors are caught in error scopes and waits time
+//!   out; every failure is a [`GpuError`], never a panic.
+
+#![warn(missing_docs)]
+
+pub mod alpha_shape;
+pub mod classify;
+pub mod compact;
+pub mod context;
+pub mod error;
+pub mod kernel;
+pub mod resident;
+pub mod thresholds;
+
+pub use alpha_shape::GpuAlphaShape;
+pub use context::{ContextOptions, GpuContext, Precision};
+pub use error::GpuError;
+pub use resident::Resident;
+
+/// Every kernel's WGSL source by file name, for validation and for hosts.
+pub const SHADERS: [(&str, &str); 3] = [
+    ("thresholds.wgsl", thresholds::SOURCE),
+    ("classify.wgsl", classify::SOURCE),
+    ("compact.wgsl", compact::SOURCE),
+];

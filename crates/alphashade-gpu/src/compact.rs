@@ -1,0 +1,69 @@
+//! `compact.wgsl`: the ascending ids of the simplices of one class (scan + scatter), so a new
+//! α reads back only what it asks for. CPU mirror: [`compact_cpu`].
+
+use crate::context::GpuContext;
+use crate::error::GpuError;
+use crate::kernel;
+
+/// The source of the kernel.
+pub const SOURCE: &str = include_str!("../shaders/compact.wgsl");
+
+const BLOCK: u32 = 1024;
+
+/// The CPU reference: ids `i` with `classes[i] == wanted`, ascending.
+pub fn compact_cpu(classes: &[u32], wanted: u32) -> Vec<u32> {
+    (0..classes.len() as u32)
+        .filter(|&i| classes[i as usize] == wanted)
+        .collect()
+}
+
+/// The compaction pipelines, compiled once.
+#[derive(Debug)]
+pub struct Compact {
+    count: wgpu::ComputePipeline,
+    scan: wgpu::ComputePipeline,
+    scatter: wgpu::ComputePipeline,
+}
+
+impl Compact {
+    /// Compiles the kernel.
+    pub fn new(ctx: &GpuContext) -> Self {
+        let module = kernel::module(ctx, "compact", SOURCE);
+        Compact {
+            count: kernel::pipeline(ctx, &module, "count_blocks"),
+            scan: kernel::pipeline(ctx, &module, "scan_blocks"),
+            scatter: kernel::pipeline(ctx, &module, "scatter"),
+        }
+    }
+
+    /// The ids of the first `count` entries of `classes` equal to `wanted`, ascending.
+    pub fn run(
+        &self,
+        ctx: &GpuContext,
+        classes: &wgpu::Buffer,
+        count: u32,
+        wanted: u32,
+    ) -> Result<Vec<u32>, GpuError> {
+        if count == 0 {
+            return Ok(Vec::new());
+        }
+        let blocks = count.div_ceil(BLOCK);
+        let grid = kernel::grid(ctx, count, BLOCK);
+        let params = kernel::uniform(ctx, bytemuck::cast_slice(&[count, grid.2, wanted, blocks]));
+        let sums = kernel::scratch(ctx, "block sums", 4 * (blocks as u64 + 1))?;
+        let ids = kernel::scratch(ctx, "ids", 4 * count as u64)?;
+        let entries = [(0, &params), (1, classes), (2, &sums), (3, &ids)];
+        let count_bg = kernel::bind(ctx, &self.count, &entries[..3]);
+        let scan_entries = [(0, &params), (2, &sums)];
+        let scan_bg = kernel::bind(ctx, &self.scan, &scan_entries);
+        let scatter_bg = kernel::bind(ctx, &self.scatter, &entries);
+        kernel::submit(ctx, |pass| {
+            kernel::dispatch(pass, &self.count, &count_bg, grid);
+            kernel::dispatch(pass, &self.scan, &scan_bg, (1, 1, 1));
+            kernel::dispatch(pass, &self.scatter, &scatter_bg, grid);
+        });
+        // The total sits after the block offsets.
+        let total = kernel::read_back::<u32>(ctx, &sums, blocks as usize + 1)?[blocks as usize];
+        kernel::read_back(ctx, &ids, total as usize)
+    }
+}

@@ -1,0 +1,25 @@
+//! GPU failures as values: no adapter, a refused device, a validation or out-of-memory error
+//! caught by an error scope, a wait that timed out, a lost device. Never a panic.
+
+/// What went wrong on the GPU path.
+#[derive(Debug, thiserror::Error)]
+pub enum GpuError {
+    /// No adapter matched (none at all, or none whose name contains the requested substring).
+    #[error("no GPU adapter available{0}")]
+    NoAdapter(String),
+    /// The adapter refused the device.
+    #[error("the GPU adapter refused the device: {0}")]
+    RequestDevice(String),
+    /// wgpu reported a validation error (a bug of ours, or limits exceeded).
+    #[error("GPU validation error: {0}")]
+    Validation(String),
+    /// The device ran out of memory.
+    #[error("GPU out of memory: {0}")]
+    OutOfMemory(String),
+    /// A wait for the GPU (or a buffer mapping) failed or timed out.
+    #[error("waiting for the GPU failed: {0}")]
+    Wait(String),
+    /// The input does not fit this adapter's limits.
+    #[error("too large for this GPU: {0}")]
+    TooLarge(String),
+}

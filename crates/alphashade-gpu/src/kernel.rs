@@ -1,0 +1,256 @@
+//! What every kernel module shares: WGSL sources for the precision tier, pipelines,
+//! buffers, 2-D dispatch sizes and read-backs.
+
+use std::borrow::Cow;
+use std::sync::{Arc, Mutex};
+
+use wgpu::util::DeviceExt;
+
+use crate::context::{GpuContext, Precision};
+use crate::error::GpuError;
+
+/// Invocations per workgroup of every kernel (no subgroup size is assumed).
+pub(crate) const WORKGROUP: u32 = 256;
+
+/// The WGSL source for `precision`: kernels are written with `alias real = f64;`, which the
+/// f32 tier rewrites, together with the refinement thresholds: f32 flags every determinant
+/// below 1/16 of its terms (f64: 2⁻¹⁰) and every triangle flat enough for the rounding of
+/// its f32 coordinates to matter (see `thresholds.wgsl` and [`Precision::F32`]).
+pub fn shader_source(source: &'static str, precision: Precision) -> Cow<'static, str> {
+    match precision {
+        Precision::F64 => Cow::Borrowed(source),
+        Precision::F32 => Cow::Owned(
+            source
+                .replace("alias real = f64;", "alias real = f32;")
+                .replace(
+                    "const ILL_CONDITIONED_RATIO = 0.0009765625;",
+                    "const ILL_CONDITIONED_RATIO = 0.0625;",
+                )
+                .replace(
+                    "const INPUT_ROUNDING = 0.0;",
+                    "const INPUT_ROUNDING = 0.001;",
+                ),
+        ),
+    }
+}
+
+pub(crate) fn module(ctx: &GpuContext, label: &str, source: &'static str) -> wgpu::ShaderModule {
+    ctx.device
+        .create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(label),
+            source: wgpu::ShaderSource::Wgsl(shader_source(source, ctx.precision())),
+        })
+}
+
+pub(crate) fn pipeline(
+    ctx: &GpuContext,
+    module: &wgpu::ShaderModule,
+    entry: &str,
+) -> wgpu::ComputePipeline {
+    ctx.device
+        .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some(entry),
+            layout: None,
+            module,
+            entry_point: Some(entry),
+            compilation_options: Default::default(),
+            cache: None,
+        })
+}
+
+/// Binds `(binding, buffer)` pairs to group 0 of `pipeline`.
+pub(crate) fn bind(
+    ctx: &GpuContext,
+    pipeline: &wgpu::ComputePipeline,
+    entries: &[(u32, &wgpu::Buffer)],
+) -> wgpu::BindGroup {
+    let entries: Vec<wgpu::BindGroupEntry> = entries
+        .iter()
+        .map(|&(binding, buffer)| wgpu::BindGroupEntry {
+            binding,
+            resource: buffer.as_entire_binding(),
+        })
+        .collect();
+    ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: None,
+        layout: &pipeline.get_bind_group_layout(0),
+        entries: &entries,
+    })
+}
+
+/// A storage buffer holding `bytes` (at least 16 bytes: empty bindings are not allowed).
+pub(crate) fn storage(
+    ctx: &GpuContext,
+    label: &str,
+    bytes: &[u8],
+) -> Result<wgpu::Buffer, GpuError> {
+    check_binding(ctx, label, bytes.len() as u64)?;
+    let mut padded;
+    let contents = if bytes.len() < 16 {
+        padded = bytes.to_vec();
+        padded.resize(16, 0);
+        &padded[..]
+    } else {
+        bytes
+    };
+    Ok(ctx
+        .device
+        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(label),
+            contents,
+            usage: wgpu::BufferUsages::STORAGE
+                | wgpu::BufferUsages::COPY_SRC
+                | wgpu::BufferUsages::COPY_DST,
+        }))
+}
+
+/// A zeroed storage buffer of `size` bytes (at least 16).
+pub(crate) fn scratch(ctx: &GpuContext, label: &str, size: u64) -> Result<wgpu::Buffer, GpuError> {
+    check_binding(ctx, label, size)?;
+    Ok(ctx.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: size.max(16).next_multiple_of(4),
+        usage: wgpu::BufferUsages::STORAGE
+            | wgpu::BufferUsages::COPY_SRC
+            | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    }))
+}
+
+pub(crate) fn uniform(ctx: &GpuContext, bytes: &[u8]) -> wgpu::Buffer {
+    let mut padded = bytes.to_vec();
+    padded.resize(bytes.len().next_multiple_of(16).max(32), 0);
+    ctx.device
+        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("params"),
+            contents: &padded,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        })
+}
+
+fn check_binding(ctx: &GpuContext, label: &str, size: u64) -> Result<(), GpuError> {
+    if size > ctx.max_binding_bytes {
+        return Err(GpuError::TooLarge(format!(
+            "{label} needs {size} bytes in one binding, the adapter allows {}",
+            ctx.max_binding_bytes
+        )));
+    }
+    Ok(())
+}
+
+/// Workgroups for `count` elements of `per_workgroup`, as a 2-D grid: `(x, y, grid_width)`.
+pub(crate) fn grid(ctx: &GpuContext, count: u32, per_workgroup: u32) -> (u32, u32, u32) {
+    let groups = count.div_ceil(per_workgroup).max(1);
+    let width = groups.min(ctx.max_workgroups.max(1));
+    (width, groups.div_ceil(width), width)
+}
+
+pub(crate) fn dispatch(
+    pass: &mut wgpu::ComputePass<'_>,
+    pipeline: &wgpu::ComputePipeline,
+    bind_group: &wgpu::BindGroup,
+    (x, y, _): (u32, u32, u32),
+) {
+    pass.set_pipeline(pipeline);
+    pass.set_bind_group(0, bind_group, &[]);
+    pass.dispatch_workgroups(x, y, 1);
+}
+
+/// Copies the first `count` elements of `buffer` back to the CPU.
+pub(crate) fn read_back<T: bytemuck::Pod>(
+    ctx: &GpuContext,
+    buffer: &wgpu::Buffer,
+    count: usize,
+) -> Result<Vec<T>, GpuError> {
+    if count == 0 {
+        return Ok(Vec::new());
+    }
+    let size = (count * std::mem::size_of::<T>()) as u64;
+    let staging = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("read back"),
+        size: size.next_multiple_of(4),
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    encoder.copy_buffer_to_buffer(buffer, 0, &staging, 0, size.next_multiple_of(4));
+    ctx.queue.submit([encoder.finish()]);
+    let status: Arc<Mutex<Option<Result<(), wgpu::BufferAsyncError>>>> = Arc::new(Mutex::new(None));
+    let sink = status.clone();
+    staging.map_async(wgpu::MapMode::Read, .., move |r| {
+        if let Ok(mut s) = sink.lock() {
+            *s = Some(r);
+        }
+    });
+    // Another thread's poll may run the callback, or this poll may return before it ran:
+    // poll until it has, within the context's timeout.
+    let deadline = std::time::Instant::now() + ctx.timeout;
+    loop {
+        ctx.wait()?;
+        match status.lock().ok().and_then(|mut s| s.take()) {
+            Some(Ok(())) => break,
+            Some(Err(e)) => return Err(GpuError::Wait(format!("mapping the result failed: {e}"))),
+            None if std::time::Instant::now() > deadline => {
+                return Err(GpuError::Wait("the result was never mapped".into()))
+            }
+            None => std::thread::sleep(std::time::Duration::from_micros(200)),
+        }
+    }
+    let view = staging
+        .get_mapped_range(..)
+        .map_err(|e| GpuError::Wait(format!("reading the result failed: {e}")))?;
+    let out = bytemuck::cast_slice::<u8, T>(&view[..size as usize]).to_vec();
+    drop(view);
+    staging.unmap();
+    Ok(out)
+}
+
+/// Per-element values (squared radii, coordinates) as the tier's `real` bytes, multiplied by
+/// `scale` (the f32 tier's normalisation; 1 for f64).
+pub(crate) fn real_bytes(
+    values: impl Iterator<Item = f64>,
+    precision: Precision,
+    scale: f64,
+) -> Vec<u8> {
+    match precision {
+        Precision::F64 => values.flat_map(|v| v.to_le_bytes()).collect(),
+        Precision::F32 => values
+            .flat_map(|v| ((v * scale) as f32).to_le_bytes())
+            .collect(),
+    }
+}
+
+/// The inverse of [`real_bytes`].
+pub(crate) fn reals_from(bytes: &[u32], precision: Precision, scale: f64) -> Vec<f64> {
+    match precision {
+        Precision::F64 => bytes
+            .chunks_exact(2)
+            .map(|w| f64::from_bits((w[0] as u64) | ((w[1] as u64) << 32)))
+            .collect(),
+        Precision::F32 => bytes
+            .iter()
+            .map(|&w| f32::from_bits(w) as f64 / scale)
+            .collect(),
+    }
+}
+
+/// Size in bytes of one `real`.
+pub(crate) fn real_size(precision: Precision) -> u64 {
+    match precision {
+        Precision::F64 => 8,
+        Precision::F32 => 4,
+    }
+}
+
+/// Records one compute pass and submits it.
+pub(crate) fn submit(ctx: &GpuContext, record: impl FnOnce(&mut wgpu::ComputePass<'_>)) {
+    let mut encoder = ctx.device.create_command_encoder(&Default::default());
+    {
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: None,
+            timestamp_writes: None,
+        });
+        record(&mut pass);
+    }
+    ctx.queue.submit([encoder.finish()]);
+}

@@ -1,0 +1,107 @@
+//! The triangulation and its filtration as GPU buffers, uploaded once; every α reuses them.
+
+use alphashade_core::Triangulation;
+
+use crate::context::{GpuContext, Precision};
+use crate::error::GpuError;
+use crate::kernel;
+
+/// The buffers of one triangulation on the GPU (layouts for hosts that bind them):
+///
+/// | buffer | WGSL type | per |
+/// | --- | --- | --- |
+/// | `points` | `array<vec2<real>>` | vertex (f32 tier: `(p − centre) · scale`) |
+/// | `triangles` | `array<u32>`, 3 per triangle, counter-clockwise | triangle |
+/// | `edges` | `array<u32>`, 2 per edge | edge |
+/// | `edge_triangles` | `array<u32>`, 2 per edge, `0xffffffff` = outer face | edge |
+/// | `triangle_value`, `edge_value` | `array<real>` (f32 tier: × scale²) | triangle, edge |
+/// | `vertex_first`, `vertex_last` | `array<real>` | vertex |
+/// | `triangle_class`, `edge_class`, `vertex_class` | `array<u32>`: 0 exterior, 1 singular, 2 regular, 3 interior | simplex |
+#[derive(Debug)]
+pub struct Resident {
+    /// Vertex coordinates.
+    pub points: wgpu::Buffer,
+    /// Triangle corners.
+    pub triangles: wgpu::Buffer,
+    /// Edge endpoints.
+    pub edges: wgpu::Buffer,
+    /// Triangles beside each edge.
+    pub edge_triangles: wgpu::Buffer,
+    /// Triangle values.
+    pub triangle_value: wgpu::Buffer,
+    /// Edge values.
+    pub edge_value: wgpu::Buffer,
+    /// Smallest triangle value per vertex.
+    pub vertex_first: wgpu::Buffer,
+    /// Largest triangle value per vertex (+∞ on the hull).
+    pub vertex_last: wgpu::Buffer,
+    /// Class per triangle after a classification.
+    pub triangle_class: wgpu::Buffer,
+    /// Class per edge.
+    pub edge_class: wgpu::Buffer,
+    /// Class per vertex.
+    pub vertex_class: wgpu::Buffer,
+    /// The f32 tier's normalisation: GPU coordinates are `(p − centre) · scale`.
+    pub centre: [f64; 2],
+    /// See `centre` (1 in the f64 tier, where coordinates are uploaded as they are).
+    pub scale: f64,
+}
+
+impl Resident {
+    /// Uploads `t` (values are filled by the thresholds kernel).
+    pub fn upload(ctx: &GpuContext, t: &Triangulation) -> Result<Self, GpuError> {
+        let precision = ctx.precision();
+        let (centre, scale) = match precision {
+            // The f64 kernels see the very doubles the CPU reference sees.
+            Precision::F64 => ([0.0, 0.0], 1.0),
+            Precision::F32 => normalisation(t.vertices()),
+        };
+        let points = kernel::real_bytes(
+            t.vertices()
+                .iter()
+                .flat_map(|p| [p[0] - centre[0], p[1] - centre[1]]),
+            precision,
+            scale,
+        );
+        let flat = |v: &[[u32; 3]]| -> Vec<u8> { bytemuck::cast_slice(v).to_vec() };
+        let real = kernel::real_size(precision);
+        let (nt, ne, nv) = (
+            t.triangles().len() as u64,
+            t.edges().len() as u64,
+            t.unique_points() as u64,
+        );
+        Ok(Resident {
+            points: kernel::storage(ctx, "points", &points)?,
+            triangles: kernel::storage(ctx, "triangles", &flat(t.triangles()))?,
+            edges: kernel::storage(ctx, "edges", bytemuck::cast_slice(t.edges()))?,
+            edge_triangles: kernel::storage(
+                ctx,
+                "edge_triangles",
+                bytemuck::cast_slice(t.edge_triangles()),
+            )?,
+            triangle_value: kernel::scratch(ctx, "triangle_value", nt * real)?,
+            edge_value: kernel::scratch(ctx, "edge_value", ne * real)?,
+            vertex_first: kernel::scratch(ctx, "vertex_first", nv * real)?,
+            vertex_last: kernel::scratch(ctx, "vertex_last", nv * real)?,
+            triangle_class: kernel::scratch(ctx, "triangle_class", nt * 4)?,
+            edge_class: kernel::scratch(ctx, "edge_class", ne * 4)?,
+            vertex_class: kernel::scratch(ctx, "vertex_class", nv * 4)?,
+            centre,
+            scale,
+        })
+    }
+}
+
+/// Centre of the bounding box and the factor that maps it onto [-1, 1]².
+fn normalisation(points: &[[f64; 2]]) -> ([f64; 2], f64) {
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in points {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let half = 0.5 * (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    let centre = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
+    (centre, if half > 0.0 { 1.0 / half } else { 1.0 })
+}

@@ -1,0 +1,127 @@
+// compact: the ids of the simplices of one class, in ascending order, for a small readback
+// (e.g. only the regular edges of a new α). Reduce-then-scan over blocks of 1024: no
+// decoupled look-back, no spin waits, no subgroup operations (portable to lavapipe's
+// subgroup of 8 and to any driver). CPU mirror: `compact::compact_cpu`.
+//   count_blocks   → block_sums[b] = number of matches in block b
+//   scan_blocks    → exclusive prefix of block_sums in place (one workgroup), total at [n]
+//   scatter        → ids[offset + rank] = element id
+const WORKGROUP = 256u;
+const PER_THREAD = 4u;
+const BLOCK = 1024u; // WORKGROUP * PER_THREAD
+
+struct Params {
+    count: u32,       // elements
+    grid_width: u32,
+    wanted: u32,      // the class to keep
+    blocks: u32,      // number of blocks
+}
+
+@group(0) @binding(0) var<uniform> params: Params;
+@group(0) @binding(1) var<storage, read> classes: array<u32>;
+@group(0) @binding(2) var<storage, read_write> block_sums: array<u32>; // blocks + 1
+@group(0) @binding(3) var<storage, read_write> ids: array<u32>;
+
+var<workgroup> partial: array<u32, 256>;
+
+fn block_index(wid: vec3<u32>) -> u32 {
+    return wid.x + wid.y * params.grid_width;
+}
+
+fn matches(i: u32) -> u32 {
+    if (i >= params.count) {
+        return 0u;
+    }
+    return select(0u, 1u, classes[i] == params.wanted);
+}
+
+// Exclusive scan of `partial` (Hillis–Steele, 8 steps); returns the workgroup total.
+fn scan_partial(lid: u32) -> u32 {
+    for (var offset = 1u; offset < WORKGROUP; offset = offset * 2u) {
+        workgroupBarrier();
+        var add = 0u;
+        if (lid >= offset) {
+            add = partial[lid - offset];
+        }
+        workgroupBarrier();
+        partial[lid] = partial[lid] + add;
+    }
+    workgroupBarrier();
+    let inclusive = partial[lid];
+    let total = partial[WORKGROUP - 1u];
+    workgroupBarrier();
+    partial[lid] = inclusive;
+    return total;
+}
+
+@compute @workgroup_size(256)
+fn count_blocks(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_index) lid: u32) {
+    let block = block_index(wid);
+    if (block >= params.blocks) {
+        return; // uniform per workgroup: barriers stay in uniform control flow
+    }
+    let base = block * BLOCK + lid * PER_THREAD;
+    var n = 0u;
+    for (var k = 0u; k < PER_THREAD; k++) {
+        n += matches(base + k);
+    }
+    partial[lid] = n;
+    let total = scan_partial(lid);
+    if (lid == 0u) {
+        block_sums[block] = total;
+    }
+}
+
+@compute @workgroup_size(256)
+fn scan_blocks(@builtin(local_invocation_index) lid: u32) {
+    // One workgroup walks the block sums in tiles of 1024, carrying the running total.
+    var carry = 0u;
+    let tiles = (params.blocks + BLOCK - 1u) / BLOCK;
+    for (var tile = 0u; tile < tiles; tile++) {
+        let base = tile * BLOCK + lid * PER_THREAD;
+        var prefix: array<u32, 4>;
+        var n = 0u;
+        for (var k = 0u; k < PER_THREAD; k++) {
+            var v = 0u;
+            if (base + k < params.blocks) {
+                v = block_sums[base + k];
+            }
+            prefix[k] = n;
+            n += v;
+        }
+        partial[lid] = n;
+        let total = scan_partial(lid);
+        let before = partial[lid] - n + carry;
+        for (var k = 0u; k < PER_THREAD; k++) {
+            if (base + k < params.blocks) {
+                block_sums[base + k] = before + prefix[k];
+            }
+        }
+        carry += total;
+        workgroupBarrier();
+    }
+    if (lid == 0u) {
+        block_sums[params.blocks] = carry;
+    }
+}
+
+@compute @workgroup_size(256)
+fn scatter(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_index) lid: u32) {
+    let block = block_index(wid);
+    if (block >= params.blocks) {
+        return;
+    }
+    let base = block * BLOCK + lid * PER_THREAD;
+    var n = 0u;
+    for (var k = 0u; k < PER_THREAD; k++) {
+        n += matches(base + k);
+    }
+    partial[lid] = n;
+    scan_partial(lid);
+    var out = block_sums[block] + partial[lid] - n;
+    for (var k = 0u; k < PER_THREAD; k++) {
+        if (matches(base + k) == 1u) {
+            ids[out] = base + k;
+            out += 1u;
+        }
+    }
+}

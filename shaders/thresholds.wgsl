@@ -1,0 +1,113 @@
+// thresholds: the α value (a squared radius) of every triangle and edge.
+// CPU mirror: alphashade-core `filtration::{triangle_values, edge_values}` — keep the
+// arithmetic line for line the same (same operations, same order) so that an adapter without
+// contraction (lavapipe) gives bit-identical values.
+//
+// `real` is f64 where the adapter has SHADER_F64, else f32 on re-centred, rescaled
+// coordinates (the host rewrites the alias). A value whose determinant or Gabriel dot product
+// is ill-conditioned is flagged; the CPU recomputes exactly those.
+alias real = f64;
+
+const ILL_CONDITIONED_RATIO = 0.0009765625; // 2^-10, as geometry::ILL_CONDITIONED_RATIO
+// f64 sees the input doubles exactly; the f32 tier's coordinates are rounded (by up to 2^-24
+// on [-1, 1]²), which moves a flat triangle's determinant by ~2^-23 · Σ|components|: the host
+// sets this to 1e-3 there, flagging every triangle whose value that rounding could move by
+// more than ~1e-4.
+const INPUT_ROUNDING = 0.0;
+const NONE = 0xffffffffu;
+const WORKGROUP = 256u;
+
+struct Params {
+    count: u32,
+    grid_width: u32,
+    _pad0: u32,
+    _pad1: u32,
+}
+
+@group(0) @binding(0) var<uniform> params: Params;
+@group(0) @binding(1) var<storage, read> points: array<vec2<real>>;
+@group(0) @binding(2) var<storage, read> triangles: array<u32>;      // 3 per triangle, CCW
+@group(0) @binding(3) var<storage, read> edges: array<u32>;          // 2 per edge
+@group(0) @binding(4) var<storage, read> edge_triangles: array<u32>; // 2 per edge, NONE = outer
+@group(0) @binding(5) var<storage, read_write> triangle_value: array<real>;
+@group(0) @binding(6) var<storage, read_write> edge_value: array<real>;
+@group(0) @binding(7) var<storage, read_write> flags: array<u32>;    // 1: refine on the CPU
+
+fn element(wid: vec3<u32>, lid: u32) -> u32 {
+    // 2-D dispatch: more than 65 535 workgroups are laid out in rows of grid_width.
+    return (wid.x + wid.y * params.grid_width) * WORKGROUP + lid;
+}
+
+fn squared_distance(p: vec2<real>, q: vec2<real>) -> real {
+    let dx = q.x - p.x;
+    let dy = q.y - p.y;
+    return dx * dx + dy * dy;
+}
+
+@compute @workgroup_size(256)
+fn triangle_thresholds(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_index) lid: u32) {
+    let t = element(wid, lid);
+    if (t >= params.count) {
+        return;
+    }
+    let a = points[triangles[3u * t]];
+    let b = points[triangles[3u * t + 1u]];
+    let c = points[triangles[3u * t + 2u]];
+    let ux = b.x - a.x;
+    let uy = b.y - a.y;
+    let vx = c.x - a.x;
+    let vy = c.y - a.y;
+    let l = ux * vy;
+    let r = uy * vx;
+    let det = l - r;
+    let refine = abs(det) < real(ILL_CONDITIONED_RATIO) * (abs(l) + abs(r))
+        || abs(det) < real(INPUT_ROUNDING) * (abs(ux) + abs(uy) + abs(vx) + abs(vy));
+    let ab = squared_distance(a, b);
+    let bc = squared_distance(b, c);
+    let ca = squared_distance(c, a);
+    let two_d = real(2.0) * det;
+    triangle_value[t] = (ab * bc / two_d) * (ca / two_d);
+    flags[t] = select(0u, 1u, refine);
+}
+
+@compute @workgroup_size(256)
+fn edge_thresholds(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_index) lid: u32) {
+    let e = element(wid, lid);
+    if (e >= params.count) {
+        return;
+    }
+    let ia = edges[2u * e];
+    let ib = edges[2u * e + 1u];
+    let a = points[ia];
+    let b = points[ib];
+    var attached = false;
+    var value = real(0.0);
+    var refine = false;
+    for (var side = 0u; side < 2u; side++) {
+        let t = edge_triangles[2u * e + side];
+        if (t == NONE) {
+            continue;
+        }
+        // The corner that is neither endpoint (u32 arithmetic wraps and comes back).
+        let opposite = triangles[3u * t] + triangles[3u * t + 1u] + triangles[3u * t + 2u] - ia - ib;
+        let c = points[opposite];
+        let px = a.x - c.x;
+        let py = a.y - c.y;
+        let qx = b.x - c.x;
+        let qy = b.y - c.y;
+        let s = px * qx;
+        let u = py * qy;
+        let dot = s + u;
+        if (abs(dot) < real(ILL_CONDITIONED_RATIO) * (abs(s) + abs(u))) {
+            refine = true;
+        } else if (dot < real(0.0)) {
+            value = select(triangle_value[t], min(value, triangle_value[t]), attached);
+            attached = true;
+        }
+    }
+    if (!attached) {
+        value = squared_distance(a, b) / real(4.0);
+    }
+    edge_value[e] = value;
+    flags[e] = select(0u, 1u, refine);
+}

@@ -1,0 +1,250 @@
+//! The GPU pipeline against the CPU reference, kernel by kernel and end to end, on whatever
+//! adapter is present (lavapipe in CI). A missing adapter is a visible state: the tests say
+//! so and pass, unless `ALPHASHADE_REQUIRE_GPU=1` (CI sets it), where it is a failure.
+#![cfg(feature = "gpu")]
+
+mod support;
+
+use std::collections::HashMap;
+use std::sync::OnceLock;
+
+use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, Precision};
+use alphashade::{Alpha, AlphaShape, Class, Mode, Triangulation};
+
+fn context(force_f32: bool) -> Option<GpuContext> {
+    static F64: OnceLock<Option<GpuContext>> = OnceLock::new();
+    static F32: OnceLock<Option<GpuContext>> = OnceLock::new();
+    let cell = if force_f32 { &F32 } else { &F64 };
+    cell.get_or_init(|| {
+        let required = std::env::var("ALPHASHADE_REQUIRE_GPU").is_ok_and(|v| v == "1");
+        match GpuContext::new(&ContextOptions {
+            force_f32,
+            ..Default::default()
+        }) {
+            Ok(ctx) => {
+                eprintln!(
+                    "GPU tests on: {} ({:?} tier)",
+                    ctx.adapter_name(),
+                    ctx.precision()
+                );
+                Some(ctx)
+            }
+            Err(e) if required => panic!("ALPHASHADE_REQUIRE_GPU=1 but {e}"),
+            Err(e) => {
+                eprintln!(
+                    "GPU tests NOT RUN: {e} (set ALPHASHADE_REQUIRE_GPU=1 to make this a failure)"
+                );
+                None
+            }
+        }
+    })
+    .clone()
+}
+
+/// Point sets of odd sizes and degenerate kinds.
+fn inputs() -> Vec<(String, Vec<[f64; 2]>)> {
+    let mut out: Vec<(String, Vec<[f64; 2]>)> = [1usize, 2, 3, 4, 255, 257, 1000, 15_071]
+        .iter()
+        .map(|&n| {
+            (
+                format!("uniform_{n}"),
+                alphashade::generate::uniform(n, n as u64),
+            )
+        })
+        .collect();
+    out.push((
+        "grid".into(),
+        (0..900)
+            .map(|i| [(i % 30) as f64, (i / 30) as f64])
+            .collect(),
+    ));
+    out.push((
+        "collinear".into(),
+        (0..50).map(|i| [i as f64, 2.0 * i as f64 + 1.0]).collect(),
+    ));
+    let mut dups = alphashade::generate::uniform(300, 2);
+    dups.extend_from_within(0..100);
+    out.push(("duplicates".into(), dups));
+    // Hull slivers: points on a slightly bulging arc (near-collinear triangles).
+    out.push((
+        "slivers".into(),
+        (0..3000)
+            .map(|i| {
+                let x = i as f64 / 3000.0;
+                [x, 1e-9 * x * (1.0 - x)]
+            })
+            .chain([[0.5, 0.3]])
+            .collect(),
+    ));
+    out.push((
+        "offset_1e6".into(),
+        alphashade::generate::uniform(2000, 7)
+            .iter()
+            .map(|p| [p[0] + 1e6, p[1] + 1e6])
+            .collect(),
+    ));
+    out
+}
+
+fn exact_adapter(ctx: &GpuContext) -> bool {
+    // lavapipe does not contract a·b + c: its f64 values are the CPU's bit for bit.
+    ctx.precision() == Precision::F64 && ctx.adapter_name().contains("llvmpipe")
+}
+
+fn assert_values_equal(name: &str, ctx: &GpuContext, cpu: &[f64], gpu: &[f64]) {
+    assert_eq!(cpu.len(), gpu.len(), "{name}");
+    for (i, (a, b)) in cpu.iter().zip(gpu).enumerate() {
+        if exact_adapter(ctx) {
+            assert_eq!(a.to_bits(), b.to_bits(), "{name}[{i}]: cpu {a:e} gpu {b:e}");
+        } else {
+            assert!(
+                (a - b).abs() <= 8.0 * f64::EPSILON * a.abs(),
+                "{name}[{i}]: cpu {a:e} gpu {b:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn every_shader_validates_with_the_capabilities_requested() {
+    for (name, source) in alphashade::gpu::SHADERS {
+        for (precision, caps) in [
+            (Precision::F64, naga::valid::Capabilities::FLOAT64),
+            (Precision::F32, naga::valid::Capabilities::empty()),
+        ] {
+            let text = alphashade::gpu::kernel::shader_source(source, precision);
+            let module = naga::front::wgsl::parse_str(&text)
+                .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&text)));
+            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps)
+                .validate(&module)
+                .unwrap_or_else(|e| panic!("{name} ({precision:?}): {}", e.emit_to_string(&text)));
+        }
+    }
+}
+
+#[test]
+fn thresholds_equal_the_cpu_filtration() {
+    let Some(ctx) = context(false) else { return };
+    for (name, points) in inputs() {
+        let cpu = AlphaShape::new(&points).unwrap();
+        let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+        assert_values_equal(
+            &name,
+            &ctx,
+            cpu.filtration().triangle_squared(),
+            gpu.filtration().triangle_squared(),
+        );
+        assert_values_equal(
+            &name,
+            &ctx,
+            cpu.filtration().edge_squared(),
+            gpu.filtration().edge_squared(),
+        );
+        if name == "slivers" {
+            assert!(gpu.refined().0 > 0, "slivers must be flagged and refined");
+        }
+    }
+}
+
+#[test]
+fn classify_and_compact_equal_the_cpu() {
+    let Some(ctx) = context(false) else { return };
+    for (name, points) in inputs() {
+        let cpu = AlphaShape::new(&points).unwrap();
+        let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+        let spectrum = cpu.spectrum(Mode::General);
+        let mut radii: Vec<f64> = spectrum
+            .iter()
+            .step_by((spectrum.len() / 5).max(1))
+            .copied()
+            .collect();
+        radii.extend([0.0, f64::INFINITY]);
+        for r in radii {
+            for mode in [Mode::General, Mode::Regularized] {
+                let alpha = Alpha::radius(r).unwrap();
+                let c = cpu.classify(alpha, mode);
+                assert_eq!(
+                    c,
+                    gpu.classify(alpha, mode).unwrap(),
+                    "{name} r={r} {mode:?}"
+                );
+                let want: Vec<u32> = (0..c.edges.len() as u32)
+                    .filter(|&e| c.edges[e as usize] == Class::Regular)
+                    .collect();
+                assert_eq!(
+                    want,
+                    gpu.regular_edge_ids(alpha, mode).unwrap(),
+                    "{name} r={r} compact"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn every_golden_shape_matches_on_the_gpu() {
+    let Some(ctx) = context(false) else { return };
+    let mut families: HashMap<String, (Vec<[f64; 2]>, AlphaShape, GpuAlphaShape)> = HashMap::new();
+    for case in support::shape_cases() {
+        let (points, cpu, gpu) = families.entry(case.dataset.clone()).or_insert_with(|| {
+            let p = support::load_points(&case.dataset);
+            let cpu = AlphaShape::new(&p).unwrap();
+            let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&p).unwrap()).unwrap();
+            (p, cpu, gpu)
+        });
+        let alpha = Alpha::radius(case.radius).unwrap();
+        let shape = gpu.at(alpha, case.mode).unwrap();
+        assert_eq!(
+            shape,
+            cpu.at(alpha, case.mode),
+            "{}: GPU and CPU shapes differ",
+            case.name
+        );
+        let t = gpu.triangulation();
+        let d = support::shape_diffs(
+            &shape,
+            t.unique_points(),
+            t.duplicate_groups(),
+            points,
+            &case.golden,
+        );
+        assert!(d.is_empty(), "{}: {d:?}", case.name);
+    }
+}
+
+#[test]
+fn f32_tier_agrees_with_f64_away_from_ties() {
+    let Some(ctx) = context(true) else { return };
+    assert_eq!(ctx.precision(), Precision::F32);
+    for (name, points) in inputs() {
+        let cpu = AlphaShape::new(&points).unwrap();
+        let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+        // The f32 tier's documented tolerance (see `Precision::F32`): 1e-3 relative here.
+        let f = (cpu.filtration(), gpu.filtration());
+        for (a, b) in
+            f.0.triangle_squared()
+                .iter()
+                .zip(f.1.triangle_squared())
+                .chain(f.0.edge_squared().iter().zip(f.1.edge_squared()))
+        {
+            assert!((a - b).abs() <= 1e-3 * a.abs(), "{name}: {a:e} vs {b:e}");
+        }
+        // Classification is identical at radii in the middle of wide gaps of the spectrum.
+        let s = cpu.spectrum(Mode::General);
+        for w in s
+            .windows(2)
+            .filter(|w| w[1] > w[0] * 1.01)
+            .step_by(3)
+            .take(6)
+        {
+            let alpha = Alpha::radius(0.5 * (w[0] + w[1])).unwrap();
+            for mode in [Mode::General, Mode::Regularized] {
+                assert_eq!(
+                    cpu.classify(alpha, mode),
+                    gpu.classify(alpha, mode).unwrap(),
+                    "{name} {mode:?}"
+                );
+            }
+        }
+    }
+}
