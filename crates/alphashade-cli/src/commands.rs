@@ -3,9 +3,10 @@
 use std::io::Write;
 use std::path::PathBuf;
 
+use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
 use alphashade::io::read::{read_points_file, InputFormat};
 use alphashade::io::write::{write_file_atomically, write_shape, OutputFormat, ShapeDocument};
-use alphashade::{Alpha, AlphaShape, Mode};
+use alphashade::{topology, Alpha, AlphaShape, Mode};
 use clap::{ArgGroup, Args, ValueEnum};
 use serde_json::json;
 
@@ -96,18 +97,97 @@ pub struct SpectrumArgs {
     pub output: Option<PathBuf>,
 }
 
-/// The backend that will run: the GPU pipeline is not part of this build yet, so `gpu`
-/// is unavailable and `auto` is the CPU.
-fn resolve_backend(b: Backend) -> Result<&'static str, Failure> {
-    match b {
-        Backend::Gpu => Err(Failure::Backend(
-            "the gpu backend is unavailable: this build has no GPU pipeline (use --backend cpu or auto)".into(),
-        )),
-        Backend::Auto | Backend::Cpu => Ok("cpu"),
+/// The filtration on the engine that computed it (one per process: its size does not matter).
+#[allow(clippy::large_enum_variant)]
+enum Family {
+    Cpu(AlphaShape),
+    Gpu(GpuAlphaShape),
+}
+
+impl Family {
+    /// Builds the filtration on the backend asked for. `auto` takes a hardware GPU when there
+    /// is one and otherwise the CPU (a software rasterizer such as lavapipe is correct but no
+    /// faster than the CPU path: ask for it with `--backend gpu`), saying so in one line.
+    fn build(points: &[[f64; 2]], backend: Backend) -> Result<Family, Failure> {
+        let triangulation = alphashade::Triangulation::new(points)?;
+        if backend == Backend::Cpu {
+            return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
+        }
+        let ctx = match (GpuContext::new(&ContextOptions::default()), backend) {
+            (Ok(ctx), Backend::Gpu) => ctx,
+            (Ok(ctx), _) if !ctx.is_software() => ctx,
+            (Ok(ctx), _) => {
+                eprintln!(
+                    "alphashade: only a software GPU adapter ({}): using the CPU (--backend gpu uses it anyway)",
+                    ctx.adapter_name()
+                );
+                return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
+            }
+            (Err(e), Backend::Gpu) => return Err(Failure::Backend(e.to_string())),
+            (Err(e), _) => {
+                eprintln!("alphashade: {e}: using the CPU");
+                return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
+            }
+        };
+        match GpuAlphaShape::new(&ctx, triangulation.clone()) {
+            Ok(gpu) => Ok(Family::Gpu(gpu)),
+            Err(e) if backend == Backend::Gpu => Err(gpu_failure(e)),
+            Err(e) => {
+                eprintln!("alphashade: the GPU failed ({e}): using the CPU");
+                Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)))
+            }
+        }
+    }
+
+    fn triangulation(&self) -> &alphashade::Triangulation {
+        match self {
+            Family::Cpu(f) => f.triangulation(),
+            Family::Gpu(f) => f.triangulation(),
+        }
+    }
+
+    fn filtration(&self) -> &alphashade::Filtration {
+        match self {
+            Family::Cpu(f) => f.filtration(),
+            Family::Gpu(f) => f.filtration(),
+        }
+    }
+
+    fn at(&self, alpha: Alpha, mode: Mode) -> Result<alphashade::Shape, Failure> {
+        match self {
+            Family::Cpu(f) => Ok(f.at(alpha, mode)),
+            Family::Gpu(f) => f.at(alpha, mode).map_err(gpu_failure),
+        }
+    }
+
+    fn backend(&self) -> &'static str {
+        match self {
+            Family::Cpu(_) => "cpu",
+            Family::Gpu(_) => "gpu",
+        }
+    }
+
+    fn adapter(&self) -> Option<String> {
+        match self {
+            Family::Cpu(_) => None,
+            Family::Gpu(f) => Some(f.context().adapter_name()),
+        }
     }
 }
 
-fn alpha_of(args: &ShapeArgs, family: &AlphaShape) -> Result<Alpha, Failure> {
+/// A GPU that is missing or too small is "backend unavailable" (exit 3); anything else it
+/// reports is a bug of ours (exit 1).
+fn gpu_failure(e: GpuError) -> Failure {
+    match e {
+        GpuError::NoAdapter(_)
+        | GpuError::RequestDevice(_)
+        | GpuError::OutOfMemory(_)
+        | GpuError::TooLarge(_) => Failure::Backend(e.to_string()),
+        GpuError::Validation(_) | GpuError::Wait(_) => Failure::Internal(e.to_string()),
+    }
+}
+
+fn alpha_of(args: &ShapeArgs, family: &Family) -> Result<Alpha, Failure> {
     let a = if let Some(r) = args.alpha {
         Alpha::radius(r)
     } else if let Some(a) = args.alpha_squared {
@@ -124,12 +204,13 @@ fn alpha_of(args: &ShapeArgs, family: &AlphaShape) -> Result<Alpha, Failure> {
     Ok(a?)
 }
 
-fn auto_alpha(spec: &str, family: &AlphaShape) -> Result<Alpha, Failure> {
+fn auto_alpha(spec: &str, family: &Family) -> Result<Alpha, Failure> {
+    let (t, f) = (family.triangulation(), family.filtration());
     let found = match spec {
-        "one-region" => family.optimal_alpha().one_region,
-        "all-points" => family.optimal_alpha().all_points,
+        "one-region" => topology::optimal_alpha(t, f).one_region,
+        "all-points" => topology::optimal_alpha(t, f).all_points,
         _ => match spec.strip_prefix("components=").map(str::parse::<usize>) {
-            Some(Ok(k)) if k >= 1 => family.optimal_alpha_for_components(k),
+            Some(Ok(k)) if k >= 1 => topology::optimal_alpha_for_components(t, f, k),
             _ => {
                 return Err(Failure::User(format!(
                     "--auto {spec}: expected one-region, all-points or components=K (K ≥ 1)"
@@ -175,18 +256,18 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
         (None, Some(path)) => OutputFormat::from_path(path).unwrap_or(OutputFormat::Json),
         (None, None) => OutputFormat::Json,
     };
-    let backend = resolve_backend(args.backend)?;
     let points = read_points_file(&args.input.input, args.input.input_format)?;
-    let family = AlphaShape::new(&points)?;
+    let family = Family::build(&points, args.backend)?;
     let alpha = alpha_of(&args, &family)?;
-    let shape = family.at(alpha, args.mode);
+    let shape = family.at(alpha, args.mode)?;
+    let adapter = family.adapter();
     let doc = ShapeDocument {
         shape: &shape,
         points: &points,
         unique_points: family.triangulation().unique_points(),
         duplicates: family.triangulation().duplicate_groups(),
-        backend,
-        adapter: None,
+        backend: family.backend(),
+        adapter: adapter.as_deref(),
     };
     emit(&args.output, &args.input.input, |w| {
         write_shape(&doc, format, w)
@@ -200,18 +281,19 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
             args.format
         )));
     }
-    let _backend = resolve_backend(args.backend)?;
     let points = read_points_file(&args.input.input, args.input.input_format)?;
-    let family = AlphaShape::new(&points)?;
-    let values = family.spectrum(args.mode);
-    let persistence: Vec<_> = family
-        .persistence()
+    let family = Family::build(&points, args.backend)?;
+    let (t, f) = (family.triangulation(), family.filtration());
+    let values = f.spectrum(args.mode);
+    let persistence: Vec<_> = topology::persistence(t, f)
         .iter()
         .map(|p| json!({"dim": p.dimension, "birth": p.birth, "death": p.death}))
         .collect();
-    let optimal = family.optimal_alpha();
+    let optimal = topology::optimal_alpha(t, f);
     let doc = json!({
         "mode": args.mode.name(),
+        "backend": family.backend(),
+        "adapter": family.adapter(),
         "values": values,
         "persistence": persistence,
         "optimal": {

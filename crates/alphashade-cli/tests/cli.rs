@@ -315,19 +315,33 @@ fn never_overwrites_the_input_and_demanded_gpu_is_exit_3() {
     assert!(stderr(&o).contains("overwrite"));
     assert_eq!(std::fs::read_to_string(&input).unwrap(), "0 0\n1 0\n0 1\n");
 
+    // A demanded GPU that is not there: exit 3, nothing written.
     let out = dir.path().join("s.json");
-    let o = run(&[
-        "shape",
-        input.to_str().unwrap(),
-        "--alpha",
-        "1",
-        "--backend",
-        "gpu",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
+    let o = bin()
+        .args([
+            "shape",
+            input.to_str().unwrap(),
+            "--alpha",
+            "1",
+            "--backend",
+            "gpu",
+            "-o",
+            out.to_str().unwrap(),
+        ])
+        .env("ALPHASHADE_ADAPTER", "no adapter has this name")
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(stderr(&o).contains("no GPU adapter"), "{}", stderr(&o));
     assert!(!out.exists());
+    // With auto, the CPU answers and says so in one line.
+    let o = bin()
+        .args(["shape", input.to_str().unwrap(), "--alpha", "1"])
+        .env("ALPHASHADE_ADAPTER", "no adapter has this name")
+        .output()
+        .unwrap();
+    assert_eq!(json_of(&o)["backend"], "cpu");
+    assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
 }
 
 #[test]
@@ -341,4 +355,50 @@ fn bench_prints_the_stage_table() {
         assert!(text.contains(col), "{col}");
     }
     assert!(text.lines().any(|l| l.trim_start().starts_with("3000 ")));
+}
+
+/// `--backend gpu` and `--backend cpu` give byte-identical lists and polygons on every golden
+/// case (GPU tests need an adapter: see `tests/gpu.rs` for the ALPHASHADE_REQUIRE_GPU rule).
+#[test]
+fn gpu_and_cpu_backends_are_byte_identical_on_every_golden() {
+    let required = std::env::var("ALPHASHADE_REQUIRE_GPU").is_ok_and(|v| v == "1");
+    for case in support::shape_cases() {
+        let args = |backend: &str| {
+            run(&[
+                "shape",
+                &data(&case.dataset),
+                "--alpha",
+                case.golden["R_str"].as_str().unwrap(),
+                "--mode",
+                case.mode.name(),
+                "--backend",
+                backend,
+            ])
+        };
+        let gpu = args("gpu");
+        if gpu.status.code() == Some(3) && !required {
+            eprintln!("GPU CLI test NOT RUN: {}", stderr(&gpu));
+            return;
+        }
+        let (g, c) = (json_of(&gpu), json_of(&args("cpu")));
+        assert_eq!(g["backend"], "gpu");
+        assert!(g["adapter"].is_string());
+        for field in [
+            "triangles",
+            "regular_edges",
+            "singular_edges",
+            "singular_vertices",
+            "polygons",
+            "area",
+            "perimeter",
+            "betti",
+        ] {
+            assert_eq!(
+                serde_json::to_string(&g[field]).unwrap(),
+                serde_json::to_string(&c[field]).unwrap(),
+                "{}: {field}",
+                case.name
+            );
+        }
+    }
 }

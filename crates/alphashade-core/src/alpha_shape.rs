@@ -5,7 +5,7 @@
 use crate::alpha::Alpha;
 use crate::classification::{Classification, Mode};
 use crate::error::Result;
-use crate::filtration::{Filtration, Simplex};
+use crate::filtration::Filtration;
 use crate::shape::Shape;
 use crate::topology::{self, OptimalAlpha, PersistencePair};
 use crate::triangulation::Triangulation;
@@ -72,19 +72,7 @@ impl AlphaShape {
     /// as the two triangles of a cocircular square, come out of the circumradius formula as
     /// neighbouring doubles).
     pub fn spectrum(&self, mode: Mode) -> Vec<f64> {
-        let mut squared: Vec<f64> = self
-            .filtration
-            .order()
-            .iter()
-            .filter(|(v, s)| {
-                *v > 0.0 && (mode == Mode::General || matches!(s, Simplex::Triangle(_)))
-            })
-            .map(|&(v, _)| v)
-            .collect();
-        squared.dedup_by(|b, a| *b <= *a * (1.0 + 4.0 * f64::EPSILON));
-        let mut radii: Vec<f64> = squared.into_iter().map(f64::sqrt).collect();
-        radii.dedup();
-        radii
+        self.filtration.spectrum(mode)
     }
 
     /// Persistence pairs (dimensions 0 and 1) of the GENERAL filtration, as radii.

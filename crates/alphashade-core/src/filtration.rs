@@ -131,6 +131,26 @@ impl Filtration {
         })
     }
 
+    /// The ascending distinct positive critical **radii** at which the shape in `mode`
+    /// changes: GENERAL, the triangle and edge values; REGULARIZED, the triangle values.
+    /// Values that differ by no more than 4 ulps are one value (exactly equal values, such
+    /// as the two triangles of a cocircular square, come out of the circumradius formula as
+    /// neighbouring doubles).
+    pub fn spectrum(&self, mode: crate::Mode) -> Vec<f64> {
+        let mut squared: Vec<f64> = self
+            .order()
+            .iter()
+            .filter(|(v, s)| {
+                *v > 0.0 && (mode == crate::Mode::General || matches!(s, Simplex::Triangle(_)))
+            })
+            .map(|&(v, _)| v)
+            .collect();
+        squared.dedup_by(|b, a| *b <= *a * (1.0 + 4.0 * f64::EPSILON));
+        let mut radii: Vec<f64> = squared.into_iter().map(f64::sqrt).collect();
+        radii.dedup();
+        radii
+    }
+
     /// Heap memory held, in bytes (the order only once it was asked for).
     pub fn heap_bytes(&self) -> usize {
         (self.triangle_squared.capacity()
