@@ -1,13 +1,15 @@
 // compact: the ids of the simplices of one class, in ascending order, for a small readback
-// (e.g. only the regular edges of a new α). Reduce-then-scan over blocks of 1024: no
+// (e.g. only the regular edges of a new α). Reduce-then-scan over blocks of 4096: no
 // decoupled look-back, no spin waits, no subgroup operations (portable to lavapipe's
 // subgroup of 8 and to any driver). CPU mirror: `compact::compact_cpu`.
 //   count_blocks   → block_sums[b] = number of matches in block b
 //   scan_blocks    → exclusive prefix of block_sums in place (one workgroup), total at [n]
 //   scatter        → ids[offset + rank] = element id
 const WORKGROUP = 256u;
-const PER_THREAD = 4u;
-const BLOCK = 1024u; // WORKGROUP * PER_THREAD
+// 16 elements a thread: few workgroups, so few barriers (they are what software
+// rasterizers pay most for).
+const PER_THREAD = 16u;
+const BLOCK = 4096u; // WORKGROUP * PER_THREAD
 
 struct Params {
     count: u32,       // elements
@@ -22,6 +24,7 @@ struct Params {
 @group(0) @binding(3) var<storage, read_write> ids: array<u32>;
 
 var<workgroup> partial: array<u32, 256>;
+var<workgroup> block_total: atomic<u32>;
 
 fn block_index(wid: vec3<u32>) -> u32 {
     return wid.x + wid.y * params.grid_width;
@@ -59,15 +62,19 @@ fn count_blocks(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation
     if (block >= params.blocks) {
         return; // uniform per workgroup: barriers stay in uniform control flow
     }
+    if (lid == 0u) {
+        atomicStore(&block_total, 0u);
+    }
+    workgroupBarrier();
     let base = block * BLOCK + lid * PER_THREAD;
     var n = 0u;
     for (var k = 0u; k < PER_THREAD; k++) {
         n += matches(base + k);
     }
-    partial[lid] = n;
-    let total = scan_partial(lid);
+    atomicAdd(&block_total, n); // a sum: its order does not matter
+    workgroupBarrier();
     if (lid == 0u) {
-        block_sums[block] = total;
+        block_sums[block] = atomicLoad(&block_total);
     }
 }
 
@@ -78,7 +85,7 @@ fn scan_blocks(@builtin(local_invocation_index) lid: u32) {
     let tiles = (params.blocks + BLOCK - 1u) / BLOCK;
     for (var tile = 0u; tile < tiles; tile++) {
         let base = tile * BLOCK + lid * PER_THREAD;
-        var prefix: array<u32, 4>;
+        var prefix: array<u32, 16>;
         var n = 0u;
         for (var k = 0u; k < PER_THREAD; k++) {
             var v = 0u;

@@ -248,3 +248,51 @@ fn f32_tier_agrees_with_f64_away_from_ties() {
         }
     }
 }
+
+#[test]
+fn radix_sort_is_a_stable_sort_on_odd_sizes() {
+    use alphashade::gpu::compact::Compact;
+    use alphashade::gpu::radix_sort::{sort_cpu, RadixSort};
+    use rand::{Rng, SeedableRng};
+    let Some(ctx) = context(false) else { return };
+    let (sort, scan) = (RadixSort::new(&ctx), Compact::new(&ctx));
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    // 300 007 pairs: 16 × 294 tile counts, more than one 4096-tile of the block scan.
+    for n in [1usize, 2, 3, 255, 257, 1023, 1024, 1025, 15_071, 300_007] {
+        for key_range in [4u32, 1 << 12, u32::MAX] {
+            let pairs: Vec<(u32, u32)> = (0..n as u32)
+                .map(|i| (rng.random_range(0..=key_range), i))
+                .collect();
+            let mut want = pairs.clone();
+            sort_cpu(&mut want);
+            assert_eq!(
+                sort.sort_pairs(&ctx, &scan, &pairs).unwrap(),
+                want,
+                "n={n} keys<={key_range}"
+            );
+        }
+    }
+}
+
+#[test]
+fn gpu_filtration_order_equals_the_cpu_order() {
+    let Some(ctx) = context(false) else { return };
+    for (name, points) in inputs() {
+        let cpu = AlphaShape::new(&points).unwrap();
+        let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+        gpu.sort_on_gpu().unwrap();
+        let (a, b) = (cpu.filtration().order(), gpu.filtration().order());
+        assert_eq!(a.len(), b.len(), "{name}");
+        assert!(
+            a.iter()
+                .zip(b)
+                .all(|(x, y)| x.0.to_bits() == y.0.to_bits() && x.1 == y.1),
+            "{name}: orders differ"
+        );
+        assert_eq!(
+            cpu.spectrum(Mode::General),
+            gpu.filtration().spectrum(Mode::General),
+            "{name}"
+        );
+    }
+}

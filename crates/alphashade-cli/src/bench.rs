@@ -32,6 +32,9 @@ pub struct BenchArgs {
     /// Also print the table as JSON lines.
     #[arg(long)]
     pub json: bool,
+    /// Also time the GPU pipeline's stages (needs an adapter; exit 3 without).
+    #[arg(long)]
+    pub gpu: bool,
 }
 
 fn parse_count(s: &str) -> Result<usize, Failure> {
@@ -86,6 +89,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         "MiB-heap",
         "MiB-peak"
     );
+    let mut gpu_stages: Vec<GpuRow> = Vec::new();
     let result = (|| -> Result<(), Failure> {
         for &n in &sizes {
             let points = alphashade::generate::uniform(n, args.seed);
@@ -173,10 +177,116 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
                 );
             }
             let _ = std::fs::remove_file(&path);
+            if args.gpu {
+                gpu_stages.push(gpu_row(
+                    &family,
+                    alpha,
+                    args.mode,
+                    args.queries,
+                    classify,
+                    new_alpha,
+                )?);
+            }
         }
         Ok(())
     })();
+    if result.is_ok() && args.gpu {
+        print_gpu_table(&sizes, &gpu_stages);
+    }
     let _ = std::fs::remove_dir_all(&dir);
     println!("(milliseconds; shape = lists + regions + polygons + Betti; new-α = classify + shape at another α, median; MiB-peak = process peak RSS so far)");
     result
+}
+
+/// GPU stage times for one size (milliseconds, wall clock around each stage with a wait for
+/// the device: no timestamp queries, so a stage includes its submit and read-back).
+struct GpuRow {
+    adapter: String,
+    upload_thresholds: f64,
+    sort: f64,
+    classify: f64,
+    classify_compact_read: f64,
+    shape: f64,
+    cpu_classify: f64,
+    cpu_new_alpha: f64,
+}
+
+fn gpu_row(
+    family: &AlphaShape,
+    alpha: Alpha,
+    mode: Mode,
+    queries: usize,
+    cpu_classify: f64,
+    cpu_new_alpha: f64,
+) -> Result<GpuRow, Failure> {
+    use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    let ctx =
+        GpuContext::new(&ContextOptions::default()).map_err(|e| Failure::Backend(e.to_string()))?;
+    let fail = |e: alphashade::gpu::GpuError| Failure::Internal(e.to_string());
+    let t = Instant::now();
+    let gpu = GpuAlphaShape::new(&ctx, family.triangulation().clone()).map_err(fail)?;
+    let upload_thresholds = ms(t);
+    let t = Instant::now();
+    gpu.sort_on_gpu().map_err(fail)?;
+    let sort = ms(t);
+    let mut c = Vec::new();
+    let mut ccr = Vec::new();
+    let mut sh = Vec::new();
+    // The first dispatch compiles the pipelines: warm up once.
+    gpu.regular_edge_ids(alpha, mode).map_err(fail)?;
+    for _ in 0..queries.max(1) {
+        let t = Instant::now();
+        gpu.classify_on_gpu(alpha, mode).map_err(fail)?;
+        gpu.wait().map_err(fail)?;
+        c.push(ms(t));
+        let t = Instant::now();
+        std::hint::black_box(gpu.regular_edge_ids(alpha, mode).map_err(fail)?);
+        ccr.push(ms(t));
+        let t = Instant::now();
+        std::hint::black_box(gpu.at(alpha, mode).map_err(fail)?);
+        sh.push(ms(t));
+    }
+    Ok(GpuRow {
+        adapter: ctx.adapter_name(),
+        upload_thresholds,
+        sort,
+        classify: median(c),
+        classify_compact_read: median(ccr),
+        shape: median(sh),
+        cpu_classify,
+        cpu_new_alpha,
+    })
+}
+
+fn print_gpu_table(sizes: &[usize], rows: &[GpuRow]) {
+    if let Some(first) = rows.first() {
+        println!(
+            "\nGPU pipeline on {} (milliseconds, medians)",
+            first.adapter
+        );
+    }
+    println!(
+        "{:>9} {:>14} {:>8} {:>9} {:>13} {:>9} {:>12} {:>11}",
+        "points",
+        "upload+thresh",
+        "sort",
+        "classify",
+        "class+edges",
+        "shape",
+        "cpu-classify",
+        "cpu-new-α"
+    );
+    for (n, r) in sizes.iter().zip(rows) {
+        println!(
+            "{n:>9} {:>14.1} {:>8.1} {:>9.2} {:>13.2} {:>9.1} {:>12.2} {:>11.1}",
+            r.upload_thresholds,
+            r.sort,
+            r.classify,
+            r.classify_compact_read,
+            r.shape,
+            r.cpu_classify,
+            r.cpu_new_alpha
+        );
+    }
+    println!("(class+edges = classify + compact + read back the regular edge ids: a new α for a host that needs the boundary)");
 }

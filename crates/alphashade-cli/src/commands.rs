@@ -283,6 +283,10 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
     }
     let points = read_points_file(&args.input.input, args.input.input_format)?;
     let family = Family::build(&points, args.backend)?;
+    if let Family::Gpu(gpu) = &family {
+        // The filtration order from the GPU radix sort (equal to the CPU's).
+        gpu.sort_on_gpu().map_err(gpu_failure)?;
+    }
     let (t, f) = (family.triangulation(), family.filtration());
     let values = f.spectrum(args.mode);
     let persistence: Vec<_> = topology::persistence(t, f)

@@ -151,6 +151,20 @@ impl Filtration {
         radii
     }
 
+    /// True once the order was computed (or installed).
+    pub fn is_sorted(&self) -> bool {
+        self.order.get().is_some()
+    }
+
+    /// Installs an order computed elsewhere (the GPU radix sort), which must equal what
+    /// [`Self::order`] would compute; ignored if the order is already known.
+    pub fn install_order(&self, order: Vec<(f64, Simplex)>) {
+        debug_assert!(order
+            .windows(2)
+            .all(|w| (w[0].0.to_bits(), w[0].1) <= (w[1].0.to_bits(), w[1].1)));
+        let _ = self.order.set(order);
+    }
+
     /// Heap memory held, in bytes (the order only once it was asked for).
     pub fn heap_bytes(&self) -> usize {
         (self.triangle_squared.capacity()

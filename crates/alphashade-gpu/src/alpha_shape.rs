@@ -10,6 +10,7 @@ use crate::compact::Compact;
 use crate::context::GpuContext;
 use crate::error::GpuError;
 use crate::kernel;
+use crate::radix_sort::RadixSort;
 use crate::resident::Resident;
 use crate::thresholds;
 
@@ -76,6 +77,24 @@ impl GpuAlphaShape {
         })
     }
 
+    /// Sorts the filtration on the GPU and installs the order in [`Self::filtration`] (so
+    /// the spectrum and persistence use it); a no-op if it is already sorted.
+    pub fn sort_on_gpu(&self) -> Result<(), GpuError> {
+        if self.filtration.is_sorted() {
+            return Ok(());
+        }
+        let order = self.ctx.scoped(|| {
+            RadixSort::new(&self.ctx).filtration_order(
+                &self.ctx,
+                &self.compact,
+                &self.resident,
+                &self.filtration,
+            )
+        })?;
+        self.filtration.install_order(order);
+        Ok(())
+    }
+
     /// The triangulation.
     pub fn triangulation(&self) -> &Triangulation {
         &self.triangulation
@@ -119,6 +138,12 @@ impl GpuAlphaShape {
         })
     }
 
+    /// Waits until the GPU has finished the submitted work (timing, or before a host reads the
+    /// resident buffers from another queue).
+    pub fn wait(&self) -> Result<(), GpuError> {
+        self.ctx.wait()
+    }
+
     /// The class of every simplex at `alpha`, classified on the GPU.
     pub fn classify(&self, alpha: Alpha, mode: Mode) -> Result<Classification, GpuError> {
         self.ctx.scoped(|| {
@@ -153,9 +178,12 @@ impl GpuAlphaShape {
     /// Only the ids of the regular (boundary) edges at `alpha`, ascending: one classification
     /// and a compaction on the GPU, and a read-back of just those ids.
     pub fn regular_edge_ids(&self, alpha: Alpha, mode: Mode) -> Result<Vec<u32>, GpuError> {
+        // Triangles and edges only: the vertices' classes are not needed for the boundary.
+        let [nt, ne, _] = self.counts();
+        let edges_only = [nt, ne, 0];
         self.ctx.scoped(|| {
             self.classify
-                .run(&self.ctx, &self.resident, self.counts(), alpha, mode)?;
+                .run(&self.ctx, &self.resident, edges_only, alpha, mode)?;
             self.compact.run(
                 &self.ctx,
                 &self.resident.edge_class,

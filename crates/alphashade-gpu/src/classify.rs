@@ -30,7 +30,8 @@ impl Classify {
         }
     }
 
-    /// Classifies every simplex at `alpha` (triangles first: edges and vertices read them).
+    /// Classifies the first `counts = [triangles, edges, vertices]` simplices at `alpha`
+    /// (triangles first: edges read them; a zero count skips that kind).
     pub fn run(
         &self,
         ctx: &GpuContext,
@@ -44,8 +45,7 @@ impl Classify {
         let params = |count: u32, grid_width: u32| -> Vec<u8> {
             let mut b = match ctx.precision() {
                 Precision::F64 => r2.to_le_bytes().to_vec(),
-                // f32 cannot hold every f64: round the radius up, never losing a simplex whose
-                // f32 value rounds to it.
+                // The nearest f32: the f32 tier is exact only away from ties (see Precision).
                 Precision::F32 => (r2 as f32).to_le_bytes().to_vec(),
             };
             for w in [count, grid_width, general, 0] {

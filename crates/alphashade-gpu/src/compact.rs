@@ -8,7 +8,7 @@ use crate::kernel;
 /// The source of the kernel.
 pub const SOURCE: &str = include_str!("../shaders/compact.wgsl");
 
-const BLOCK: u32 = 1024;
+const BLOCK: u32 = 4096;
 
 /// The CPU reference: ids `i` with `classes[i] == wanted`, ascending.
 pub fn compact_cpu(classes: &[u32], wanted: u32) -> Vec<u32> {
@@ -34,6 +34,22 @@ impl Compact {
             scan: kernel::pipeline(ctx, &module, "scan_blocks"),
             scatter: kernel::pipeline(ctx, &module, "scatter"),
         }
+    }
+
+    /// Exclusive prefix sum of the first `len` words of `buffer`, in place, the total written
+    /// at `[len]` (the radix sort's tile counts use this too).
+    pub fn scan_in_place(
+        &self,
+        ctx: &GpuContext,
+        buffer: &wgpu::Buffer,
+        len: u32,
+    ) -> Result<(), GpuError> {
+        let params = kernel::uniform(ctx, bytemuck::cast_slice(&[0, 1, 0, len]));
+        let bg = kernel::bind(ctx, &self.scan, &[(0, &params), (2, buffer)]);
+        kernel::submit(ctx, |pass| {
+            kernel::dispatch(pass, &self.scan, &bg, (1, 1, 1))
+        });
+        Ok(())
     }
 
     /// The ids of the first `count` entries of `classes` equal to `wanted`, ascending.
@@ -63,7 +79,7 @@ impl Compact {
             kernel::dispatch(pass, &self.scatter, &scatter_bg, grid);
         });
         // The total sits after the block offsets.
-        let total = kernel::read_back::<u32>(ctx, &sums, blocks as usize + 1)?[blocks as usize];
+        let total = kernel::read_back_at::<u32>(ctx, &sums, blocks as u64 * 4, 1)?[0];
         kernel::read_back(ctx, &ids, total as usize)
     }
 }

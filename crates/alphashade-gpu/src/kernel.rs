@@ -162,6 +162,16 @@ pub(crate) fn read_back<T: bytemuck::Pod>(
     buffer: &wgpu::Buffer,
     count: usize,
 ) -> Result<Vec<T>, GpuError> {
+    read_back_at(ctx, buffer, 0, count)
+}
+
+/// Copies `count` elements of `buffer` from byte `offset` (a multiple of 4) back to the CPU.
+pub(crate) fn read_back_at<T: bytemuck::Pod>(
+    ctx: &GpuContext,
+    buffer: &wgpu::Buffer,
+    offset: u64,
+    count: usize,
+) -> Result<Vec<T>, GpuError> {
     if count == 0 {
         return Ok(Vec::new());
     }
@@ -173,7 +183,7 @@ pub(crate) fn read_back<T: bytemuck::Pod>(
         mapped_at_creation: false,
     });
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    encoder.copy_buffer_to_buffer(buffer, 0, &staging, 0, size.next_multiple_of(4));
+    encoder.copy_buffer_to_buffer(buffer, offset, &staging, 0, size.next_multiple_of(4));
     ctx.queue.submit([encoder.finish()]);
     let status: Arc<Mutex<Option<Result<(), wgpu::BufferAsyncError>>>> = Arc::new(Mutex::new(None));
     let sink = status.clone();

@@ -1,8 +1,9 @@
 //! # alphashade-gpu — the WGSL compute pipeline
 //!
 //! The triangulation (built on the CPU by `alphashade-core`) is uploaded once; WGSL compute
-//! kernels evaluate the α value of every simplex (`thresholds`), classify every simplex at an
-//! α (`classify`) and compact the marked ones for a small read-back (`compact`). One Rust
+//! kernels evaluate the α value of every simplex (`thresholds`), sort the simplices into the
+//! filtration order (`radix_sort`), classify every simplex at an α (`classify`) and compact
+//! the marked ones for a small read-back (`compact`). One Rust
 //! module per kernel, named like its `.wgsl`; each kernel's CPU mirror lives in
 //! `alphashade-core` and the tests hold them equal.
 //!
@@ -22,6 +23,7 @@ pub mod compact;
 pub mod context;
 pub mod error;
 pub mod kernel;
+pub mod radix_sort;
 pub mod resident;
 pub mod thresholds;
 
@@ -31,8 +33,9 @@ pub use error::GpuError;
 pub use resident::Resident;
 
 /// Every kernel's WGSL source by file name, for validation and for hosts.
-pub const SHADERS: [(&str, &str); 3] = [
+pub const SHADERS: [(&str, &str); 4] = [
     ("thresholds.wgsl", thresholds::SOURCE),
+    ("radix_sort.wgsl", radix_sort::SOURCE),
     ("classify.wgsl", classify::SOURCE),
     ("compact.wgsl", compact::SOURCE),
 ];
