@@ -29,13 +29,17 @@ pub struct Polygon {
 }
 
 /// The region of each triangle ([`NONE`] when not interior) and the number of regions.
-/// Region ids follow the smallest triangle id in each region.
-pub fn regions(t: &Triangulation, interior: &[bool]) -> (Vec<u32>, usize) {
+/// Region ids follow the smallest triangle id in each region. `interior_edges[e]` is true
+/// for the INTERIOR edges (two interior triangles): the ones that join a region.
+pub fn regions(
+    t: &Triangulation,
+    interior: &[bool],
+    interior_edges: impl Iterator<Item = bool>,
+) -> (Vec<u32>, usize) {
     let mut sets = DisjointSets::new(t.triangles().len());
-    for sides in t.edge_triangles() {
-        let [a, b] = *sides;
-        if a != NONE && b != NONE && interior[a as usize] && interior[b as usize] {
-            sets.union(a, b);
+    for (sides, joins) in t.edge_triangles().iter().zip(interior_edges) {
+        if joins {
+            sets.union(sides[0], sides[1]);
         }
     }
     let mut label = vec![NONE; t.triangles().len()];

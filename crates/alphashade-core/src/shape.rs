@@ -149,7 +149,8 @@ impl Shape {
         // Regions and rings on one thread, Betti numbers and singular vertices on the other.
         let ((regions, polygons), (betti, singular_vertices)) = join(
             || {
-                let (region, regions) = polygons::regions(t, &interior);
+                let interior_edges = c.edges.iter().map(|&k| k == Class::Interior);
+                let (region, regions) = polygons::regions(t, &interior, interior_edges);
                 (
                     regions,
                     polygons::polygons(t, &region, regions, &edges.boundary),
