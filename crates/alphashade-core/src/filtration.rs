@@ -47,15 +47,7 @@ impl Filtration {
         let refined_triangles = triangle_values.iter().filter(|v| v.1).count();
         let triangle_squared: Vec<f64> = triangle_values.into_iter().map(|v| v.0).collect();
         let edge_squared = edge_values(t, &triangle_squared);
-        let (first, last) = vertex_intervals(t, &triangle_squared);
-        Filtration {
-            triangle_squared,
-            edge_squared,
-            vertex_first_triangle_squared: first,
-            vertex_last_triangle_squared: last,
-            refined_triangles,
-            order: OnceLock::new(),
-        }
+        Self::from_values(t, triangle_squared, edge_squared, refined_triangles)
     }
 
     /// A filtration from values computed elsewhere (the GPU `thresholds` kernel): the vertex

@@ -32,7 +32,6 @@ fn params(count: u32, grid_width: u32) -> [u32; 4] {
 /// Computes every value on the GPU into `r.triangle_value` / `r.edge_value`, refines the
 /// flagged ones on the CPU (and writes them back), and returns them.
 pub fn run(ctx: &GpuContext, t: &Triangulation, r: &Resident) -> Result<Values, GpuError> {
-    let precision = ctx.precision();
     let module = kernel::module(ctx, "thresholds", SOURCE);
     let tri_pipeline = kernel::pipeline(ctx, &module, "triangle_thresholds");
     let edge_pipeline = kernel::pipeline(ctx, &module, "edge_thresholds");
@@ -58,25 +57,11 @@ pub fn run(ctx: &GpuContext, t: &Triangulation, r: &Resident) -> Result<Values, 
     if n_tri > 0 {
         kernel::submit(ctx, |pass| kernel::dispatch(pass, &tri_pipeline, &bg, grid));
     }
-    let raw: Vec<u32> = kernel::read_back(
-        ctx,
-        &r.triangle_value,
-        n_tri as usize * (kernel::real_size(precision) / 4) as usize,
-    )?;
-    let mut triangle_squared = kernel::reals_from(&raw, precision, value_scale);
-    let tri_flags: Vec<u32> = kernel::read_back(ctx, &flags, n_tri as usize)?;
-    let mut refined_triangles = 0;
-    for (tri, &f) in tri_flags.iter().enumerate() {
-        if f != 0 {
-            triangle_squared[tri] = triangle_value(t, tri as u32).0;
-            refined_triangles += 1;
-        }
-    }
-    if refined_triangles > 0 {
-        // The edge pass reads the triangle values: give it the refined ones.
-        let bytes = kernel::real_bytes(triangle_squared.iter().copied(), precision, value_scale);
-        ctx.queue.write_buffer(&r.triangle_value, 0, &bytes);
-    }
+    let triangle_squared = refine(ctx, &r.triangle_value, &flags, n_tri, value_scale, |tri| {
+        triangle_value(t, tri as u32).0
+    })?;
+    let refined_triangles = triangle_squared.1;
+    let triangle_squared = triangle_squared.0;
 
     // Edges.
     let grid = kernel::grid(ctx, n_edge, WORKGROUP);
@@ -100,28 +85,43 @@ pub fn run(ctx: &GpuContext, t: &Triangulation, r: &Resident) -> Result<Values, 
             kernel::dispatch(pass, &edge_pipeline, &bg, grid)
         });
     }
-    let raw: Vec<u32> = kernel::read_back(
-        ctx,
-        &r.edge_value,
-        n_edge as usize * (kernel::real_size(precision) / 4) as usize,
-    )?;
-    let mut edge_squared = kernel::reals_from(&raw, precision, value_scale);
-    let edge_flags: Vec<u32> = kernel::read_back(ctx, &flags, n_edge as usize)?;
-    let mut refined_edges = 0;
-    for (e, &f) in edge_flags.iter().enumerate() {
-        if f != 0 {
-            edge_squared[e] = edge_value(t, &triangle_squared, e);
-            refined_edges += 1;
-        }
-    }
-    if refined_edges > 0 {
-        let bytes = kernel::real_bytes(edge_squared.iter().copied(), precision, value_scale);
-        ctx.queue.write_buffer(&r.edge_value, 0, &bytes);
-    }
+    let (edge_squared, refined_edges) =
+        refine(ctx, &r.edge_value, &flags, n_edge, value_scale, |e| {
+            edge_value(t, &triangle_squared, e)
+        })?;
     Ok(Values {
         triangle_squared,
         edge_squared,
         refined_triangles,
         refined_edges,
     })
+}
+
+/// Reads `count` values and their flags back, recomputes the flagged ones with `exact` (the
+/// CPU reference) and, if any, writes the corrected values back for the passes that read them.
+fn refine(
+    ctx: &GpuContext,
+    values: &wgpu::Buffer,
+    flags: &wgpu::Buffer,
+    count: u32,
+    value_scale: f64,
+    exact: impl Fn(usize) -> f64,
+) -> Result<(Vec<f64>, usize), GpuError> {
+    let precision = ctx.precision();
+    let words = count as usize * (kernel::real_size(precision) / 4) as usize;
+    let raw: Vec<u32> = kernel::read_back(ctx, values, words)?;
+    let mut out = kernel::reals_from(&raw, precision, value_scale);
+    let flagged: Vec<u32> = kernel::read_back(ctx, flags, count as usize)?;
+    let mut refined = 0;
+    for (i, &f) in flagged.iter().enumerate() {
+        if f != 0 {
+            out[i] = exact(i);
+            refined += 1;
+        }
+    }
+    if refined > 0 {
+        let bytes = kernel::real_bytes(out.iter().copied(), precision, value_scale);
+        ctx.queue.write_buffer(values, 0, &bytes);
+    }
+    Ok((out, refined))
 }
