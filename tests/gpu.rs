@@ -296,3 +296,46 @@ fn gpu_filtration_order_equals_the_cpu_order() {
         );
     }
 }
+
+#[test]
+fn bring_your_own_device() {
+    // A host (a game engine, eframe) creates the device itself, with its own limits; the
+    // library only borrows it.
+    let Some(ours) = context(false) else { return };
+    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
+    let adapters = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::VULKAN));
+    let Some(adapter) = adapters
+        .into_iter()
+        .find(|a| ours.adapter_name().starts_with(&a.get_info().name))
+    else {
+        panic!("the adapter of the test context is not enumerable");
+    };
+    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+        label: Some("host"),
+        required_features: wgpu::Features::empty(), // the host did not ask for f64
+        required_limits: wgpu::Limits::default(),
+        ..Default::default()
+    }))
+    .unwrap();
+    let ctx = GpuContext::from_device(&device, &queue, adapter.get_info());
+    assert_eq!(ctx.precision(), Precision::F32);
+    let points = alphashade::generate::annulus(3000, 0.5, 1.0, 4);
+    let cpu = AlphaShape::new(&points).unwrap();
+    let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    let alpha = Alpha::radius(0.06).unwrap();
+    let (a, b) = (
+        cpu.at(alpha, Mode::Regularized),
+        gpu.at(alpha, Mode::Regularized).unwrap(),
+    );
+    assert_eq!(
+        (a.regions, a.holes(), a.betti),
+        (b.regions, b.holes(), b.betti)
+    );
+    assert_eq!(a.triangles, b.triangles);
+    // The classes stay in the host's buffers for drawing: no read-back needed.
+    gpu.classify_on_gpu(alpha, Mode::Regularized).unwrap();
+    gpu.wait().unwrap();
+    assert!(
+        gpu.resident().triangle_class.size() >= 4 * cpu.triangulation().triangles().len() as u64
+    );
+}

@@ -332,3 +332,27 @@ fn lattice_holes_and_pinches() {
     check_rings(&s, &pts);
     assert_eq!((s.regions, s.holes(), s.betti), (2, 0, [1, 1]));
 }
+
+#[test]
+fn betti_curve_matches_the_shapes_along_the_spectrum() {
+    for (name, points) in point_sets() {
+        let family = AlphaShape::new(&points).unwrap();
+        let curve = alphashade::topology::betti_curve(family.triangulation(), family.filtration());
+        assert_eq!(
+            curve.len(),
+            family.spectrum(Mode::General).len() + 1,
+            "{name}"
+        );
+        for &(r, b0, b1) in curve.iter().step_by(curve.len() / 40 + 1) {
+            let shape = family.at(Alpha::radius(r).unwrap(), Mode::General);
+            assert_eq!(shape.betti, [b0, b1], "{name} at r={r}");
+        }
+        // b0 never grows once the vertices are in.
+        assert!(curve.windows(2).all(|w| w[1].1 <= w[0].1), "{name}");
+        assert_eq!(
+            (curve.last().unwrap().1, curve.last().unwrap().2),
+            (1, 0),
+            "{name}"
+        );
+    }
+}

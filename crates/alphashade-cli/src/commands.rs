@@ -92,6 +92,9 @@ pub struct SpectrumArgs {
     /// Only json is available.
     #[arg(long, default_value = "json")]
     pub format: String,
+    /// Print the Betti curve of the general filtration instead: `radius,b0,b1` rows (CSV).
+    #[arg(long)]
+    pub betti_curve: bool,
     /// Output file (default: standard output).
     #[arg(short = 'o', long = "output", value_name = "OUT")]
     pub output: Option<PathBuf>,
@@ -114,7 +117,15 @@ impl Family {
             return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
         }
         let ctx = match (GpuContext::new(&ContextOptions::default()), backend) {
-            (Ok(ctx), Backend::Gpu) => ctx,
+            (Ok(ctx), Backend::Gpu) => {
+                if ctx.is_software() {
+                    eprintln!(
+                        "alphashade: note: {} is a software rasterizer: correct, but no faster than --backend cpu",
+                        ctx.adapter_name()
+                    );
+                }
+                ctx
+            }
             (Ok(ctx), _) if !ctx.is_software() => ctx,
             (Ok(ctx), _) => {
                 eprintln!(
@@ -288,6 +299,16 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
         gpu.sort_on_gpu().map_err(gpu_failure)?;
     }
     let (t, f) = (family.triangulation(), family.filtration());
+    if args.betti_curve {
+        let curve = topology::betti_curve(t, f);
+        return emit(&args.output, &args.input.input, |w| {
+            writeln!(w, "radius,b0,b1")?;
+            for (r, b0, b1) in &curve {
+                writeln!(w, "{r:?},{b0},{b1}")?;
+            }
+            Ok(())
+        });
+    }
     let values = f.spectrum(args.mode);
     let persistence: Vec<_> = topology::persistence(t, f)
         .iter()

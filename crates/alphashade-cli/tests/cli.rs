@@ -199,6 +199,14 @@ fn spectrum_document() {
         "regularized",
     ]));
     assert_eq!(r["values"].as_array().unwrap().len(), 1);
+    let o = run(&["spectrum", &data("three_points"), "--betti-curve"]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    let rows: Vec<&str> = text.lines().collect();
+    assert_eq!(rows[0], "radius,b0,b1");
+    assert_eq!(rows[1], "0.0,3,0");
+    assert_eq!(rows.len(), 6); // radius 0 and the 4 critical radii
+    assert!(rows[5].ends_with(",1,0"));
 }
 
 fn assert_bad_input(args: &[&str], expect_in_message: &[&str], out: &Path) {

@@ -61,9 +61,10 @@ impl Alpha {
         self.squared_radius
     }
 
-    /// The radius `r`.
+    /// The radius `r`: the smallest double whose square is at least the squared radius, so
+    /// that `Alpha::radius(a.radius_value())` never drops a simplex of value `r²`.
     pub fn radius_value(self) -> f64 {
-        self.squared_radius.sqrt()
+        covering_radius(self.squared_radius)
     }
 
     /// `1/r`.
@@ -75,6 +76,25 @@ impl Alpha {
     pub fn inverse_squared_radius(self) -> f64 {
         1.0 / self.squared_radius
     }
+}
+
+/// The radius that covers a squared radius: `√v` rounded so that `r · r ≥ v`. Every radius
+/// the library reports (spectrum, Betti curve, persistence, optimal α) is one of these, so a
+/// radius read off the spectrum and passed back as `--alpha` includes the simplex it names.
+///
+/// ```
+/// use alphashade_core::alpha::covering_radius;
+/// for v in [0.3125, 2.0, 1e-300, 7.0e20] {
+///     let r = covering_radius(v);
+///     assert!(r * r >= v && r <= v.sqrt() * (1.0 + 1e-15));
+/// }
+/// ```
+pub fn covering_radius(v: f64) -> f64 {
+    let mut r = v.sqrt();
+    while r.is_finite() && r * r < v {
+        r = r.next_up();
+    }
+    r
 }
 
 fn check(what: &str, v: f64) -> Result<()> {

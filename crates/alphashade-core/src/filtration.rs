@@ -138,7 +138,10 @@ impl Filtration {
             .map(|&(v, _)| v)
             .collect();
         squared.dedup_by(|b, a| *b <= *a * (1.0 + 4.0 * f64::EPSILON));
-        let mut radii: Vec<f64> = squared.into_iter().map(f64::sqrt).collect();
+        let mut radii: Vec<f64> = squared
+            .into_iter()
+            .map(crate::alpha::covering_radius)
+            .collect();
         radii.dedup();
         radii
     }

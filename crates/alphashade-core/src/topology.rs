@@ -1,7 +1,7 @@
 //! Topology of the α-complex: Betti numbers at one α, and (over the whole filtration)
 //! persistence pairs and the optimal α values, all with union-find in filtration order.
 
-use crate::alpha::Alpha;
+use crate::alpha::{covering_radius, Alpha};
 use crate::classification::{Class, Classification, Mode};
 use crate::filtration::{Filtration, Simplex};
 use crate::triangulation::{Triangulation, NONE};
@@ -44,6 +44,47 @@ pub fn betti(t: &Triangulation, c: &Classification, mode: Mode) -> [usize; 2] {
     [b0, b1]
 }
 
+/// The Betti curve of the GENERAL α-complex: `(radius, b0, b1)` at radius 0 and after each
+/// distinct value of the filtration (values within 4 ulps are one, as in the spectrum), by
+/// one union-find sweep: b0 drops when an edge joins two components, and
+/// `b1 = b0 − V + E − T`.
+///
+/// ```
+/// use alphashade_core::{topology, AlphaShape};
+/// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+/// let curve = topology::betti_curve(family.triangulation(), family.filtration());
+/// assert_eq!(curve.first(), Some(&(0.0, 3, 0)));
+/// assert_eq!(curve.last().map(|c| (c.1, c.2)), Some((1, 0)));
+/// assert!(curve.iter().any(|c| c.2 == 1)); // the hole before the triangle fills it
+/// ```
+pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)> {
+    let order = f.order();
+    let v = t.unique_points();
+    let mut sets = DisjointSets::new(v);
+    let (mut b0, mut edges, mut triangles) = (v, 0usize, 0usize);
+    let mut out = vec![(0.0, v, 0)];
+    let mut i = 0;
+    while i < order.len() {
+        let group = order[i].0;
+        while i < order.len() && order[i].0 <= group * (1.0 + 4.0 * f64::EPSILON) {
+            match order[i].1 {
+                Simplex::Edge(e) => {
+                    edges += 1;
+                    let [a, b] = t.edges()[e as usize];
+                    if sets.union(a, b).is_some() {
+                        b0 -= 1;
+                    }
+                }
+                Simplex::Triangle(_) => triangles += 1,
+            }
+            i += 1;
+        }
+        let b1 = (b0 + edges) - (v + triangles);
+        out.push((covering_radius(order[i - 1].0), b0, b1));
+    }
+    out
+}
+
 /// One persistence pair of the GENERAL α-filtration, as radii; `death: None` is infinite.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PersistencePair {
@@ -78,7 +119,7 @@ pub fn persistence(t: &Triangulation, f: &Filtration) -> Vec<PersistencePair> {
                     out.push(PersistencePair {
                         dimension: 0,
                         birth: 0.0,
-                        death: Some(value.sqrt()),
+                        death: Some(covering_radius(value)),
                     });
                 }
             } else {
@@ -120,8 +161,8 @@ pub fn persistence(t: &Triangulation, f: &Filtration) -> Vec<PersistencePair> {
                 if death > value && death.is_finite() {
                     out.push(PersistencePair {
                         dimension: 1,
-                        birth: value.sqrt(),
-                        death: Some(death.sqrt()),
+                        birth: covering_radius(value),
+                        death: Some(covering_radius(death)),
                     });
                 }
             }
