@@ -339,3 +339,45 @@ fn bring_your_own_device() {
         gpu.resident().triangle_class.size() >= 4 * cpu.triangulation().triangles().len() as u64
     );
 }
+
+#[test]
+fn two_dimensional_dispatch_covers_every_element() {
+    // At most 3 workgroups per dimension: every kernel runs on a 2-D grid with a ragged end.
+    if context(false).is_none() {
+        return;
+    }
+    let options = ContextOptions {
+        max_workgroups_per_dimension: Some(3),
+        ..Default::default()
+    };
+    let ctx = GpuContext::new(&options).unwrap();
+    let points = alphashade::generate::uniform(15_071, 3);
+    let cpu = AlphaShape::new(&points).unwrap();
+    let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    assert_values_equal(
+        "2-D",
+        &ctx,
+        cpu.filtration().triangle_squared(),
+        gpu.filtration().triangle_squared(),
+    );
+    assert_values_equal(
+        "2-D",
+        &ctx,
+        cpu.filtration().edge_squared(),
+        gpu.filtration().edge_squared(),
+    );
+    let alpha = Alpha::radius(0.006).unwrap();
+    let c = cpu.classify(alpha, Mode::General);
+    assert_eq!(c, gpu.classify(alpha, Mode::General).unwrap());
+    let want: Vec<u32> = (0..c.edges.len() as u32)
+        .filter(|&e| c.edges[e as usize] == Class::Regular)
+        .collect();
+    assert_eq!(want, gpu.regular_edge_ids(alpha, Mode::General).unwrap());
+    gpu.sort_on_gpu().unwrap();
+    assert!(cpu
+        .filtration()
+        .order()
+        .iter()
+        .zip(gpu.filtration().order())
+        .all(|(a, b)| a.0.to_bits() == b.0.to_bits() && a.1 == b.1));
+}

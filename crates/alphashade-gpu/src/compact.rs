@@ -17,12 +17,21 @@ pub fn compact_cpu(classes: &[u32], wanted: u32) -> Vec<u32> {
         .collect()
 }
 
-/// The compaction pipelines, compiled once.
+/// The compaction pipelines, compiled once, and their scratch buffers, grown as needed and
+/// reused by every α.
 #[derive(Debug)]
 pub struct Compact {
     count: wgpu::ComputePipeline,
     scan: wgpu::ComputePipeline,
     scatter: wgpu::ComputePipeline,
+    scratch: std::sync::Mutex<Option<Scratch>>,
+}
+
+#[derive(Debug)]
+struct Scratch {
+    elements: u32,
+    sums: wgpu::Buffer,
+    ids: wgpu::Buffer,
 }
 
 impl Compact {
@@ -33,6 +42,7 @@ impl Compact {
             count: kernel::pipeline(ctx, &module, "count_blocks"),
             scan: kernel::pipeline(ctx, &module, "scan_blocks"),
             scatter: kernel::pipeline(ctx, &module, "scatter"),
+            scratch: std::sync::Mutex::new(None),
         }
     }
 
@@ -66,11 +76,23 @@ impl Compact {
         let blocks = count.div_ceil(BLOCK);
         let grid = kernel::grid(ctx, count, BLOCK);
         let params = kernel::uniform(ctx, bytemuck::cast_slice(&[count, grid.2, wanted, blocks]));
-        let sums = kernel::scratch(ctx, "block sums", 4 * (blocks as u64 + 1))?;
-        let ids = kernel::scratch(ctx, "ids", 4 * count as u64)?;
-        let entries = [(0, &params), (1, classes), (2, &sums), (3, &ids)];
+        let mut guard = self
+            .scratch
+            .lock()
+            .map_err(|_| GpuError::Wait("a compaction panicked".into()))?;
+        if guard.as_ref().is_none_or(|s| s.elements < count) {
+            *guard = Some(Scratch {
+                elements: count,
+                sums: kernel::scratch(ctx, "block sums", 4 * (blocks as u64 + 1))?,
+                ids: kernel::scratch(ctx, "ids", 4 * count as u64)?,
+            });
+        }
+        let Some(Scratch { sums, ids, .. }) = guard.as_ref() else {
+            return Err(GpuError::Wait("no scratch".into()));
+        };
+        let entries = [(0, &params), (1, classes), (2, sums), (3, ids)];
         let count_bg = kernel::bind(ctx, &self.count, &entries[..3]);
-        let scan_entries = [(0, &params), (2, &sums)];
+        let scan_entries = [(0, &params), (2, sums)];
         let scan_bg = kernel::bind(ctx, &self.scan, &scan_entries);
         let scatter_bg = kernel::bind(ctx, &self.scatter, &entries);
         kernel::submit(ctx, |pass| {
@@ -79,7 +101,7 @@ impl Compact {
             kernel::dispatch(pass, &self.scatter, &scatter_bg, grid);
         });
         // The total sits after the block offsets.
-        let total = kernel::read_back_at::<u32>(ctx, &sums, blocks as u64 * 4, 1)?[0];
-        kernel::read_back(ctx, &ids, total as usize)
+        let total = kernel::read_back_at::<u32>(ctx, sums, blocks as u64 * 4, 1)?[0];
+        kernel::read_back(ctx, ids, total as usize)
     }
 }

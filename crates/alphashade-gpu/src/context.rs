@@ -28,6 +28,9 @@ pub struct ContextOptions {
     pub adapter_name: Option<String>,
     /// Use the f32 kernels even where f64 is available (to test that tier).
     pub force_f32: bool,
+    /// Dispatch at most this many workgroups per dimension (to test the 2-D dispatch that
+    /// large inputs need, on small ones). Default: the adapter's limit.
+    pub max_workgroups_per_dimension: Option<u32>,
 }
 
 /// A device and queue with what the kernels need to know about them. Cheap to clone.
@@ -91,7 +94,11 @@ impl GpuContext {
             ..Default::default()
         }))
         .map_err(|e| GpuError::RequestDevice(e.to_string()))?;
-        Ok(Self::with(device, queue, adapter.get_info(), use_f64))
+        let mut ctx = Self::with(device, queue, adapter.get_info(), use_f64);
+        if let Some(m) = options.max_workgroups_per_dimension {
+            ctx.max_workgroups = ctx.max_workgroups.min(m.max(1));
+        }
+        Ok(ctx)
     }
 
     /// Uses the host's device and queue (bring your own device): the f64 tier when the
