@@ -356,3 +356,113 @@ fn betti_curve_matches_the_shapes_along_the_spectrum() {
         );
     }
 }
+
+#[test]
+fn hole_and_region_control() {
+    use alphashade::area_filter::AreaFilter;
+    let points = alphashade::generate::letter_a(3000, 1);
+    let family = AlphaShape::new(&points).unwrap();
+    let alpha = Alpha::radius(0.02).unwrap();
+    let plain = family.at(alpha, Mode::Regularized);
+    assert!(plain.holes() >= 1);
+    // No filter: identical.
+    assert_eq!(
+        family
+            .at_filtered(alpha, Mode::Regularized, &AreaFilter::default())
+            .unwrap(),
+        plain
+    );
+    // The count-based reclassification equals CGAL's interval rules on an unfiltered shape.
+    let mut c = family.classify(alpha, Mode::Regularized);
+    let cgal = c.clone();
+    c.filter_areas(
+        family.triangulation(),
+        Mode::Regularized,
+        &AreaFilter {
+            fill_holes_below: 1e-300,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(c, cgal);
+    // Fill all holes: none left, area grows by exactly the holes' area, b1 = 0.
+    let filled = family
+        .at_filtered(
+            alpha,
+            Mode::Regularized,
+            &AreaFilter {
+                fill_holes_below: f64::INFINITY,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+    assert_eq!((filled.holes(), filled.betti[1]), (0, 0));
+    check_rings(&filled, &points);
+    let hole_area: f64 = plain
+        .polygons
+        .iter()
+        .flat_map(|p| &p.holes)
+        .map(|h| -ring_area(h, &points))
+        .sum();
+    assert!(
+        (filled.area - (plain.area + hole_area)).abs() < 1e-9 * filled.area,
+        "{} vs {}",
+        filled.area,
+        plain.area + hole_area
+    );
+    // Fill only the small ones: the big triangular hole of the "A" (area ≈ 0.025) stays.
+    let small = family
+        .at_filtered(
+            alpha,
+            Mode::Regularized,
+            &AreaFilter {
+                fill_holes_below: 0.01,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+    assert_eq!(small.holes(), 1);
+    // Drop regions below an area: only the big ones remain.
+    let fin = support::load_points("cgal_fin");
+    let family = AlphaShape::new(&fin).unwrap();
+    let alpha = Alpha::radius(30.0).unwrap();
+    let all = family.at(alpha, Mode::Regularized);
+    let big = family
+        .at_filtered(
+            alpha,
+            Mode::Regularized,
+            &AreaFilter {
+                drop_regions_below: 1000.0,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+    assert!(big.regions < all.regions && big.regions >= 1);
+    for p in &big.polygons {
+        assert!(ring_area(&p.exterior, &fin) >= 1000.0);
+    }
+    check_rings(&big, &fin);
+    // General mode refuses.
+    assert!(family
+        .at_filtered(
+            alpha,
+            Mode::General,
+            &AreaFilter {
+                drop_regions_below: 1.0,
+                ..Default::default()
+            }
+        )
+        .is_err());
+}
+
+fn ring_area(ring: &[u32], points: &[[f64; 2]]) -> f64 {
+    let mut s = 0.0;
+    for k in 0..ring.len() {
+        let (p, q) = (
+            points[ring[k] as usize],
+            points[ring[(k + 1) % ring.len()] as usize],
+        );
+        s += p[0] * q[1] - q[0] * p[1];
+    }
+    s / 2.0
+}

@@ -3,6 +3,7 @@
 use std::io::Write;
 use std::path::PathBuf;
 
+use alphashade::area_filter::AreaFilter;
 use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
 use alphashade::io::read::{read_points_file, InputFormat};
 use alphashade::io::write::{write_file_atomically, write_shape, OutputFormat, ShapeDocument};
@@ -76,6 +77,15 @@ pub struct ShapeArgs {
     /// json, geojson, wkt, svg, obj or ply (default: from OUT's extension, else json).
     #[arg(long, value_parser = parse_output_format)]
     pub format: Option<OutputFormat>,
+    /// Fill the holes of area below A (regularized mode).
+    #[arg(long, value_name = "A")]
+    pub fill_holes_below: Option<f64>,
+    /// Drop the regions of area below A, after filling holes (regularized mode).
+    #[arg(long, value_name = "A")]
+    pub drop_regions_below: Option<f64>,
+    /// Fill every hole (regularized mode).
+    #[arg(long)]
+    pub no_holes: bool,
 }
 
 /// `alphashade spectrum`.
@@ -164,11 +174,23 @@ impl Family {
         }
     }
 
-    fn at(&self, alpha: Alpha, mode: Mode) -> Result<alphashade::Shape, Failure> {
-        match self {
-            Family::Cpu(f) => Ok(f.at(alpha, mode)),
-            Family::Gpu(f) => f.at(alpha, mode).map_err(gpu_failure),
-        }
+    fn at(
+        &self,
+        alpha: Alpha,
+        mode: Mode,
+        filter: &AreaFilter,
+    ) -> Result<alphashade::Shape, Failure> {
+        let mut c = match self {
+            Family::Cpu(f) => f.classify(alpha, mode),
+            Family::Gpu(f) => f.classify(alpha, mode).map_err(gpu_failure)?,
+        };
+        c.filter_areas(self.triangulation(), mode, filter)?;
+        Ok(alphashade::Shape::from_classification(
+            self.triangulation(),
+            &c,
+            alpha,
+            mode,
+        ))
     }
 
     fn backend(&self) -> &'static str {
@@ -236,6 +258,24 @@ fn auto_alpha(spec: &str, family: &Family) -> Result<Alpha, Failure> {
     })
 }
 
+fn area_filter(args: &ShapeArgs) -> Result<AreaFilter, Failure> {
+    let bound = |name: &str, v: Option<f64>| match v {
+        Some(a) if a.is_nan() || a < 0.0 => {
+            Err(Failure::User(format!("--{name} {a}: expected an area ≥ 0")))
+        }
+        Some(a) => Ok(a),
+        None => Ok(0.0),
+    };
+    let mut filter = AreaFilter {
+        fill_holes_below: bound("fill-holes-below", args.fill_holes_below)?,
+        drop_regions_below: bound("drop-regions-below", args.drop_regions_below)?,
+    };
+    if args.no_holes {
+        filter.fill_holes_below = f64::INFINITY;
+    }
+    Ok(filter)
+}
+
 /// Writes to `-o OUT` atomically, or to standard output.
 fn emit(
     output: &Option<PathBuf>,
@@ -270,7 +310,8 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
     let points = read_points_file(&args.input.input, args.input.input_format)?;
     let family = Family::build(&points, args.backend)?;
     let alpha = alpha_of(&args, &family)?;
-    let shape = family.at(alpha, args.mode)?;
+    let filter = area_filter(&args)?;
+    let shape = family.at(alpha, args.mode, &filter)?;
     let adapter = family.adapter();
     let doc = ShapeDocument {
         shape: &shape,

@@ -410,3 +410,46 @@ fn gpu_and_cpu_backends_are_byte_identical_on_every_golden() {
         }
     }
 }
+
+#[test]
+fn hole_and_region_flags() {
+    let f = data("annulus_2e4");
+    let plain = json_of(&run(&["shape", &f, "--alpha", "0.02"]));
+    assert!(plain["holes"].as_u64().unwrap() >= 1);
+    let filled = json_of(&run(&["shape", &f, "--alpha", "0.02", "--no-holes"]));
+    assert_eq!(
+        (filled["holes"].as_u64(), filled["betti"][1].as_u64()),
+        (Some(0), Some(0))
+    );
+    assert!(filled["area"].as_f64().unwrap() > plain["area"].as_f64().unwrap() + 0.7); // the hole: π·0.5² ≈ 0.785
+    let kept = json_of(&run(&[
+        "shape",
+        &f,
+        "--alpha",
+        "0.02",
+        "--fill-holes-below",
+        "0.1",
+    ]));
+    assert_eq!(kept["holes"], 1);
+    let fin = json_of(&run(&[
+        "shape",
+        &data("cgal_fin"),
+        "--alpha",
+        "30",
+        "--drop-regions-below",
+        "1000",
+    ]));
+    assert!(fin["regions"].as_u64().unwrap() < 14);
+    let o = run(&[
+        "shape",
+        &f,
+        "--alpha",
+        "0.02",
+        "--mode",
+        "general",
+        "--no-holes",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let o = run(&["shape", &f, "--alpha", "0.02", "--drop-regions-below", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+}

@@ -3,6 +3,7 @@
 //! the filtration.
 
 use crate::alpha::Alpha;
+use crate::area_filter::AreaFilter;
 use crate::classification::{Classification, Mode};
 use crate::error::Result;
 use crate::filtration::Filtration;
@@ -64,6 +65,19 @@ impl AlphaShape {
     pub fn at(&self, alpha: Alpha, mode: Mode) -> Shape {
         let c = self.classify(alpha, mode);
         Shape::from_classification(&self.triangulation, &c, alpha, mode)
+    }
+
+    /// The regularized α-shape at `alpha` with small holes filled and small regions dropped
+    /// (see [`AreaFilter`]); an error in GENERAL mode.
+    pub fn at_filtered(&self, alpha: Alpha, mode: Mode, filter: &AreaFilter) -> Result<Shape> {
+        let mut c = self.classify(alpha, mode);
+        c.filter_areas(&self.triangulation, mode, filter)?;
+        Ok(Shape::from_classification(
+            &self.triangulation,
+            &c,
+            alpha,
+            mode,
+        ))
     }
 
     /// The ascending distinct positive critical **radii** at which the shape in `mode`

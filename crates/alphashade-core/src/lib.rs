@@ -26,6 +26,7 @@
 
 pub mod alpha;
 pub mod alpha_shape;
+pub mod area_filter;
 pub mod classification;
 pub mod error;
 pub mod filtration;
