@@ -77,6 +77,9 @@ impl Triangulation {
                 input: i as u32,
             });
         }
+        if let Some(line) = Self::collinear(points) {
+            return Ok(line);
+        }
         // The fast bulk load (not bulk_load_stable, 60 % slower): the vertex carries its
         // input index, so the order it picks costs nothing.
         let dt: DelaunayTriangulation<InputVertex> = DelaunayTriangulation::bulk_load(input)
@@ -86,6 +89,61 @@ impl Triangulation {
         t.resolve_cocircular();
         t.renumber_spatially();
         Ok(t)
+    }
+
+    /// The 1-D (or 0-D) triangulation of points that all lie on one line (exactly), or
+    /// `None`. Built directly by sorting along the line: spade's bulk load is quadratic on
+    /// such input (100 000 collinear points took minutes).
+    fn collinear(points: &[[f64; 2]]) -> Option<Self> {
+        let p0 = points[0];
+        let same = |p: &[f64; 2], q: &[f64; 2]| p[0] == q[0] && p[1] == q[1];
+        let p1 = points.iter().find(|p| !same(p, &p0)).copied();
+        if let Some(p1) = p1 {
+            let on_line = |p: &[f64; 2]| robust::orient2d(coord(p0), coord(p1), coord(*p)) == 0.0;
+            if !points.iter().all(on_line) {
+                return None;
+            }
+        }
+        // Along a line, the lexicographic order (x, then y) is the order along it.
+        let mut order: Vec<u32> = (0..points.len() as u32).collect();
+        order.sort_unstable_by(|&i, &j| {
+            let (p, q) = (points[i as usize], points[j as usize]);
+            // +0.0: -0.0 and 0.0 are one position.
+            (p[0] + 0.0)
+                .total_cmp(&(q[0] + 0.0))
+                .then((p[1] + 0.0).total_cmp(&(q[1] + 0.0)))
+                .then(i.cmp(&j))
+        });
+        let mut vertices = Vec::new();
+        let mut vertex_input = Vec::new();
+        let mut duplicate_groups = Vec::new();
+        let mut start = 0;
+        while start < order.len() {
+            let first = points[order[start] as usize];
+            let mut end = start + 1;
+            while end < order.len() && same(&points[order[end] as usize], &first) {
+                end += 1;
+            }
+            vertices.push([first[0] + 0.0, first[1] + 0.0]);
+            vertex_input.push(order[start]); // ascending index within equal points
+            if end - start > 1 {
+                duplicate_groups.push(order[start..end].to_vec());
+            }
+            start = end;
+        }
+        duplicate_groups.sort_unstable_by_key(|g: &Vec<u32>| g[0]);
+        let n = vertices.len() as u32;
+        let edges: Vec<[u32; 2]> = (1..n).map(|v| [v - 1, v]).collect();
+        Some(Triangulation {
+            edge_triangles: vec![[NONE, NONE]; edges.len()],
+            edges,
+            vertices,
+            vertex_input,
+            triangles: Vec::new(),
+            triangle_edges: Vec::new(),
+            input_points: points.len(),
+            duplicate_groups,
+        })
     }
 
     fn flatten(dt: &DelaunayTriangulation<InputVertex>, points: &[[f64; 2]]) -> Self {
@@ -592,6 +650,30 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn collinear_input_is_a_path_along_the_line() {
+        // Shuffled, with a duplicate, on a line that is neither horizontal nor vertical.
+        let ks = [5.0, 1.0, 4.0, 0.0, 3.0, 2.0, 4.0];
+        let pts: Vec<[f64; 2]> = ks.iter().map(|&k| [k, -2.0 * k + 1.0]).collect();
+        let t = Triangulation::new(&pts).unwrap();
+        assert_eq!(t.dimension(), 1);
+        assert_eq!(t.unique_points(), 6);
+        assert_eq!(t.duplicate_groups(), &[vec![2, 6]]);
+        // Consecutive along the line: every edge spans one unit step of k.
+        for &[a, b] in t.edges() {
+            assert_eq!((t.vertex(a)[0] - t.vertex(b)[0]).abs(), 1.0);
+        }
+        // Vertical line too, and all points identical.
+        let v = Triangulation::new(&[[1.0, 3.0], [1.0, -1.0], [1.0, 0.0]]).unwrap();
+        assert_eq!(v.edges().len(), 2);
+        assert_eq!(Triangulation::new(&[[2.0, 2.0]; 4]).unwrap().dimension(), 0);
+        // 200 000 collinear points: linear time, not spade's quadratic degenerate case.
+        let many: Vec<[f64; 2]> = (0..200_000)
+            .map(|k| [((k * 7919) % 200_000) as f64, 0.5])
+            .collect();
+        assert_eq!(Triangulation::new(&many).unwrap().edges().len(), 199_999);
     }
 
     #[test]
