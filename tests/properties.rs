@@ -466,3 +466,98 @@ fn ring_area(ring: &[u32], points: &[[f64; 2]]) -> f64 {
     }
     s / 2.0
 }
+
+#[test]
+fn point_queries_match_brute_force() {
+    use alphashade::geometry::orientation;
+    let mut rng = ChaCha8Rng::seed_from_u64(77);
+    for (name, points) in point_sets() {
+        let family = AlphaShape::new(&points).unwrap();
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in &points {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let queries: Vec<[f64; 2]> = (0..400)
+            .map(|_| [0; 2].map(|_| 0.0))
+            .enumerate()
+            .map(|(i, _)| {
+                let mut f = |k: usize| {
+                    lo[k] - 0.1 * (hi[k] - lo[k]) + 1.2 * (hi[k] - lo[k]) * rng.random::<f64>()
+                };
+                if i % 10 == 0 {
+                    points[i % points.len()]
+                } else {
+                    [f(0), f(1)]
+                } // some on input points
+            })
+            .collect();
+        for r in radii(&family).into_iter().step_by(2) {
+            let alpha = Alpha::radius(r).unwrap();
+            let shape = family.at(alpha, Mode::Regularized);
+            let q = family.query(alpha, Mode::Regularized);
+            let hits = q.contains_many(&queries);
+            let distances = q.distances_to_boundary(&queries);
+            for (k, &p) in queries.iter().enumerate() {
+                // Brute force: an interior triangle with p on its closure.
+                let inside = shape.triangles.iter().find(|t| {
+                    let c = t.map(|i| points[i as usize]);
+                    (0..3).all(|j| orientation(c[j], c[(j + 1) % 3], p) >= 0.0)
+                });
+                assert_eq!(hits[k].is_some(), inside.is_some(), "{name} r={r} p={p:?}");
+                if k % 10 == 0 {
+                    // On an input point: any of the interior triangles around it will do.
+                    assert_eq!(q.contains(p).is_some(), hits[k].is_some());
+                } else {
+                    assert_eq!(q.contains(p), hits[k]);
+                }
+                if let (Some(hit), true) = (hits[k], k % 10 != 0) {
+                    // The reported polygon holds p: inside its exterior ring, in none of its
+                    // holes (even-odd; query points are off the rings almost surely).
+                    let poly = &shape.polygons[hit.polygon];
+                    assert!(in_ring(&poly.exterior, &points, p), "{name} r={r} p={p:?}");
+                    assert!(
+                        poly.holes.iter().all(|h| !in_ring(h, &points, p)),
+                        "{name} r={r}"
+                    );
+                }
+                let brute = shape
+                    .regular_edges
+                    .iter()
+                    .map(|e| {
+                        let (a, b) = (points[e[0] as usize], points[e[1] as usize]);
+                        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+                        let s = (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy))
+                            .clamp(0.0, 1.0);
+                        ((a[0] + s * dx - p[0]).powi(2) + (a[1] + s * dy - p[1]).powi(2)).sqrt()
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                // The same segment, maybe walked the other way: equal to rounding.
+                assert!(
+                    (distances[k] - brute).abs() <= 1e-12 * brute.max(1e-300)
+                        || distances[k] == brute,
+                    "{name} r={r} p={p:?}: {} vs {brute}",
+                    distances[k]
+                );
+            }
+        }
+    }
+}
+
+fn in_ring(ring: &[u32], points: &[[f64; 2]], p: [f64; 2]) -> bool {
+    let mut inside = false;
+    for k in 0..ring.len() {
+        let (a, b) = (
+            points[ring[k] as usize],
+            points[ring[(k + 1) % ring.len()] as usize],
+        );
+        if (a[1] > p[1]) != (b[1] > p[1])
+            && p[0] < a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0])
+        {
+            inside = !inside;
+        }
+    }
+    inside
+}

@@ -35,6 +35,7 @@ pub mod geometry;
 pub mod io;
 pub mod measure;
 pub mod polygons;
+pub mod query;
 pub mod shape;
 pub mod topology;
 pub mod triangulation;

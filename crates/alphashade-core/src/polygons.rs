@@ -119,6 +119,16 @@ pub fn polygons(
     regions: usize,
     boundary: &[u32],
 ) -> Vec<Polygon> {
+    polygons_by_region(t, region, regions, boundary).0
+}
+
+/// [`polygons`], and for each region id the index of its polygon.
+pub fn polygons_by_region(
+    t: &Triangulation,
+    region: &[u32],
+    regions: usize,
+    boundary: &[u32],
+) -> (Vec<Polygon>, Vec<u32>) {
     let he = HalfEdges { t };
     let in_region = |h: u32, r: u32| h != NONE && region[HalfEdges::triangle(h) as usize] == r;
     // The boundary half-edge that follows `h` around its region (see the module docs).
@@ -173,10 +183,11 @@ pub fn polygons(
         }
         v
     };
-    let mut out: Vec<Polygon> = rings_of
+    let mut out: Vec<(Polygon, u32)> = rings_of
         .iter()
-        .filter(|rings| !rings.is_empty())
-        .map(|rings| {
+        .enumerate()
+        .filter(|(_, rings)| !rings.is_empty())
+        .map(|(region, rings)| {
             let outer = exterior_ring(&he, rings);
             let mut holes: Vec<Vec<u32>> = rings
                 .iter()
@@ -185,14 +196,19 @@ pub fn polygons(
                 .map(|(_, r)| as_indices(r))
                 .collect();
             holes.sort_unstable();
-            Polygon {
+            let polygon = Polygon {
                 exterior: as_indices(&rings[outer]),
                 holes,
-            }
+            };
+            (polygon, region as u32)
         })
         .collect();
     out.sort_unstable();
-    out
+    let mut polygon_of_region = vec![NONE; regions];
+    for (k, (_, region)) in out.iter().enumerate() {
+        polygon_of_region[*region as usize] = k as u32;
+    }
+    (out.into_iter().map(|(p, _)| p).collect(), polygon_of_region)
 }
 
 /// Which of a region's rings is its exterior: the one leaving the region's lexicographically
