@@ -9,7 +9,6 @@ use alphashade::io::read::{read_points_file, InputFormat};
 use alphashade::io::write::{write_file_atomically, write_shape, OutputFormat, ShapeDocument};
 use alphashade::{topology, Alpha, AlphaShape, Mode};
 use clap::{ArgGroup, Args, ValueEnum};
-use serde_json::json;
 
 use crate::Failure;
 
@@ -351,26 +350,56 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
         });
     }
     let values = f.spectrum(args.mode);
-    let persistence: Vec<_> = topology::persistence(t, f)
-        .iter()
-        .map(|p| json!({"dim": p.dimension, "birth": p.birth, "death": p.death}))
-        .collect();
+    let pairs = topology::persistence(t, f);
     let optimal = topology::optimal_alpha(t, f);
-    let doc = json!({
-        "mode": args.mode.name(),
-        "backend": family.backend(),
-        "adapter": family.adapter(),
-        "values": values,
-        "persistence": persistence,
-        "optimal": {
-            "one_region": optimal.one_region.map(|a| a.radius_value()),
-            "all_points": optimal.all_points.map(|a| a.radius_value()),
+    let adapter = family.adapter();
+    let doc = SpectrumDocument {
+        mode: args.mode.name(),
+        backend: family.backend(),
+        adapter: adapter.as_deref(),
+        values: &values,
+        persistence: pairs
+            .iter()
+            .map(|p| PairDocument {
+                dim: p.dimension,
+                birth: p.birth,
+                death: p.death,
+            })
+            .collect(),
+        optimal: OptimalDocument {
+            one_region: optimal.one_region.map(|a| a.radius_value()),
+            all_points: optimal.all_points.map(|a| a.radius_value()),
         },
-    });
+    };
     emit(&args.output, &args.input.input, |w| {
         serde_json::to_writer(&mut *w, &doc)?;
         w.write_all(b"\n")
     })
+}
+
+/// The `spectrum` JSON (CLI.md), serialized straight from these structs: millions of values
+/// and pairs, no intermediate JSON tree.
+#[derive(serde::Serialize)]
+struct SpectrumDocument<'a> {
+    mode: &'a str,
+    backend: &'a str,
+    adapter: Option<&'a str>,
+    values: &'a [f64],
+    persistence: Vec<PairDocument>,
+    optimal: OptimalDocument,
+}
+
+#[derive(serde::Serialize)]
+struct PairDocument {
+    dim: usize,
+    birth: f64,
+    death: Option<f64>,
+}
+
+#[derive(serde::Serialize)]
+struct OptimalDocument {
+    one_region: Option<f64>,
+    all_points: Option<f64>,
 }
 
 /// Seeded point sets.
