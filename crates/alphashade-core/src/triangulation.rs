@@ -207,8 +207,10 @@ impl Triangulation {
     fn resolve_cocircular(&mut self) {
         let cocircular = |t: &Triangulation, e: u32| -> Option<Quad> {
             let q = t.quad(e)?;
-            let [a, b, c, d] = q.vertices.map(|v| coord(t.vertex(v)));
-            (robust::incircle(a, b, c, d) == 0.0).then_some(q)
+            let [a, b, c, d] = q.vertices.map(|v| t.vertex(v));
+            (surely_not_cocircular(a, b, c, d).is_none()
+                && robust::incircle(coord(a), coord(b), coord(c), coord(d)) == 0.0)
+                .then_some(q)
         };
         let candidates: Vec<u32> = {
             let one = |e: usize| cocircular(self, e as u32).map(|_| e as u32);
@@ -476,6 +478,26 @@ struct Quad {
     triangles: [u32; 2],
     vertices: [u32; 4],
     outer_edges: [u32; 4],
+}
+
+/// Shewchuk's in-circle filter: `Some(sign)` when the plain f64 determinant is certainly
+/// non-zero (almost every edge of real data), `None` when only the exact test can tell.
+fn surely_not_cocircular(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Option<f64> {
+    let (adx, ady) = (a[0] - d[0], a[1] - d[1]);
+    let (bdx, bdy) = (b[0] - d[0], b[1] - d[1]);
+    let (cdx, cdy) = (c[0] - d[0], c[1] - d[1]);
+    let (bdxcdy, cdxbdy) = (bdx * cdy, cdx * bdy);
+    let (cdxady, adxcdy) = (cdx * ady, adx * cdy);
+    let (adxbdy, bdxady) = (adx * bdy, bdx * ady);
+    let alift = adx * adx + ady * ady;
+    let blift = bdx * bdx + bdy * bdy;
+    let clift = cdx * cdx + cdy * cdy;
+    let det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+    let permanent = (bdxcdy.abs() + cdxbdy.abs()) * alift
+        + (cdxady.abs() + adxcdy.abs()) * blift
+        + (adxbdy.abs() + bdxady.abs()) * clift;
+    // iccerrboundA = (10 + 96ε)ε with ε = 2⁻⁵³, rounded up.
+    (det.abs() > 1.2e-15 * permanent).then_some(det.signum())
 }
 
 fn coord(p: [f64; 2]) -> robust::Coord<f64> {
