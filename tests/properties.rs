@@ -561,3 +561,26 @@ fn in_ring(ring: &[u32], points: &[[f64; 2]], p: [f64; 2]) -> bool {
     }
     inside
 }
+
+#[test]
+fn persistence_agrees_with_the_betti_curve() {
+    for (name, points) in point_sets() {
+        let family = AlphaShape::new(&points).unwrap();
+        let pairs = family.persistence();
+        assert!(
+            pairs.iter().all(|p| p.death.is_none_or(|d| p.birth <= d)),
+            "{name}: birth after death"
+        );
+        let curve = alphashade::topology::betti_curve(family.triangulation(), family.filtration());
+        for &(r, b0, b1) in curve.iter().step_by(curve.len() / 60 + 1) {
+            // The classes alive at r: born at or before r, dying after r.
+            let alive = |dim: usize| {
+                pairs
+                    .iter()
+                    .filter(|p| p.dimension == dim && p.birth <= r && p.death.is_none_or(|d| d > r))
+                    .count()
+            };
+            assert_eq!((alive(0), alive(1)), (b0, b1), "{name} at r={r}");
+        }
+    }
+}
