@@ -350,8 +350,7 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
         });
     }
     let values = f.spectrum(args.mode);
-    let pairs = topology::persistence(t, f);
-    let optimal = topology::optimal_alpha(t, f);
+    let (pairs, optimal) = topology::persistence_and_optimal(t, f);
     let adapter = family.adapter();
     let doc = SpectrumDocument {
         mode: args.mode.name(),

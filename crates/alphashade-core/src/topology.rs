@@ -221,6 +221,19 @@ pub fn optimal_alpha_for_components(t: &Triangulation, f: &Filtration, k: usize)
     None
 }
 
+/// Persistence pairs and both optimal α values together: the two sweeps share nothing but
+/// the sorted order, so they run side by side (with the `parallel` feature).
+pub fn persistence_and_optimal(
+    t: &Triangulation,
+    f: &Filtration,
+) -> (Vec<PersistencePair>, OptimalAlpha) {
+    f.order(); // sort once, before the two sweeps read it
+    #[cfg(feature = "parallel")]
+    return rayon::join(|| persistence(t, f), || optimal_alpha(t, f));
+    #[cfg(not(feature = "parallel"))]
+    (persistence(t, f), optimal_alpha(t, f))
+}
+
 /// Both optimal α values.
 pub fn optimal_alpha(t: &Triangulation, f: &Filtration) -> OptimalAlpha {
     OptimalAlpha {
