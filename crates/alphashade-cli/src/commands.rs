@@ -401,6 +401,67 @@ struct OptimalDocument {
     all_points: Option<f64>,
 }
 
+/// `alphashade disks`.
+#[derive(Args, Debug)]
+#[command(group(ArgGroup::new("radius_choice").required(true).args(["radius", "radius_squared"])))]
+pub struct DisksArgs {
+    #[command(flatten)]
+    pub input: InputArgs,
+    /// The disks' radius r.
+    #[arg(long, value_name = "R")]
+    pub radius: Option<f64>,
+    /// The disks' squared radius r².
+    #[arg(long, value_name = "A")]
+    pub radius_squared: Option<f64>,
+    /// Output file (default: standard output).
+    #[arg(short = 'o', long = "output", value_name = "OUT")]
+    pub output: Option<PathBuf>,
+}
+
+/// The `disks` JSON.
+#[derive(serde::Serialize)]
+struct DisksDocument {
+    radius: f64,
+    squared: f64,
+    area: f64,
+    perimeter: f64,
+    input_points: usize,
+    unique_points: usize,
+    /// Edges and triangles of the α-complex at r (the union's nerve).
+    edges: usize,
+    triangles: usize,
+}
+
+pub fn disks(args: DisksArgs) -> Result<(), Failure> {
+    let alpha = match (args.radius, args.radius_squared) {
+        (Some(r), _) => Alpha::radius(r)?,
+        (_, Some(a)) => Alpha::squared(a)?,
+        (None, None) => return Err(Failure::User("--radius R is required".into())),
+    };
+    if !alpha.squared_radius().is_finite() {
+        return Err(Failure::User(
+            "--radius: expected a finite radius (infinite disks cover the plane)".into(),
+        ));
+    }
+    let points = read_points_file(&args.input.input, args.input.input_format)?;
+    let family = AlphaShape::new(&points)?;
+    let union = family.union_of_disks(alpha);
+    let doc = DisksDocument {
+        radius: alpha.radius_value(),
+        squared: alpha.squared_radius(),
+        area: union.area,
+        perimeter: union.perimeter,
+        input_points: family.triangulation().input_points(),
+        unique_points: union.vertices,
+        edges: union.edges,
+        triangles: union.triangles,
+    };
+    emit(&args.output, &args.input.input, |w| {
+        serde_json::to_writer(&mut *w, &doc)?;
+        w.write_all(b"\n")
+    })
+}
+
 /// Seeded point sets.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Generator {

@@ -24,6 +24,9 @@ enum Command {
     Shape(commands::ShapeArgs),
     /// The whole filtration: critical radii, persistence pairs, optimal α.
     Spectrum(commands::SpectrumArgs),
+    /// Area and perimeter of the union of the disks of radius R around the points (exact,
+    /// by inclusion–exclusion over the α-complex).
+    Disks(commands::DisksArgs),
     /// Per-stage timings on seeded uniform points.
     Bench(bench::BenchArgs),
     /// Writes a seeded point set (uniform, annulus, clusters, letter-a) as text.
@@ -60,6 +63,7 @@ fn main() -> ExitCode {
     let result = std::panic::catch_unwind(|| match cli.command {
         Command::Shape(args) => commands::shape(args),
         Command::Spectrum(args) => commands::spectrum(args),
+        Command::Disks(args) => commands::disks(args),
         Command::Bench(args) => bench::run(args),
         Command::Generate(args) => commands::generate(args),
     });

@@ -209,6 +209,39 @@ fn spectrum_document() {
     assert!(rows[5].ends_with(",1,0"));
 }
 
+#[test]
+fn disks_prints_the_union_s_area_and_perimeter() {
+    let dir = tmp();
+    let input = dir.path().join("two.txt");
+    std::fs::write(&input, "0 0\n1 0\n1 0\n").unwrap();
+    let input = input.display().to_string();
+    let lens = 2.0 * std::f64::consts::PI / 3.0 - 3f64.sqrt() / 2.0;
+    for args in [["--radius", "1"], ["--radius-squared", "1"]] {
+        let d = json_of(&run(&["disks", &input, args[0], args[1]]));
+        assert_eq!(d["radius"], 1.0);
+        assert_eq!(
+            (d["input_points"].as_u64(), d["unique_points"].as_u64()),
+            (Some(3), Some(2))
+        );
+        assert_eq!(
+            (d["edges"].as_u64(), d["triangles"].as_u64()),
+            (Some(1), Some(0))
+        );
+        let area = d["area"].as_f64().unwrap();
+        assert!(
+            (area - (2.0 * std::f64::consts::PI - lens)).abs() < 1e-14,
+            "{area}"
+        );
+        let perimeter = d["perimeter"].as_f64().unwrap();
+        assert!((perimeter - 8.0 * std::f64::consts::PI / 3.0).abs() < 1e-14);
+    }
+    for bad in ["-1", "nan", "inf", "x"] {
+        let o = run(&["disks", &input, "--radius", bad]);
+        assert_eq!(o.status.code(), Some(2), "--radius {bad}: {}", stderr(&o));
+    }
+    assert_eq!(run(&["disks", &input]).status.code(), Some(2));
+}
+
 fn assert_bad_input(args: &[&str], expect_in_message: &[&str], out: &Path) {
     let o = run(args);
     assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));

@@ -5,6 +5,7 @@
 use crate::alpha::Alpha;
 use crate::area_filter::AreaFilter;
 use crate::classification::{Classification, Mode};
+use crate::disks::{self, DiskUnion};
 use crate::error::Result;
 use crate::filtration::Filtration;
 use crate::shape::Shape;
@@ -103,6 +104,21 @@ impl AlphaShape {
     /// regions (`None` if it never does).
     pub fn optimal_alpha_for_components(&self, k: usize) -> Option<Alpha> {
         topology::optimal_alpha_for_components(&self.triangulation, &self.filtration, k)
+    }
+
+    /// Area and perimeter of the union of the disks of radius `alpha` (as a radius) around
+    /// the points, exact by inclusion–exclusion over the α-complex (see [`disks`]).
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape};
+    /// let family = AlphaShape::new(&[[0.0, 0.0], [10.0, 0.0]]).unwrap();
+    /// // Disjoint disks: the complex has no edge.
+    /// let union = family.union_of_disks(Alpha::radius(1.0).unwrap());
+    /// assert!((union.area - 2.0 * std::f64::consts::PI).abs() < 1e-15);
+    /// assert_eq!(union.edges, 0);
+    /// ```
+    pub fn union_of_disks(&self, alpha: Alpha) -> DiskUnion {
+        disks::union_of_disks(&self.triangulation, &self.filtration, alpha)
     }
 
     /// Heap memory held by the triangulation and filtration, in bytes.
