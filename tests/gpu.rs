@@ -298,6 +298,34 @@ fn gpu_filtration_order_equals_the_cpu_order() {
 }
 
 #[test]
+fn meshes_are_bit_identical_on_the_gpu() {
+    let Some(ctx) = context(false) else { return };
+    let every = alphashade::MeshOptions {
+        protect_points: true,
+        prevent_windmills: true,
+        largest_region_only: false,
+    };
+    for (name, points) in inputs() {
+        let cpu = AlphaShape::new(&points).unwrap();
+        let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+        let spectrum = cpu.spectrum(Mode::Regularized);
+        for r in [spectrum.first(), spectrum.get(spectrum.len() / 2)]
+            .into_iter()
+            .flatten()
+        {
+            let alpha = Alpha::radius(*r).unwrap();
+            for options in [alphashade::MeshOptions::default(), every] {
+                let (a, b) = (
+                    cpu.mesh(alpha, &options).unwrap(),
+                    gpu.mesh(alpha, &options).unwrap(),
+                );
+                assert_eq!(a, b, "{name} r={r} {options:?}");
+            }
+        }
+    }
+}
+
+#[test]
 fn bring_your_own_device() {
     // A host (a game engine, eframe) creates the device itself, with its own limits; the
     // library only borrows it.

@@ -7,7 +7,7 @@ use alphashade::area_filter::AreaFilter;
 use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
 use alphashade::io::read::{read_points_file, InputFormat};
 use alphashade::io::write::{write_file_atomically, write_shape, OutputFormat, ShapeDocument};
-use alphashade::{topology, Alpha, AlphaShape, Mode};
+use alphashade::{topology, Alpha, AlphaShape, MeshOptions, Mode};
 use clap::{ArgGroup, Args, ValueEnum};
 
 use crate::Failure;
@@ -85,6 +85,17 @@ pub struct ShapeArgs {
     /// Fill every hole (regularized mode).
     #[arg(long)]
     pub no_holes: bool,
+    /// Every point keeps at least one triangle (BurstTriangulator `ProtectPoints`;
+    /// regularized mode).
+    #[arg(long)]
+    pub protect_points: bool,
+    /// No vertex whose triangles split into several fans: a manifold mesh
+    /// (BurstTriangulator `PreventWindmills`; regularized mode).
+    #[arg(long)]
+    pub prevent_windmills: bool,
+    /// Keep only the region of largest area (regularized mode).
+    #[arg(long)]
+    pub largest_region: bool,
 }
 
 /// `alphashade spectrum`.
@@ -178,12 +189,14 @@ impl Family {
         alpha: Alpha,
         mode: Mode,
         filter: &AreaFilter,
+        mesh: &MeshOptions,
     ) -> Result<alphashade::Shape, Failure> {
         let mut c = match self {
             Family::Cpu(f) => f.classify(alpha, mode),
             Family::Gpu(f) => f.classify(alpha, mode).map_err(gpu_failure)?,
         };
         c.filter_areas(self.triangulation(), mode, filter)?;
+        c.apply_mesh_options(self.triangulation(), self.filtration(), mode, mesh)?;
         Ok(alphashade::Shape::from_classification(
             self.triangulation(),
             &c,
@@ -310,7 +323,12 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
     let family = Family::build(&points, args.backend)?;
     let alpha = alpha_of(&args, &family)?;
     let filter = area_filter(&args)?;
-    let shape = family.at(alpha, args.mode, &filter)?;
+    let mesh = MeshOptions {
+        protect_points: args.protect_points,
+        prevent_windmills: args.prevent_windmills,
+        largest_region_only: args.largest_region,
+    };
+    let shape = family.at(alpha, args.mode, &filter, &mesh)?;
     let adapter = family.adapter();
     let doc = ShapeDocument {
         shape: &shape,

@@ -210,6 +210,75 @@ fn spectrum_document() {
 }
 
 #[test]
+fn mesh_options_through_the_binary() {
+    let dir = tmp();
+    let input = dir.path().join("points.txt");
+    let out = run(&[
+        "generate",
+        "uniform",
+        "--points",
+        "3000",
+        "--seed",
+        "17",
+        "-o",
+        input.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let input = input.display().to_string();
+    let shape = |extra: &[&str]| {
+        let mut args = vec!["shape", &input, "--alpha", "0.0135", "--backend", "cpu"];
+        args.extend_from_slice(extra);
+        json_of(&run(&args))
+    };
+    let used = |s: &Value| {
+        s["triangles"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|t| t.as_array().unwrap().iter().map(|i| i.as_u64().unwrap()))
+            .collect::<std::collections::BTreeSet<_>>()
+            .len()
+    };
+    let plain = shape(&[]);
+    assert!(used(&plain) < 3000 && plain["regions"].as_u64().unwrap() > 1);
+    assert_eq!(used(&shape(&["--protect-points"])), 3000);
+    let one = shape(&[
+        "--largest-region",
+        "--prevent-windmills",
+        "--protect-points",
+    ]);
+    assert_eq!(one["regions"], 1);
+    // OBJ: the same triangles as a mesh.
+    let obj = run(&[
+        "shape",
+        &input,
+        "--alpha",
+        "0.0135",
+        "--largest-region",
+        "--prevent-windmills",
+        "--protect-points",
+        "--format",
+        "obj",
+    ]);
+    let text = String::from_utf8(obj.stdout).unwrap();
+    assert_eq!(
+        text.lines().filter(|l| l.starts_with("f ")).count(),
+        one["triangles"].as_array().unwrap().len()
+    );
+    let general = run(&[
+        "shape",
+        &input,
+        "--alpha",
+        "0.0135",
+        "--mode",
+        "general",
+        "--protect-points",
+    ]);
+    assert_eq!(general.status.code(), Some(2), "{}", stderr(&general));
+    assert!(stderr(&general).contains("regularized"));
+}
+
+#[test]
 fn disks_prints_the_union_s_area_and_perimeter() {
     let dir = tmp();
     let input = dir.path().join("two.txt");

@@ -8,6 +8,8 @@ use crate::classification::{Classification, Mode};
 use crate::disks::{self, DiskUnion};
 use crate::error::Result;
 use crate::filtration::Filtration;
+use crate::mesh::Mesh;
+use crate::mesh_options::MeshOptions;
 use crate::shape::Shape;
 use crate::topology::{self, OptimalAlpha, PersistencePair};
 use crate::triangulation::Triangulation;
@@ -79,6 +81,29 @@ impl AlphaShape {
             alpha,
             mode,
         ))
+    }
+
+    /// The REGULARIZED α-shape at `alpha` as a triangle mesh, after the BurstTriangulator-style
+    /// `options` (see [`MeshOptions`]).
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, MeshOptions};
+    /// let points = alphashade_core::generate::clusters(2000, 3, 0.1, 1);
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let options = MeshOptions { largest_region_only: true, ..Default::default() };
+    /// let mesh = family.mesh(Alpha::radius(0.03).unwrap(), &options).unwrap();
+    /// assert_eq!(mesh.regions, 1);
+    /// assert!(mesh.triangle_regions.iter().all(|&r| r == 0));
+    /// ```
+    pub fn mesh(&self, alpha: Alpha, options: &MeshOptions) -> Result<Mesh> {
+        let mut c = self.classify(alpha, Mode::Regularized);
+        c.apply_mesh_options(
+            &self.triangulation,
+            &self.filtration,
+            Mode::Regularized,
+            options,
+        )?;
+        Ok(Mesh::from_classification(&self.triangulation, &c))
     }
 
     /// The ascending distinct positive critical **radii** at which the shape in `mode`

@@ -133,7 +133,7 @@ impl Classification {
     }
 
     /// Edge and vertex classes of the regularized shape from the triangle classes alone.
-    fn reclassify_from_triangles(&mut self, t: &Triangulation) {
+    pub(crate) fn reclassify_from_triangles(&mut self, t: &Triangulation) {
         let interior = |s: u32| s != NONE && self.triangles[s as usize] == Class::Interior;
         let edges: Vec<Class> = t
             .edge_triangles()

@@ -3,7 +3,7 @@
 
 use alphashade_core::classification::{Class, Classification};
 use alphashade_core::filtration::Filtration;
-use alphashade_core::{Alpha, Mode, Shape, Triangulation};
+use alphashade_core::{Alpha, Mesh, MeshOptions, Mode, Shape, Triangulation};
 
 use crate::classify::Classify;
 use crate::compact::Compact;
@@ -173,6 +173,23 @@ impl GpuAlphaShape {
             alpha,
             mode,
         ))
+    }
+
+    /// The REGULARIZED α-shape at `alpha` as a mesh after `options`: classified on the GPU,
+    /// the options and the buffers on the CPU — bit for bit the mesh of
+    /// `alphashade_core::AlphaShape::mesh`. (Hosts that draw straight from the GPU bind
+    /// [`Self::resident`]'s `points`, `triangles` and `triangle_class` after
+    /// [`Self::classify_on_gpu`] instead.)
+    pub fn mesh(&self, alpha: Alpha, options: &MeshOptions) -> Result<Mesh, GpuError> {
+        let mut c = self.classify(alpha, Mode::Regularized)?;
+        c.apply_mesh_options(
+            &self.triangulation,
+            &self.filtration,
+            Mode::Regularized,
+            options,
+        )
+        .map_err(|e| GpuError::Validation(e.to_string()))?;
+        Ok(Mesh::from_classification(&self.triangulation, &c))
     }
 
     /// Only the ids of the regular (boundary) edges at `alpha`, ascending: one classification
