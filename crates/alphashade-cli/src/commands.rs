@@ -73,7 +73,7 @@ pub struct ShapeArgs {
     /// Output file (default: standard output).
     #[arg(short = 'o', long = "output", value_name = "OUT")]
     pub output: Option<PathBuf>,
-    /// json, geojson, wkt, svg, obj or ply (default: from OUT's extension, else json).
+    /// json, geojson, wkt, svg, png, obj or ply (default: from OUT's extension, else json).
     #[arg(long, value_parser = parse_output_format)]
     pub format: Option<OutputFormat>,
     /// Fill the holes of area below A (regularized mode).

@@ -109,6 +109,51 @@ fn the_four_alpha_conventions_agree() {
 }
 
 #[test]
+fn png_is_a_picture_of_the_shape() {
+    let dir = tmp();
+    let input = dir.path().join("annulus.txt");
+    let o = run(&[
+        "generate",
+        "annulus",
+        "--points",
+        "3000",
+        "-o",
+        input.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    let png = dir.path().join("annulus.png");
+    let o = run(&[
+        "shape",
+        input.to_str().unwrap(),
+        "--alpha",
+        "0.08",
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let pixmap = tiny_skia::Pixmap::load_png(&png).expect("a PNG file");
+    let (w, h) = (pixmap.width(), pixmap.height());
+    assert!(
+        (1000..1100).contains(&w) && (1000..1100).contains(&h),
+        "{w}×{h}"
+    );
+    let at = |fx: f64, fy: f64| {
+        let p = pixmap
+            .pixel((fx * w as f64) as u32, (fy * h as f64) as u32)
+            .unwrap()
+            .demultiply();
+        [p.red(), p.green(), p.blue()]
+    };
+    // The hole in the middle is background; the ring (away from the dots) is filled.
+    assert_eq!(at(0.5, 0.5), [255, 255, 255]);
+    let ring = [at(0.5, 0.14), at(0.86, 0.5), at(0.5, 0.86), at(0.14, 0.5)];
+    assert!(
+        ring.iter().filter(|c| c[2] > c[0] + 40).count() >= 3,
+        "{ring:?}"
+    );
+}
+
+#[test]
 fn every_output_format_writes_a_file() {
     let dir = tmp();
     let f = data("cgal_fin");

@@ -1,4 +1,7 @@
 //! Reading point sets and writing shapes.
 
+pub mod picture;
+#[cfg(feature = "png")]
+pub mod png;
 pub mod read;
 pub mod write;

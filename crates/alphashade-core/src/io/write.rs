@@ -1,5 +1,5 @@
 //! Shape writers: JSON (the CLI contract), GeoJSON and WKT (through the `geojson` and `wkt`
-//! crates on geo-types), SVG, and OBJ / PLY meshes. Every writer streams to a `Write`;
+//! crates on geo-types), SVG and PNG pictures, and OBJ / PLY meshes. Every writer streams to a `Write`;
 //! [`write_file_atomically`] gives the "never a half-written file" guarantee.
 
 use std::io::Write;
@@ -11,6 +11,8 @@ use crate::classification::Mode;
 use crate::error::{Error, Result};
 use crate::polygons::Polygon;
 use crate::shape::Shape;
+
+use super::picture::{hex, View, FILL, OUTLINE, POINT, SINGULAR};
 
 /// Output formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -28,6 +30,8 @@ pub enum OutputFormat {
     Obj,
     /// An ascii PLY mesh of the interior triangles (z = 0).
     Ply,
+    /// A PNG picture, the same as the SVG (feature `png`).
+    Png,
 }
 
 impl OutputFormat {
@@ -48,10 +52,11 @@ impl std::str::FromStr for OutputFormat {
             "svg" => OutputFormat::Svg,
             "obj" => OutputFormat::Obj,
             "ply" => OutputFormat::Ply,
+            "png" => OutputFormat::Png,
             _ => {
                 return Err(format!(
-                    "unknown output format '{s}' (expected json, geojson, wkt, svg, obj or ply)"
-                ))
+                "unknown output format '{s}' (expected json, geojson, wkt, svg, obj, ply or png)"
+            ))
             }
         })
     }
@@ -125,6 +130,12 @@ pub fn write_shape<W: Write + ?Sized>(
         OutputFormat::Svg => write_svg(doc, out),
         OutputFormat::Obj => write_obj(doc, out),
         OutputFormat::Ply => write_ply(doc, out),
+        #[cfg(feature = "png")]
+        OutputFormat::Png => super::png::write_png(doc, out),
+        #[cfg(not(feature = "png"))]
+        OutputFormat::Png => Err(std::io::Error::other(
+            "PNG output needs alphashade's `png` feature",
+        )),
     }
 }
 
@@ -275,32 +286,9 @@ fn write_wkt<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io
 fn write_svg<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
     let s = doc.shape;
     let pts = doc.points;
-    let (mut x0, mut y0, mut x1, mut y1) = (
-        f64::INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::NEG_INFINITY,
-    );
-    for p in pts {
-        x0 = x0.min(p[0]);
-        y0 = y0.min(p[1]);
-        x1 = x1.max(p[0]);
-        y1 = y1.max(p[1]);
-    }
-    let span = (x1 - x0).max(y1 - y0).max(f64::MIN_POSITIVE);
-    // Map to a 1000-unit box, y up; coordinates relative to the corner keep precision for
-    // GIS-sized offsets.
-    let size = 1000.0;
-    let margin = 20.0;
-    let w = (x1 - x0) / span * size + 2.0 * margin;
-    let h = (y1 - y0) / span * size + 2.0 * margin;
-    let tx = |p: [f64; 2]| {
-        (
-            (p[0] - x0) / span * size + margin,
-            (y1 - p[1]) / span * size + margin,
-        )
-    };
-    let dot = (size / (pts.len() as f64).sqrt() / 8.0).clamp(0.3, 3.0);
+    let view = View::fit(pts, 1000.0, 20.0);
+    let tx = |p: [f64; 2]| view.map(p);
+    let (w, h, dot) = (view.width, view.height, view.dot);
     writeln!(
         out,
         r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {w:.2} {h:.2}" width="{w:.0}" height="{h:.0}">"#
@@ -320,7 +308,10 @@ fn write_svg<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io
     )?;
     writeln!(
         out,
-        r##"<g fill="#4a90d9" fill-opacity="0.55" stroke="#1d4f91" stroke-width="1" stroke-linejoin="round" fill-rule="evenodd">"##
+        r#"<g fill="{}" fill-opacity="{:.2}" stroke="{}" stroke-width="1" stroke-linejoin="round" fill-rule="evenodd">"#,
+        hex(FILL),
+        FILL[3] as f64 / 255.0,
+        hex(OUTLINE)
     )?;
     for poly in &s.polygons {
         out.write_all(b"<path d=\"")?;
@@ -335,7 +326,7 @@ fn write_svg<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io
     }
     writeln!(out, "</g>")?;
     if !s.singular_edges.is_empty() {
-        writeln!(out, r##"<g stroke="#d9534f" stroke-width="1.2">"##)?;
+        writeln!(out, r#"<g stroke="{}" stroke-width="1.2">"#, hex(SINGULAR))?;
         for e in &s.singular_edges {
             let (ax, ay) = tx(pts[e[0] as usize]);
             let (bx, by) = tx(pts[e[1] as usize]);
@@ -346,14 +337,14 @@ fn write_svg<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io
         }
         writeln!(out, "</g>")?;
     }
-    writeln!(out, r##"<g fill="#333333">"##)?;
+    writeln!(out, r#"<g fill="{}">"#, hex(POINT))?;
     for &p in pts {
         let (x, y) = tx(p);
         writeln!(out, r#"<circle cx="{x:.2}" cy="{y:.2}" r="{dot:.2}"/>"#)?;
     }
     writeln!(out, "</g>")?;
     if !s.singular_vertices.is_empty() {
-        writeln!(out, r##"<g fill="#d9534f">"##)?;
+        writeln!(out, r#"<g fill="{}">"#, hex(SINGULAR))?;
         for &i in &s.singular_vertices {
             let (x, y) = tx(pts[i as usize]);
             writeln!(
