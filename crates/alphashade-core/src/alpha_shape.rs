@@ -73,8 +73,33 @@ impl AlphaShape {
     /// The regularized α-shape at `alpha` with small holes filled and small regions dropped
     /// (see [`AreaFilter`]); an error in GENERAL mode.
     pub fn at_filtered(&self, alpha: Alpha, mode: Mode, filter: &AreaFilter) -> Result<Shape> {
+        self.at_with(alpha, mode, filter, &MeshOptions::default())
+    }
+
+    /// The regularized α-shape at `alpha` after the area filter, then the mesh options
+    /// (see [`MeshOptions`]): the shape whose triangles are [`Self::mesh`]'s, with its
+    /// polygons, measures and Betti numbers. An error in GENERAL mode unless both change
+    /// nothing.
+    ///
+    /// ```
+    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, MeshOptions, Mode};
+    /// let points = alphashade_core::generate::clusters(2000, 3, 0.1, 1);
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let alpha = Alpha::radius(0.03).unwrap();
+    /// let one = MeshOptions { largest_region_only: true, ..Default::default() };
+    /// let shape = family.at_with(alpha, Mode::Regularized, &AreaFilter::default(), &one).unwrap();
+    /// assert_eq!(shape.regions, 1);
+    /// ```
+    pub fn at_with(
+        &self,
+        alpha: Alpha,
+        mode: Mode,
+        filter: &AreaFilter,
+        mesh: &MeshOptions,
+    ) -> Result<Shape> {
         let mut c = self.classify(alpha, mode);
         c.filter_areas(&self.triangulation, mode, filter)?;
+        c.apply_mesh_options(&self.triangulation, &self.filtration, mode, mesh)?;
         Ok(Shape::from_classification(
             &self.triangulation,
             &c,
