@@ -1,27 +1,16 @@
-//! `shape` and `spectrum`.
+//! `spectrum`, `disks` and `generate`, and what the commands share (input arguments,
+//! parsers, writing to a file or standard output).
 
 use std::io::Write;
 use std::path::PathBuf;
 
-use alphashade::area_filter::AreaFilter;
-use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
 use alphashade::io::read::{read_points_file, InputFormat};
-use alphashade::io::write::{write_file_atomically, write_shape, OutputFormat, ShapeDocument};
-use alphashade::{topology, Alpha, AlphaShape, MeshOptions, Mode};
+use alphashade::io::write::{write_file_atomically, OutputFormat};
+use alphashade::{topology, Alpha, AlphaShape, Mode};
 use clap::{ArgGroup, Args, ValueEnum};
 
+use crate::engine::{Backend, Engine};
 use crate::Failure;
-
-/// Which engine computes the shape.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Backend {
-    /// The GPU when an adapter is available, else the CPU.
-    Auto,
-    /// The exact CPU reference.
-    Cpu,
-    /// The WGSL compute pipeline; exit 3 when no adapter is available.
-    Gpu,
-}
 
 /// Where the input comes from.
 #[derive(Args, Debug)]
@@ -33,69 +22,14 @@ pub struct InputArgs {
     pub input_format: Option<InputFormat>,
 }
 
-fn parse_input_format(s: &str) -> Result<InputFormat, String> {
+pub(crate) fn parse_input_format(s: &str) -> Result<InputFormat, String> {
     s.parse()
 }
-fn parse_output_format(s: &str) -> Result<OutputFormat, String> {
+pub(crate) fn parse_output_format(s: &str) -> Result<OutputFormat, String> {
     s.parse()
 }
-fn parse_mode(s: &str) -> Result<Mode, String> {
+pub(crate) fn parse_mode(s: &str) -> Result<Mode, String> {
     s.parse()
-}
-
-/// `alphashade shape`.
-#[derive(Args, Debug)]
-#[command(group(ArgGroup::new("alpha_choice").required(true).args(["alpha", "alpha_squared", "alpha_inverse", "alpha_inverse_squared", "auto"])))]
-pub struct ShapeArgs {
-    #[command(flatten)]
-    pub input: InputArgs,
-    /// α as the radius r of the empty disk.
-    #[arg(long, value_name = "R")]
-    pub alpha: Option<f64>,
-    /// α as the squared radius r² (CGAL, GUDHI, PostGIS).
-    #[arg(long, value_name = "A")]
-    pub alpha_squared: Option<f64>,
-    /// α as the inverse radius 1/r (Python `alphashape`).
-    #[arg(long, value_name = "A")]
-    pub alpha_inverse: Option<f64>,
-    /// α as the inverse squared radius 1/r² (BurstTriangulator).
-    #[arg(long, value_name = "A")]
-    pub alpha_inverse_squared: Option<f64>,
-    /// Automatic α: one-region, all-points or components=K.
-    #[arg(long, value_name = "SPEC")]
-    pub auto: Option<String>,
-    /// regularized (default) or general.
-    #[arg(long, default_value = "regularized", value_parser = parse_mode)]
-    pub mode: Mode,
-    /// auto (default), cpu or gpu.
-    #[arg(long, value_enum, default_value = "auto")]
-    pub backend: Backend,
-    /// Output file (default: standard output).
-    #[arg(short = 'o', long = "output", value_name = "OUT")]
-    pub output: Option<PathBuf>,
-    /// json, geojson, wkt, svg, png, obj or ply (default: from OUT's extension, else json).
-    #[arg(long, value_parser = parse_output_format)]
-    pub format: Option<OutputFormat>,
-    /// Fill the holes of area below A (regularized mode).
-    #[arg(long, value_name = "A")]
-    pub fill_holes_below: Option<f64>,
-    /// Drop the regions of area below A, after filling holes (regularized mode).
-    #[arg(long, value_name = "A")]
-    pub drop_regions_below: Option<f64>,
-    /// Fill every hole (regularized mode).
-    #[arg(long)]
-    pub no_holes: bool,
-    /// Every point keeps at least one triangle (BurstTriangulator `ProtectPoints`;
-    /// regularized mode).
-    #[arg(long)]
-    pub protect_points: bool,
-    /// No vertex whose triangles split into several fans: a manifold mesh
-    /// (BurstTriangulator `PreventWindmills`; regularized mode).
-    #[arg(long)]
-    pub prevent_windmills: bool,
-    /// Keep only the region of largest area (regularized mode).
-    #[arg(long)]
-    pub largest_region: bool,
 }
 
 /// `alphashade spectrum`.
@@ -120,176 +54,8 @@ pub struct SpectrumArgs {
     pub output: Option<PathBuf>,
 }
 
-/// The filtration on the engine that computed it (one per process: its size does not matter).
-#[allow(clippy::large_enum_variant)]
-enum Family {
-    Cpu(AlphaShape),
-    Gpu(GpuAlphaShape),
-}
-
-impl Family {
-    /// Builds the filtration on the backend asked for. `auto` takes a hardware GPU when there
-    /// is one and otherwise the CPU (a software rasterizer such as lavapipe is correct but no
-    /// faster than the CPU path: ask for it with `--backend gpu`), saying so in one line.
-    fn build(points: &[[f64; 2]], backend: Backend) -> Result<Family, Failure> {
-        let triangulation = alphashade::Triangulation::new(points)?;
-        if backend == Backend::Cpu {
-            return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
-        }
-        let ctx = match (GpuContext::new(&ContextOptions::default()), backend) {
-            (Ok(ctx), Backend::Gpu) => {
-                if ctx.is_software() {
-                    eprintln!(
-                        "alphashade: note: {} is a software rasterizer: correct, but no faster than --backend cpu",
-                        ctx.adapter_name()
-                    );
-                }
-                ctx
-            }
-            (Ok(ctx), _) if !ctx.is_software() => ctx,
-            (Ok(ctx), _) => {
-                eprintln!(
-                    "alphashade: only a software GPU adapter ({}): using the CPU (--backend gpu uses it anyway)",
-                    ctx.adapter_name()
-                );
-                return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
-            }
-            (Err(e), Backend::Gpu) => return Err(Failure::Backend(e.to_string())),
-            (Err(e), _) => {
-                eprintln!("alphashade: {e}: using the CPU");
-                return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
-            }
-        };
-        match GpuAlphaShape::new(&ctx, triangulation.clone()) {
-            Ok(gpu) => Ok(Family::Gpu(gpu)),
-            Err(e) if backend == Backend::Gpu => Err(gpu_failure(e)),
-            Err(e) => {
-                eprintln!("alphashade: the GPU failed ({e}): using the CPU");
-                Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)))
-            }
-        }
-    }
-
-    fn triangulation(&self) -> &alphashade::Triangulation {
-        match self {
-            Family::Cpu(f) => f.triangulation(),
-            Family::Gpu(f) => f.triangulation(),
-        }
-    }
-
-    fn filtration(&self) -> &alphashade::Filtration {
-        match self {
-            Family::Cpu(f) => f.filtration(),
-            Family::Gpu(f) => f.filtration(),
-        }
-    }
-
-    fn at(
-        &self,
-        alpha: Alpha,
-        mode: Mode,
-        filter: &AreaFilter,
-        mesh: &MeshOptions,
-    ) -> Result<alphashade::Shape, Failure> {
-        let mut c = match self {
-            Family::Cpu(f) => f.classify(alpha, mode),
-            Family::Gpu(f) => f.classify(alpha, mode).map_err(gpu_failure)?,
-        };
-        c.filter_areas(self.triangulation(), mode, filter)?;
-        c.apply_mesh_options(self.triangulation(), self.filtration(), mode, mesh)?;
-        Ok(alphashade::Shape::from_classification(
-            self.triangulation(),
-            &c,
-            alpha,
-            mode,
-        ))
-    }
-
-    fn backend(&self) -> &'static str {
-        match self {
-            Family::Cpu(_) => "cpu",
-            Family::Gpu(_) => "gpu",
-        }
-    }
-
-    fn adapter(&self) -> Option<String> {
-        match self {
-            Family::Cpu(_) => None,
-            Family::Gpu(f) => Some(f.context().adapter_name()),
-        }
-    }
-}
-
-/// A GPU that is missing or too small is "backend unavailable" (exit 3); anything else it
-/// reports is a bug of ours (exit 1).
-fn gpu_failure(e: GpuError) -> Failure {
-    match e {
-        GpuError::NoAdapter(_)
-        | GpuError::RequestDevice(_)
-        | GpuError::OutOfMemory(_)
-        | GpuError::TooLarge(_) => Failure::Backend(e.to_string()),
-        GpuError::Validation(_) | GpuError::Wait(_) => Failure::Internal(e.to_string()),
-    }
-}
-
-fn alpha_of(args: &ShapeArgs, family: &Family) -> Result<Alpha, Failure> {
-    let a = if let Some(r) = args.alpha {
-        Alpha::radius(r)
-    } else if let Some(a) = args.alpha_squared {
-        Alpha::squared(a)
-    } else if let Some(a) = args.alpha_inverse {
-        Alpha::inverse(a)
-    } else if let Some(a) = args.alpha_inverse_squared {
-        Alpha::inverse_squared(a)
-    } else if let Some(spec) = &args.auto {
-        return auto_alpha(spec, family);
-    } else {
-        return Err(Failure::User("an α is required (--alpha R, …)".into()));
-    };
-    Ok(a?)
-}
-
-fn auto_alpha(spec: &str, family: &Family) -> Result<Alpha, Failure> {
-    let (t, f) = (family.triangulation(), family.filtration());
-    let found = match spec {
-        "one-region" => topology::optimal_alpha(t, f).one_region,
-        "all-points" => topology::optimal_alpha(t, f).all_points,
-        _ => match spec.strip_prefix("components=").map(str::parse::<usize>) {
-            Some(Ok(k)) if k >= 1 => topology::optimal_alpha_for_components(t, f, k),
-            _ => {
-                return Err(Failure::User(format!(
-                    "--auto {spec}: expected one-region, all-points or components=K (K ≥ 1)"
-                )))
-            }
-        },
-    };
-    found.ok_or_else(|| {
-        Failure::User(format!(
-            "--auto {spec}: no α qualifies (the points have no triangles: fewer than 3 or all collinear)"
-        ))
-    })
-}
-
-fn area_filter(args: &ShapeArgs) -> Result<AreaFilter, Failure> {
-    let bound = |name: &str, v: Option<f64>| match v {
-        Some(a) if a.is_nan() || a < 0.0 => {
-            Err(Failure::User(format!("--{name} {a}: expected an area ≥ 0")))
-        }
-        Some(a) => Ok(a),
-        None => Ok(0.0),
-    };
-    let mut filter = AreaFilter {
-        fill_holes_below: bound("fill-holes-below", args.fill_holes_below)?,
-        drop_regions_below: bound("drop-regions-below", args.drop_regions_below)?,
-    };
-    if args.no_holes {
-        filter.fill_holes_below = f64::INFINITY;
-    }
-    Ok(filter)
-}
-
 /// Writes to `-o OUT` atomically, or to standard output.
-fn emit(
+pub(crate) fn emit(
     output: &Option<PathBuf>,
     input: &PathBuf,
     write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
@@ -313,36 +79,6 @@ fn emit(
     }
 }
 
-pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
-    let format = match (args.format, &args.output) {
-        (Some(f), _) => f,
-        (None, Some(path)) => OutputFormat::from_path(path).unwrap_or(OutputFormat::Json),
-        (None, None) => OutputFormat::Json,
-    };
-    let points = read_points_file(&args.input.input, args.input.input_format)?;
-    let family = Family::build(&points, args.backend)?;
-    let alpha = alpha_of(&args, &family)?;
-    let filter = area_filter(&args)?;
-    let mesh = MeshOptions {
-        protect_points: args.protect_points,
-        prevent_windmills: args.prevent_windmills,
-        largest_region_only: args.largest_region,
-    };
-    let shape = family.at(alpha, args.mode, &filter, &mesh)?;
-    let adapter = family.adapter();
-    let doc = ShapeDocument {
-        shape: &shape,
-        points: &points,
-        unique_points: family.triangulation().unique_points(),
-        duplicates: family.triangulation().duplicate_groups(),
-        backend: family.backend(),
-        adapter: adapter.as_deref(),
-    };
-    emit(&args.output, &args.input.input, |w| {
-        write_shape(&doc, format, w)
-    })
-}
-
 pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
     if args.format != "json" {
         return Err(Failure::User(format!(
@@ -351,11 +87,10 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
         )));
     }
     let points = read_points_file(&args.input.input, args.input.input_format)?;
-    let family = Family::build(&points, args.backend)?;
-    if let Family::Gpu(gpu) = &family {
-        // The filtration order from the GPU radix sort (equal to the CPU's).
-        gpu.sort_on_gpu().map_err(gpu_failure)?;
-    }
+    let engine = Engine::new(args.backend, false)?;
+    let family = engine.build(&points)?;
+    // The filtration order from the GPU radix sort when there is one (equal to the CPU's).
+    family.sort()?;
     let (t, f) = (family.triangulation(), family.filtration());
     if args.betti_curve {
         let curve = topology::betti_curve(t, f);

@@ -4,6 +4,8 @@
 
 mod bench;
 mod commands;
+mod engine;
+mod shape;
 
 use std::process::ExitCode;
 
@@ -17,11 +19,13 @@ struct Cli {
     command: Command,
 }
 
+// Parsed once per process: the size of the largest variant does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Subcommand, Debug)]
 enum Command {
     /// The α-shape at one α: triangles, boundary and singular edges, polygons with holes,
     /// area, perimeter, regions, Betti numbers.
-    Shape(commands::ShapeArgs),
+    Shape(shape::ShapeArgs),
     /// The whole filtration: critical radii, persistence pairs, optimal α.
     Spectrum(commands::SpectrumArgs),
     /// Area and perimeter of the union of the disks of radius R around the points (exact,
@@ -44,6 +48,24 @@ pub enum Failure {
     Internal(String),
 }
 
+impl Failure {
+    /// What went wrong, without the kind.
+    pub fn message(&self) -> &str {
+        match self {
+            Failure::User(m) | Failure::Backend(m) | Failure::Internal(m) => m,
+        }
+    }
+
+    /// The same kind (and exit code), another message.
+    pub fn with_message(&self, m: String) -> Failure {
+        match self {
+            Failure::User(_) => Failure::User(m),
+            Failure::Backend(_) => Failure::Backend(m),
+            Failure::Internal(_) => Failure::Internal(m),
+        }
+    }
+}
+
 impl From<alphashade::Error> for Failure {
     fn from(e: alphashade::Error) -> Self {
         if e.is_user_error() {
@@ -61,7 +83,7 @@ fn main() -> ExitCode {
         eprintln!("alphashade: internal error (a bug, please report it): {info}");
     }));
     let result = std::panic::catch_unwind(|| match cli.command {
-        Command::Shape(args) => commands::shape(args),
+        Command::Shape(args) => shape::shape(args),
         Command::Spectrum(args) => commands::spectrum(args),
         Command::Disks(args) => commands::disks(args),
         Command::Bench(args) => bench::run(args),

@@ -1,0 +1,200 @@
+//! Which engine computes: the backend resolved once per run ([`Engine`]), and the
+//! filtration of one point set on it ([`Family`]), with the CPU as the fallback of
+//! `--backend auto` when the GPU fails.
+
+use alphashade::area_filter::AreaFilter;
+use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
+use alphashade::{Alpha, AlphaShape, Classification, MeshOptions, Mode, Shape, Triangulation};
+use clap::ValueEnum;
+
+use crate::Failure;
+
+/// Which engine computes the shape.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Backend {
+    /// The GPU when an adapter is available, else the CPU.
+    Auto,
+    /// The exact CPU reference.
+    Cpu,
+    /// The WGSL compute pipeline; exit 3 when no adapter is available.
+    Gpu,
+}
+
+/// The backend of a run: the GPU context is made once and shared by every input.
+#[derive(Debug, Clone)]
+pub struct Engine {
+    backend: Backend,
+    gpu: Option<GpuContext>,
+    quiet: bool,
+}
+
+impl Engine {
+    /// Resolves `backend`. `auto` takes a hardware GPU when there is one and otherwise the
+    /// CPU (a software rasterizer such as lavapipe is correct but no faster than the CPU
+    /// path: ask for it with `--backend gpu`), saying so in one line unless `quiet`.
+    pub fn new(backend: Backend, quiet: bool) -> Result<Engine, Failure> {
+        let note = |m: String| {
+            if !quiet {
+                eprintln!("alphashade: {m}");
+            }
+        };
+        let gpu = match backend {
+            Backend::Cpu => None,
+            _ => match (GpuContext::new(&ContextOptions::default()), backend) {
+                (Ok(ctx), Backend::Gpu) => {
+                    if ctx.is_software() {
+                        note(format!(
+                            "note: {} is a software rasterizer: correct, but no faster than --backend cpu",
+                            ctx.adapter_name()
+                        ));
+                    }
+                    Some(ctx)
+                }
+                (Ok(ctx), _) if !ctx.is_software() => Some(ctx),
+                (Ok(ctx), _) => {
+                    note(format!(
+                        "only a software GPU adapter ({}): using the CPU (--backend gpu uses it anyway)",
+                        ctx.adapter_name()
+                    ));
+                    None
+                }
+                (Err(e), Backend::Gpu) => return Err(Failure::Backend(e.to_string())),
+                (Err(e), _) => {
+                    note(format!("{e}: using the CPU"));
+                    None
+                }
+            },
+        };
+        Ok(Engine {
+            backend,
+            gpu,
+            quiet,
+        })
+    }
+
+    fn fall_back(&self, what: &str, e: GpuError) -> Result<(), Failure> {
+        if self.backend == Backend::Gpu {
+            return Err(gpu_failure(e));
+        }
+        if !self.quiet {
+            eprintln!("alphashade: warning: the GPU failed {what} ({e}): using the CPU");
+        }
+        Ok(())
+    }
+
+    /// Builds the filtration of `points`.
+    pub fn build(&self, points: &[[f64; 2]]) -> Result<Family<'_>, Failure> {
+        let triangulation = Triangulation::new(points)?;
+        let Some(ctx) = &self.gpu else {
+            return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
+        };
+        match GpuAlphaShape::new(ctx, triangulation.clone()) {
+            Ok(gpu) => Ok(Family::Gpu(gpu, self)),
+            Err(e) => {
+                self.fall_back("to build the filtration", e)?;
+                Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)))
+            }
+        }
+    }
+}
+
+/// The filtration of one point set on the engine that computed it.
+#[allow(clippy::large_enum_variant)]
+pub enum Family<'e> {
+    /// On the CPU.
+    Cpu(AlphaShape),
+    /// On the GPU, with the engine that decides about fallbacks.
+    Gpu(GpuAlphaShape, &'e Engine),
+}
+
+impl Family<'_> {
+    pub fn triangulation(&self) -> &Triangulation {
+        match self {
+            Family::Cpu(f) => f.triangulation(),
+            Family::Gpu(f, _) => f.triangulation(),
+        }
+    }
+
+    pub fn filtration(&self) -> &alphashade::Filtration {
+        match self {
+            Family::Cpu(f) => f.filtration(),
+            Family::Gpu(f, _) => f.filtration(),
+        }
+    }
+
+    /// The classes at `alpha`: on the GPU, or (auto, after a GPU failure) from the same
+    /// filtration on the CPU — the same classes either way.
+    pub fn classify(&self, alpha: Alpha, mode: Mode) -> Result<Classification, Failure> {
+        match self {
+            Family::Cpu(f) => Ok(f.classify(alpha, mode)),
+            Family::Gpu(f, engine) => match f.classify(alpha, mode) {
+                Ok(c) => Ok(c),
+                Err(e) => {
+                    engine.fall_back("to classify", e)?;
+                    Ok(Classification::new(
+                        f.triangulation(),
+                        f.filtration(),
+                        alpha,
+                        mode,
+                    ))
+                }
+            },
+        }
+    }
+
+    /// The shape at `alpha` after the area filter and the mesh options.
+    pub fn at(
+        &self,
+        alpha: Alpha,
+        mode: Mode,
+        filter: &AreaFilter,
+        mesh: &MeshOptions,
+    ) -> Result<Shape, Failure> {
+        let mut c = self.classify(alpha, mode)?;
+        c.filter_areas(self.triangulation(), mode, filter)?;
+        c.apply_mesh_options(self.triangulation(), self.filtration(), mode, mesh)?;
+        Ok(Shape::from_classification(
+            self.triangulation(),
+            &c,
+            alpha,
+            mode,
+        ))
+    }
+
+    /// Sorts the filtration on the GPU when there is one (the spectrum and persistence use
+    /// the order), else on the CPU when first needed.
+    pub fn sort(&self) -> Result<(), Failure> {
+        if let Family::Gpu(f, engine) = self {
+            if let Err(e) = f.sort_on_gpu() {
+                engine.fall_back("to sort the filtration", e)?;
+            }
+        }
+        Ok(())
+    }
+
+    pub fn backend(&self) -> &'static str {
+        match self {
+            Family::Cpu(_) => "cpu",
+            Family::Gpu(..) => "gpu",
+        }
+    }
+
+    pub fn adapter(&self) -> Option<String> {
+        match self {
+            Family::Cpu(_) => None,
+            Family::Gpu(f, _) => Some(f.context().adapter_name()),
+        }
+    }
+}
+
+/// A GPU that is missing, too small or lost is "backend unavailable" (exit 3); anything
+/// else it reports is a bug of ours (exit 1).
+pub fn gpu_failure(e: GpuError) -> Failure {
+    match e {
+        GpuError::NoAdapter(_)
+        | GpuError::RequestDevice(_)
+        | GpuError::OutOfMemory(_)
+        | GpuError::TooLarge(_) => Failure::Backend(e.to_string()),
+        GpuError::Validation(_) | GpuError::Wait(_) => Failure::Internal(e.to_string()),
+    }
+}
