@@ -326,6 +326,27 @@ fn meshes_are_bit_identical_on_the_gpu() {
 }
 
 #[test]
+fn a_lost_device_is_an_error_never_a_panic_or_a_hang() {
+    if context(false).is_none() {
+        return;
+    }
+    // A context of its own: losing it must not break the other tests' shared one.
+    let ctx = GpuContext::new(&ContextOptions::default()).unwrap();
+    let points = alphashade::generate::uniform(5000, 8);
+    let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    ctx.device().destroy();
+    let alpha = Alpha::radius(0.02).unwrap();
+    let lost = |r: Result<(), alphashade::gpu::GpuError>| match r {
+        Err(alphashade::gpu::GpuError::Lost(m)) => assert!(m.contains("lost"), "{m}"),
+        other => panic!("expected Lost, got {other:?}"),
+    };
+    lost(gpu.classify(alpha, Mode::Regularized).map(|_| ()));
+    lost(gpu.regular_edge_ids(alpha, Mode::General).map(|_| ()));
+    lost(gpu.sort_on_gpu());
+    lost(GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).map(|_| ()));
+}
+
+#[test]
 fn bring_your_own_device() {
     // A host (a game engine, eframe) creates the device itself, with its own limits; the
     // library only borrows it.

@@ -194,7 +194,50 @@ pub fn gpu_failure(e: GpuError) -> Failure {
         GpuError::NoAdapter(_)
         | GpuError::RequestDevice(_)
         | GpuError::OutOfMemory(_)
-        | GpuError::TooLarge(_) => Failure::Backend(e.to_string()),
+        | GpuError::TooLarge(_)
+        | GpuError::Lost(_) => Failure::Backend(e.to_string()),
         GpuError::Validation(_) | GpuError::Wait(_) => Failure::Internal(e.to_string()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A GPU that is lost in the middle of a run: `auto` answers from the CPU (the same
+    /// shape), `gpu` reports the backend as unavailable. Never a panic, never a hang.
+    #[test]
+    fn a_lost_device_falls_back_or_fails_cleanly() {
+        let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else {
+            assert_ne!(
+                std::env::var("ALPHASHADE_REQUIRE_GPU").as_deref(),
+                Ok("1"),
+                "ALPHASHADE_REQUIRE_GPU=1 but no adapter"
+            );
+            return;
+        };
+        let points = alphashade::generate::annulus(2000, 0.5, 1.0, 3);
+        let alpha = Alpha::radius(0.06).unwrap();
+        let cpu = AlphaShape::new(&points)
+            .unwrap()
+            .at(alpha, Mode::Regularized);
+        let (filter, mesh) = (AreaFilter::default(), MeshOptions::default());
+        for backend in [Backend::Auto, Backend::Gpu] {
+            let ctx = GpuContext::new(&ContextOptions::default()).unwrap();
+            let engine = Engine {
+                backend,
+                gpu: Some(ctx.clone()),
+                quiet: true,
+            };
+            let family = engine.build(&points).unwrap();
+            assert_eq!(family.backend(), "gpu");
+            ctx.device().destroy();
+            match (backend, family.at(alpha, Mode::Regularized, &filter, &mesh)) {
+                (Backend::Auto, Ok(shape)) => assert_eq!(shape, cpu),
+                (Backend::Gpu, Err(Failure::Backend(m))) => assert!(!m.is_empty()),
+                (b, other) => panic!("{b:?}: {:?}", other.map(|s| s.area)),
+            }
+        }
+        drop(ctx);
     }
 }

@@ -43,6 +43,9 @@ pub struct GpuContext {
     pub(crate) max_workgroups: u32,
     pub(crate) max_binding_bytes: u64,
     pub(crate) timeout: Duration,
+    /// Set when our own device is lost (a driver reset, `destroy`): every later call fails
+    /// with [`GpuError::Lost`] at once instead of piling errors on a dead device.
+    lost: std::sync::Arc<std::sync::atomic::AtomicBool>,
 }
 
 impl GpuContext {
@@ -95,6 +98,11 @@ impl GpuContext {
         }))
         .map_err(|e| GpuError::RequestDevice(e.to_string()))?;
         let mut ctx = Self::with(device, queue, adapter.get_info(), use_f64);
+        // Only on our own device: a host's device keeps its own lost-callback.
+        let lost = ctx.lost.clone();
+        ctx.device.set_device_lost_callback(move |_, _| {
+            lost.store(true, std::sync::atomic::Ordering::SeqCst);
+        });
         if let Some(m) = options.max_workgroups_per_dimension {
             ctx.max_workgroups = ctx.max_workgroups.min(m.max(1));
         }
@@ -133,6 +141,7 @@ impl GpuContext {
                 Precision::F32
             },
             timeout: Duration::from_secs(120),
+            lost: Default::default(),
         }
     }
 
@@ -173,16 +182,30 @@ impl GpuContext {
             .map_err(|e| GpuError::Wait(e.to_string()))
     }
 
+    /// [`GpuError::Lost`] once the device is lost.
+    pub(crate) fn check_lost(&self) -> Result<(), GpuError> {
+        if self.lost.load(std::sync::atomic::Ordering::SeqCst) {
+            return Err(GpuError::Lost(format!(
+                "the GPU device ({}) was lost",
+                self.adapter_name()
+            )));
+        }
+        Ok(())
+    }
+
     /// Runs `work` inside validation and out-of-memory error scopes.
     pub(crate) fn scoped<T>(
         &self,
         work: impl FnOnce() -> Result<T, GpuError>,
     ) -> Result<T, GpuError> {
+        self.check_lost()?;
         let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let result = work();
         let validation = pollster::block_on(validation.pop());
         let oom = pollster::block_on(oom.pop());
+        // Errors from a device that died under the work are the loss, not bugs.
+        self.check_lost()?;
         if let Some(e) = oom {
             return Err(GpuError::OutOfMemory(e.to_string()));
         }

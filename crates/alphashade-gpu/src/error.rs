@@ -19,6 +19,9 @@ pub enum GpuError {
     /// A wait for the GPU (or a buffer mapping) failed or timed out.
     #[error("waiting for the GPU failed: {0}")]
     Wait(String),
+    /// The device was lost (driver reset, device removed or destroyed).
+    #[error("{0}")]
+    Lost(String),
     /// The input does not fit this adapter's limits.
     #[error("too large for this GPU: {0}")]
     TooLarge(String),

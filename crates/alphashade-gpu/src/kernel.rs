@@ -4,8 +4,6 @@
 use std::borrow::Cow;
 use std::sync::{Arc, Mutex};
 
-use wgpu::util::DeviceExt;
-
 use crate::context::{GpuContext, Precision};
 use crate::error::GpuError;
 
@@ -93,15 +91,37 @@ pub(crate) fn storage(
     } else {
         bytes
     };
-    Ok(ctx
-        .device
-        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some(label),
-            contents,
-            usage: wgpu::BufferUsages::STORAGE
-                | wgpu::BufferUsages::COPY_SRC
-                | wgpu::BufferUsages::COPY_DST,
-        }))
+    Ok(filled(
+        ctx,
+        label,
+        contents,
+        wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+    ))
+}
+
+/// A buffer holding `contents` (zero-padded to a multiple of 4 bytes), written through the queue:
+/// `create_buffer_init` maps at creation and panics when the device is lost; a queue write
+/// just becomes an error in the scope.
+fn filled(
+    ctx: &GpuContext,
+    label: &str,
+    contents: &[u8],
+    usage: wgpu::BufferUsages,
+) -> wgpu::Buffer {
+    let buffer = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: (contents.len() as u64).next_multiple_of(4),
+        usage: usage | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    if contents.len() % 4 == 0 {
+        ctx.queue.write_buffer(&buffer, 0, contents);
+    } else {
+        let mut padded = contents.to_vec();
+        padded.resize(contents.len().next_multiple_of(4), 0);
+        ctx.queue.write_buffer(&buffer, 0, &padded);
+    }
+    buffer
 }
 
 /// A zeroed storage buffer of `size` bytes (at least 16).
@@ -120,12 +140,7 @@ pub(crate) fn scratch(ctx: &GpuContext, label: &str, size: u64) -> Result<wgpu::
 pub(crate) fn uniform(ctx: &GpuContext, bytes: &[u8]) -> wgpu::Buffer {
     let mut padded = bytes.to_vec();
     padded.resize(bytes.len().next_multiple_of(16).max(32), 0);
-    ctx.device
-        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("params"),
-            contents: &padded,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        })
+    filled(ctx, "params", &padded, wgpu::BufferUsages::UNIFORM)
 }
 
 fn check_binding(ctx: &GpuContext, label: &str, size: u64) -> Result<(), GpuError> {
