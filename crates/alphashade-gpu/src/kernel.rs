@@ -114,7 +114,7 @@ fn filled(
         usage: usage | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
-    if contents.len() % 4 == 0 {
+    if contents.len().is_multiple_of(4) {
         ctx.queue.write_buffer(&buffer, 0, contents);
     } else {
         let mut padded = contents.to_vec();
