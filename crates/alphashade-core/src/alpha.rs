@@ -23,6 +23,13 @@ pub struct Alpha {
 
 impl Alpha {
     /// α from the radius `r ≥ 0` of the empty disk (`+∞` allowed: the convex hull).
+    ///
+    /// ```
+    /// use alphashade_core::Alpha;
+    /// assert_eq!(Alpha::radius(0.5).unwrap().squared_radius(), 0.25);
+    /// assert_eq!(Alpha::radius(f64::INFINITY).unwrap().squared_radius(), f64::INFINITY);
+    /// assert!(Alpha::radius(-1.0).is_err());
+    /// ```
     pub fn radius(r: f64) -> Result<Self> {
         check("radius", r)?;
         Ok(Alpha {
@@ -31,6 +38,12 @@ impl Alpha {
     }
 
     /// α from the squared radius `r² ≥ 0` (CGAL, GUDHI and PostGIS convention).
+    ///
+    /// ```
+    /// use alphashade_core::Alpha;
+    /// assert_eq!(Alpha::squared(0.25).unwrap().radius_value(), 0.5);
+    /// assert!(Alpha::squared(f64::NAN).is_err());
+    /// ```
     pub fn squared(r_squared: f64) -> Result<Self> {
         check("squared radius", r_squared)?;
         Ok(Alpha {
@@ -40,6 +53,13 @@ impl Alpha {
 
     /// α from the inverse radius `1/r > 0` (Python `alphashape`, the 1983 paper).
     /// `0` means an infinite radius.
+    ///
+    /// ```
+    /// use alphashade_core::Alpha;
+    /// assert_eq!(Alpha::inverse(2.0).unwrap().radius_value(), 0.5);
+    /// assert_eq!(Alpha::inverse(0.0).unwrap().squared_radius(), f64::INFINITY);
+    /// assert!(Alpha::inverse(-0.5).is_err());
+    /// ```
     pub fn inverse(inverse_radius: f64) -> Result<Self> {
         check("inverse radius", inverse_radius)?;
         Ok(Alpha {
@@ -49,6 +69,12 @@ impl Alpha {
 
     /// α from the inverse squared radius `1/r² > 0` (BurstTriangulator's `alpha`).
     /// `0` means an infinite radius.
+    ///
+    /// ```
+    /// use alphashade_core::Alpha;
+    /// assert_eq!(Alpha::inverse_squared(4.0).unwrap().squared_radius(), 0.25);
+    /// assert_eq!(Alpha::inverse_squared(0.0).unwrap().squared_radius(), f64::INFINITY);
+    /// ```
     pub fn inverse_squared(inverse_squared_radius: f64) -> Result<Self> {
         check("inverse squared radius", inverse_squared_radius)?;
         Ok(Alpha {
@@ -57,22 +83,42 @@ impl Alpha {
     }
 
     /// The squared radius `r²`: the value simplices are compared with.
+    ///
+    /// ```
+    /// assert_eq!(alphashade_core::Alpha::radius(3.0).unwrap().squared_radius(), 9.0);
+    /// ```
     pub fn squared_radius(self) -> f64 {
         self.squared_radius
     }
 
     /// The radius `r`: the smallest double whose square is at least the squared radius, so
     /// that `Alpha::radius(a.radius_value())` never drops a simplex of value `r²`.
+    ///
+    /// ```
+    /// use alphashade_core::Alpha;
+    /// assert_eq!(Alpha::radius(0.5).unwrap().radius_value(), 0.5);
+    /// let a = Alpha::squared(2.0).unwrap();
+    /// let r = a.radius_value();
+    /// assert!(r * r >= 2.0 && Alpha::radius(r).unwrap() >= a);
+    /// ```
     pub fn radius_value(self) -> f64 {
         covering_radius(self.squared_radius)
     }
 
     /// `1/r`.
+    ///
+    /// ```
+    /// assert_eq!(alphashade_core::Alpha::radius(0.25).unwrap().inverse_radius(), 4.0);
+    /// ```
     pub fn inverse_radius(self) -> f64 {
         1.0 / self.radius_value()
     }
 
     /// `1/r²`.
+    ///
+    /// ```
+    /// assert_eq!(alphashade_core::Alpha::radius(0.5).unwrap().inverse_squared_radius(), 4.0);
+    /// ```
     pub fn inverse_squared_radius(self) -> f64 {
         1.0 / self.squared_radius
     }

@@ -12,6 +12,17 @@ use crate::triangulation::{Triangulation, NONE};
 use crate::union_find::DisjointSets;
 
 /// Area bounds for the regularized shape. The default changes nothing.
+///
+/// ```
+/// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, Mode};
+/// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
+/// let family = AlphaShape::new(&points).unwrap();
+/// let alpha = Alpha::radius(0.08).unwrap();
+/// let no_holes = AreaFilter { fill_holes_below: f64::INFINITY, ..Default::default() };
+/// assert_eq!(family.at(alpha, Mode::Regularized).holes(), 1);
+/// assert_eq!(family.at_filtered(alpha, Mode::Regularized, &no_holes).unwrap().holes(), 0);
+/// assert!(family.at_filtered(alpha, Mode::General, &no_holes).is_err()); // regularized only
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AreaFilter {
     /// Fill every hole of area below this (`f64::INFINITY`: no holes at all).
@@ -31,6 +42,12 @@ impl Default for AreaFilter {
 
 impl AreaFilter {
     /// True when it changes nothing.
+    ///
+    /// ```
+    /// use alphashade_core::area_filter::AreaFilter;
+    /// assert!(AreaFilter::default().is_identity());
+    /// assert!(!AreaFilter { drop_regions_below: 0.01, ..Default::default() }.is_identity());
+    /// ```
     pub fn is_identity(&self) -> bool {
         self.fill_holes_below <= 0.0 && self.drop_regions_below <= 0.0
     }

@@ -15,6 +15,14 @@ use crate::filtration::Filtration;
 use crate::triangulation::{Triangulation, NONE};
 
 /// Which α-shape: the full α-complex, or only the interior triangles and their faces.
+///
+/// ```
+/// use alphashade_core::Mode;
+/// assert_eq!(Mode::default(), Mode::Regularized);
+/// assert_eq!("general".parse::<Mode>(), Ok(Mode::General));
+/// assert_eq!("regularised".parse::<Mode>(), Ok(Mode::Regularized));
+/// assert!("convex".parse::<Mode>().is_err());
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Mode {
     /// The α-complex: singular edges and vertices included (CGAL `GENERAL`).
@@ -26,6 +34,12 @@ pub enum Mode {
 
 impl Mode {
     /// `"general"` or `"regularized"`.
+    ///
+    /// ```
+    /// use alphashade_core::Mode;
+    /// assert_eq!(Mode::General.name(), "general");
+    /// assert_eq!(Mode::Regularized.name().parse::<Mode>(), Ok(Mode::Regularized));
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Mode::General => "general",
@@ -48,6 +62,12 @@ impl std::str::FromStr for Mode {
 }
 
 /// Where a simplex stands at one α (CGAL's `Classification_type`).
+///
+/// ```
+/// use alphashade_core::Class;
+/// assert!(Class::Exterior < Class::Singular && Class::Regular < Class::Interior);
+/// assert_eq!(Class::Regular as u8, 2);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 #[repr(u8)]
 pub enum Class {
@@ -63,6 +83,14 @@ pub enum Class {
 
 impl Class {
     /// From the `u8` the GPU kernel writes (anything unknown is EXTERIOR).
+    ///
+    /// ```
+    /// use alphashade_core::Class;
+    /// for c in [Class::Exterior, Class::Singular, Class::Regular, Class::Interior] {
+    ///     assert_eq!(Class::from_u8(c as u8), c);
+    /// }
+    /// assert_eq!(Class::from_u8(200), Class::Exterior);
+    /// ```
     pub fn from_u8(v: u8) -> Class {
         match v {
             1 => Class::Singular,
@@ -74,6 +102,16 @@ impl Class {
 }
 
 /// The class of every triangle, edge and vertex at one α and mode.
+///
+/// ```
+/// use alphashade_core::{Alpha, AlphaShape, Class, Mode};
+/// // One triangle of squared circumradius 0.3125 (radius ≈ 0.559).
+/// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+/// let c = family.classify(Alpha::radius(0.6).unwrap(), Mode::Regularized);
+/// assert_eq!(c.triangles, vec![Class::Interior]);
+/// assert_eq!(c.edges, vec![Class::Regular; 3]); // all on the boundary
+/// assert_eq!(c.vertices, vec![Class::Regular; 3]);
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Classification {
     /// By triangle id: INTERIOR or EXTERIOR.
@@ -86,6 +124,17 @@ pub struct Classification {
 
 impl Classification {
     /// Classifies every simplex of `t` at `alpha` in `mode`.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, Class, Classification, Filtration, Mode, Triangulation};
+    /// // Edge values 0.15625, 0.25 and 0.28125; the triangle's 0.3125.
+    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+    /// let f = Filtration::new(&t);
+    /// let c = Classification::new(&t, &f, Alpha::squared(0.27).unwrap(), Mode::General);
+    /// assert_eq!(c.triangles, vec![Class::Exterior]);
+    /// assert_eq!(c.edges.iter().filter(|&&k| k == Class::Singular).count(), 2);
+    /// assert_eq!(c.vertices, vec![Class::Singular; 3]);
+    /// ```
     pub fn new(t: &Triangulation, f: &Filtration, alpha: Alpha, mode: Mode) -> Self {
         let r2 = alpha.squared_radius();
         let triangles: Vec<Class> = f
@@ -120,6 +169,12 @@ impl Classification {
 }
 
 /// A triangle of value `value` at squared radius `r2`.
+///
+/// ```
+/// use alphashade_core::{classification::classify_triangle, Class};
+/// assert_eq!(classify_triangle(0.25, 0.25), Class::Interior); // closed: value ≤ r²
+/// assert_eq!(classify_triangle(0.26, 0.25), Class::Exterior);
+/// ```
 #[inline]
 pub fn classify_triangle(value: f64, r2: f64) -> Class {
     if value <= r2 {
@@ -130,6 +185,14 @@ pub fn classify_triangle(value: f64, r2: f64) -> Class {
 }
 
 /// An edge with `interior_triangles` interior neighbours and value `value`.
+///
+/// ```
+/// use alphashade_core::{classification::classify_edge, Class, Mode};
+/// assert_eq!(classify_edge(2, 9.0, 1.0, Mode::Regularized), Class::Interior);
+/// assert_eq!(classify_edge(1, 9.0, 1.0, Mode::Regularized), Class::Regular);
+/// assert_eq!(classify_edge(0, 0.5, 1.0, Mode::General), Class::Singular);
+/// assert_eq!(classify_edge(0, 0.5, 1.0, Mode::Regularized), Class::Exterior);
+/// ```
 #[inline]
 pub fn classify_edge(interior_triangles: usize, value: f64, r2: f64, mode: Mode) -> Class {
     match interior_triangles {
@@ -141,6 +204,15 @@ pub fn classify_edge(interior_triangles: usize, value: f64, r2: f64, mode: Mode)
 }
 
 /// A vertex with CGAL interval (`first`, `last`) triangle values.
+///
+/// ```
+/// use alphashade_core::{classification::classify_vertex, Class, Mode};
+/// let inf = f64::INFINITY;
+/// assert_eq!(classify_vertex(2.0, inf, 1.0, Mode::General), Class::Singular);
+/// assert_eq!(classify_vertex(2.0, inf, 1.0, Mode::Regularized), Class::Exterior);
+/// assert_eq!(classify_vertex(0.5, inf, 1.0, Mode::Regularized), Class::Regular); // on the hull
+/// assert_eq!(classify_vertex(0.5, 0.8, 1.0, Mode::Regularized), Class::Interior);
+/// ```
 #[inline]
 pub fn classify_vertex(first: f64, last: f64, r2: f64, mode: Mode) -> Class {
     if first > r2 {

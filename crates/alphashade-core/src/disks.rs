@@ -35,6 +35,15 @@ use crate::measure::CompensatedSum;
 use crate::triangulation::Triangulation;
 
 /// Area and perimeter of the union of the disks of one radius around the points.
+///
+/// ```
+/// use alphashade_core::{Alpha, AlphaShape};
+/// use std::f64::consts::PI;
+/// let union = AlphaShape::new(&[[0.0, 0.0]]).unwrap().union_of_disks(Alpha::radius(2.0).unwrap());
+/// assert_eq!((union.radius, union.vertices, union.edges, union.triangles), (2.0, 1, 0, 0));
+/// assert!((union.area - 4.0 * PI).abs() < 1e-14);
+/// assert!((union.perimeter - 4.0 * PI).abs() < 1e-14);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DiskUnion {
     /// The disks' radius `r`.
@@ -53,6 +62,17 @@ pub struct DiskUnion {
 
 /// The union of the disks of radius `alpha` (as a radius) around the vertices of `t`.
 /// An infinite radius covers the plane: infinite area, no boundary.
+///
+/// ```
+/// use alphashade_core::{disks::union_of_disks, Alpha, Filtration, Triangulation};
+/// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.5, 0.8]]).unwrap();
+/// let f = Filtration::new(&t);
+/// let apart = union_of_disks(&t, &f, Alpha::radius(0.1).unwrap()); // three separate disks
+/// assert_eq!(apart.edges, 0);
+/// assert!((apart.area - 3.0 * std::f64::consts::PI * 0.01).abs() < 1e-15);
+/// let plane = union_of_disks(&t, &f, Alpha::radius(f64::INFINITY).unwrap());
+/// assert_eq!((plane.area, plane.perimeter), (f64::INFINITY, 0.0));
+/// ```
 pub fn union_of_disks(t: &Triangulation, f: &Filtration, alpha: Alpha) -> DiskUnion {
     let r = alpha.radius_value();
     let r2 = alpha.squared_radius();

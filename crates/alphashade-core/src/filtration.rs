@@ -21,6 +21,14 @@ use crate::triangulation::{Triangulation, NONE};
 
 /// A simplex of the triangulation in the filtration order: an edge or a triangle
 /// (vertices all enter first, at 0).
+///
+/// ```
+/// use alphashade_core::{Filtration, Simplex, Triangulation};
+/// assert!(Simplex::Edge(9) < Simplex::Triangle(0)); // edges first among equal values
+/// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+/// let kinds: Vec<Simplex> = Filtration::new(&t).order().iter().map(|o| o.1).collect();
+/// assert!(matches!(kinds[..], [Simplex::Edge(_), Simplex::Edge(_), Simplex::Edge(_), Simplex::Triangle(0)]));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Simplex {
     /// Edge id.
@@ -30,6 +38,17 @@ pub enum Simplex {
 }
 
 /// Per-simplex α values (squared radii) of a [`Triangulation`].
+///
+/// ```
+/// use alphashade_core::{Filtration, Triangulation};
+/// // An acute triangle: every edge is Gabriel and enters at (|ab|/2)².
+/// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+/// let f = Filtration::new(&t);
+/// assert!((f.triangle_squared()[0] - 0.3125).abs() < 1e-15);
+/// let mut edges = f.edge_squared().to_vec();
+/// edges.sort_by(f64::total_cmp);
+/// assert_eq!(edges, vec![0.15625, 0.25, 0.28125]);
+/// ```
 #[derive(Debug)]
 pub struct Filtration {
     triangle_squared: Vec<f64>,
@@ -42,6 +61,15 @@ pub struct Filtration {
 
 impl Filtration {
     /// Computes every simplex's value (in parallel with the `parallel` feature).
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 1)).unwrap();
+    /// let f = Filtration::new(&t);
+    /// assert_eq!(f.triangle_squared().len(), t.triangles().len());
+    /// assert_eq!(f.edge_squared().len(), t.edges().len());
+    /// assert_eq!(f.vertex_first_triangle_squared().len(), t.unique_points());
+    /// ```
     pub fn new(t: &Triangulation) -> Self {
         let triangle_values = triangle_values(t);
         let refined_triangles = triangle_values.iter().filter(|v| v.1).count();
@@ -52,6 +80,18 @@ impl Filtration {
 
     /// A filtration from values computed elsewhere (the GPU `thresholds` kernel): the vertex
     /// intervals are derived here. `refined_triangles` is how many were refined exactly.
+    ///
+    /// ```
+    /// use alphashade_core::filtration::{edge_values, triangle_values};
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 3)).unwrap();
+    /// let triangles: Vec<f64> = triangle_values(&t).into_iter().map(|v| v.0).collect();
+    /// let edges = edge_values(&t, &triangles);
+    /// let f = Filtration::from_values(&t, triangles, edges, 0);
+    /// let reference = Filtration::new(&t);
+    /// assert_eq!(f.vertex_first_triangle_squared(), reference.vertex_first_triangle_squared());
+    /// assert_eq!(f.order(), reference.order());
+    /// ```
     pub fn from_values(
         t: &Triangulation,
         triangle_squared: Vec<f64>,
@@ -70,30 +110,85 @@ impl Filtration {
     }
 
     /// Squared circumradius of each triangle.
+    ///
+    /// ```
+    /// use alphashade_core::{geometry::squared_circumradius, Filtration, Triangulation};
+    /// let t = Triangulation::new(&[[0.0, 0.0], [2.0, 0.0], [0.0, 2.0]]).unwrap();
+    /// let [a, b, c] = t.triangle_points(0);
+    /// assert_eq!(Filtration::new(&t).triangle_squared(), &[squared_circumradius(a, b, c)]);
+    /// ```
     pub fn triangle_squared(&self) -> &[f64] {
         &self.triangle_squared
     }
     /// The value at which each edge enters the general α-complex.
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// // A right triangle: the legs enter at (2/2)² = 1, the hypotenuse at (√8/2)² = 2.
+    /// let t = Triangulation::new(&[[0.0, 0.0], [2.0, 0.0], [0.0, 2.0]]).unwrap();
+    /// let mut edges = Filtration::new(&t).edge_squared().to_vec();
+    /// edges.sort_by(f64::total_cmp);
+    /// assert_eq!(edges, vec![1.0, 1.0, 2.0]);
+    /// ```
     pub fn edge_squared(&self) -> &[f64] {
         &self.edge_squared
     }
     /// Per vertex, the smallest value of its triangles (∞ without triangles): from there on
     /// it touches the regularized shape.
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+    /// let f = Filtration::new(&t);
+    /// assert!(f.vertex_first_triangle_squared().iter().all(|&v| v == f.triangle_squared()[0]));
+    /// let line = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0]]).unwrap(); // no triangles
+    /// assert_eq!(Filtration::new(&line).vertex_first_triangle_squared(), &[f64::INFINITY; 2]);
+    /// ```
     pub fn vertex_first_triangle_squared(&self) -> &[f64] {
         &self.vertex_first_triangle_squared
     }
     /// Per vertex, the largest value of its triangles, ∞ on the convex hull: from there on
     /// it is an interior vertex.
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// // A unit square and its centre: only the centre is off the hull.
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// let t = Triangulation::new(&points).unwrap();
+    /// let f = Filtration::new(&t);
+    /// let finite: Vec<f64> = f.vertex_last_triangle_squared().iter().copied().filter(|v| v.is_finite()).collect();
+    /// assert_eq!(finite.len(), 1);
+    /// assert!((finite[0] - 0.25).abs() < 1e-15);
+    /// ```
     pub fn vertex_last_triangle_squared(&self) -> &[f64] {
         &self.vertex_last_triangle_squared
     }
     /// How many triangles had an ill-conditioned determinant recomputed exactly.
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// let fat = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(Filtration::new(&fat).refined_triangles(), 0);
+    /// // Nearly collinear: the two products of the determinant cancel.
+    /// let sliver = Triangulation::new(&[[0.0, 0.0], [1.0, 1.0], [0.5, 0.5 + 1e-9]]).unwrap();
+    /// assert_eq!(Filtration::new(&sliver).refined_triangles(), 1);
+    /// ```
     pub fn refined_triangles(&self) -> usize {
         self.refined_triangles
     }
 
     /// Every edge and triangle sorted by (value, edges before triangles, id): the filtration
     /// order (a face always precedes its cofaces). Sorted once, on first use.
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Simplex, Triangulation};
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(200, 2)).unwrap();
+    /// let f = Filtration::new(&t);
+    /// let order = f.order();
+    /// assert_eq!(order.len(), t.edges().len() + t.triangles().len());
+    /// assert!(order.windows(2).all(|w| w[0].0 <= w[1].0));
+    /// assert!(order.iter().any(|o| o.1 == Simplex::Triangle(0)));
+    /// ```
     pub fn order(&self) -> &[(f64, Simplex)] {
         self.order.get_or_init(|| {
             let mut order: Vec<(f64, Simplex)> =
@@ -128,6 +223,16 @@ impl Filtration {
     /// Values that differ by no more than 4 ulps are one value (exactly equal values, such
     /// as the two triangles of a cocircular square, come out of the circumradius formula as
     /// neighbouring doubles).
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Mode, Triangulation};
+    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+    /// let f = Filtration::new(&t);
+    /// assert_eq!(f.spectrum(Mode::Regularized).len(), 1); // the triangle
+    /// let general = f.spectrum(Mode::General); // three edges, then the triangle
+    /// assert_eq!(general.len(), 4);
+    /// assert_eq!(general[1], 0.5); // the edge of length 1
+    /// ```
     pub fn spectrum(&self, mode: crate::Mode) -> Vec<f64> {
         let mut squared: Vec<f64> = self
             .order()
@@ -147,12 +252,30 @@ impl Filtration {
     }
 
     /// True once the order was computed (or installed).
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+    /// let f = Filtration::new(&t);
+    /// assert!(!f.is_sorted());
+    /// f.order();
+    /// assert!(f.is_sorted());
+    /// ```
     pub fn is_sorted(&self) -> bool {
         self.order.get().is_some()
     }
 
     /// Installs an order computed elsewhere (the GPU radix sort), which must equal what
     /// [`Self::order`] would compute; ignored if the order is already known.
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 4)).unwrap();
+    /// let (sorted, fresh) = (Filtration::new(&t), Filtration::new(&t));
+    /// fresh.install_order(sorted.order().to_vec());
+    /// assert!(fresh.is_sorted());
+    /// assert_eq!(fresh.order(), sorted.order());
+    /// ```
     pub fn install_order(&self, order: Vec<(f64, Simplex)>) {
         debug_assert!(order
             .windows(2)
@@ -161,6 +284,16 @@ impl Filtration {
     }
 
     /// Heap memory held, in bytes (the order only once it was asked for).
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 5)).unwrap();
+    /// let f = Filtration::new(&t);
+    /// let before = f.heap_bytes();
+    /// assert!(before >= 8 * (t.triangles().len() + t.edges().len() + 2 * t.unique_points()));
+    /// let entries = f.order().len(); // the order is held once asked for
+    /// assert!(f.heap_bytes() >= before + 16 * entries);
+    /// ```
     pub fn heap_bytes(&self) -> usize {
         (self.triangle_squared.capacity()
             + self.edge_squared.capacity()
@@ -172,6 +305,15 @@ impl Filtration {
 }
 
 /// The squared circumradius of triangle `tri`, and whether it needed the exact determinant.
+///
+/// ```
+/// use alphashade_core::{filtration::triangle_value, Triangulation};
+/// // A right triangle: the circumradius is half the hypotenuse, √2.
+/// let t = Triangulation::new(&[[0.0, 0.0], [2.0, 0.0], [0.0, 2.0]]).unwrap();
+/// let (value, refined) = triangle_value(&t, 0);
+/// assert!((value - 2.0).abs() < 1e-15);
+/// assert!(!refined); // well conditioned
+/// ```
 #[inline]
 pub fn triangle_value(t: &Triangulation, tri: u32) -> (f64, bool) {
     let [a, b, c] = t.triangle_points(tri);
@@ -190,6 +332,13 @@ pub fn triangle_value(t: &Triangulation, tri: u32) -> (f64, bool) {
 
 /// The squared circumradius of every triangle, and whether it needed the exact determinant.
 /// This is the CPU mirror of the GPU `thresholds` kernel's triangle half.
+///
+/// ```
+/// use alphashade_core::{filtration::triangle_values, Filtration, Triangulation};
+/// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 6)).unwrap();
+/// let values: Vec<f64> = triangle_values(&t).into_iter().map(|v| v.0).collect();
+/// assert_eq!(values, Filtration::new(&t).triangle_squared());
+/// ```
 pub fn triangle_values(t: &Triangulation) -> Vec<(f64, bool)> {
     let one = |tri: u32| triangle_value(t, tri);
     let n = t.triangles().len() as u32;
@@ -204,6 +353,19 @@ pub fn triangle_values(t: &Triangulation) -> Vec<(f64, bool)> {
 
 /// The value of edge `e`: `(|ab|/2)²` for a Gabriel edge, else the (smaller) value of the
 /// attaching triangle.
+///
+/// ```
+/// use alphashade_core::filtration::{edge_value, triangle_value};
+/// use alphashade_core::Triangulation;
+/// // Obtuse at (1, 0.2): the long edge is attached and enters with the triangle (6.76),
+/// // not at (2/2)² = 1; the short edges are Gabriel, at 1.04 / 4.
+/// let t = Triangulation::new(&[[0.0, 0.0], [2.0, 0.0], [1.0, 0.2]]).unwrap();
+/// let triangles = [triangle_value(&t, 0).0];
+/// let mut edges: Vec<f64> = (0..3).map(|e| edge_value(&t, &triangles, e)).collect();
+/// edges.sort_by(f64::total_cmp);
+/// assert_eq!(edges[2], triangles[0]);
+/// assert!((edges[0] - 0.26).abs() < 1e-15 && (triangles[0] - 6.76).abs() < 1e-12);
+/// ```
 #[inline]
 pub fn edge_value(t: &Triangulation, triangle_squared: &[f64], e: usize) -> f64 {
     let ab = t.edges()[e];
@@ -229,6 +391,13 @@ pub fn edge_value(t: &Triangulation, triangle_squared: &[f64], e: usize) -> f64 
 
 /// The value of every edge: `(|ab|/2)²` for a Gabriel edge, else the (smaller) value of the
 /// attaching triangle. The CPU mirror of the GPU `thresholds` kernel's edge half.
+///
+/// ```
+/// use alphashade_core::{filtration::edge_values, Filtration, Triangulation};
+/// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 7)).unwrap();
+/// let f = Filtration::new(&t);
+/// assert_eq!(edge_values(&t, f.triangle_squared()), f.edge_squared());
+/// ```
 pub fn edge_values(t: &Triangulation, triangle_squared: &[f64]) -> Vec<f64> {
     let one = |e: usize| edge_value(t, triangle_squared, e);
     #[cfg(feature = "parallel")]
@@ -246,6 +415,15 @@ pub fn edge_values(t: &Triangulation, triangle_squared: &[f64]) -> Vec<f64> {
 
 /// Per vertex: the smallest and largest value of its triangles (∞ when it has none), the
 /// largest made ∞ on the convex hull (the outer face never enters).
+///
+/// ```
+/// use alphashade_core::{filtration::vertex_intervals, Filtration, Triangulation};
+/// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+/// let f = Filtration::new(&t);
+/// let (first, last) = vertex_intervals(&t, f.triangle_squared());
+/// assert_eq!(first, vec![f.triangle_squared()[0]; 3]);
+/// assert_eq!(last, vec![f64::INFINITY; 3]); // all on the hull
+/// ```
 pub fn vertex_intervals(t: &Triangulation, triangle_squared: &[f64]) -> (Vec<f64>, Vec<f64>) {
     let n = t.unique_points();
     let mut first = vec![f64::INFINITY; n];

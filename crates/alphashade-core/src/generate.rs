@@ -19,6 +19,13 @@ pub fn uniform(n: usize, seed: u64) -> Vec<[f64; 2]> {
 }
 
 /// `n` points uniform (by area) in the annulus `inner ≤ r ≤ outer` around the origin.
+///
+/// ```
+/// use alphashade_core::generate::annulus;
+/// let points = annulus(500, 0.5, 1.0, 3);
+/// assert_eq!(points, annulus(500, 0.5, 1.0, 3)); // seeded
+/// assert!(points.iter().all(|p| (0.5 - 1e-12..=1.0 + 1e-12).contains(&p[0].hypot(p[1]))));
+/// ```
 pub fn annulus(n: usize, inner: f64, outer: f64, seed: u64) -> Vec<[f64; 2]> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     (0..n)
@@ -32,6 +39,14 @@ pub fn annulus(n: usize, inner: f64, outer: f64, seed: u64) -> Vec<[f64; 2]> {
 }
 
 /// `n` points in `clusters` Gaussian-ish blobs (sum of uniforms) inside the unit square.
+///
+/// ```
+/// use alphashade_core::generate::clusters;
+/// let points = clusters(300, 3, 0.05, 2);
+/// assert_eq!(points.len(), 300);
+/// assert_eq!(points, clusters(300, 3, 0.05, 2)); // seeded
+/// assert!(points.iter().flatten().all(|c| (0.0..1.0).contains(c)));
+/// ```
 pub fn clusters(n: usize, clusters: usize, spread: f64, seed: u64) -> Vec<[f64; 2]> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let centres: Vec<[f64; 2]> = (0..clusters.max(1))
@@ -52,6 +67,15 @@ pub fn clusters(n: usize, clusters: usize, spread: f64, seed: u64) -> Vec<[f64; 
 }
 
 /// The outline of a capital "A" in the unit box (counter-clockwise), and its triangular hole.
+///
+/// ```
+/// use alphashade_core::generate::LETTER_A_OUTLINE as ring;
+/// // Counter-clockwise: the shoelace sum is positive.
+/// let twice_area: f64 = (0..ring.len())
+///     .map(|i| { let (p, q) = (ring[i], ring[(i + 1) % ring.len()]); p[0] * q[1] - q[0] * p[1] })
+///     .sum();
+/// assert!(twice_area > 0.0);
+/// ```
 pub const LETTER_A_OUTLINE: [[f64; 2]; 8] = [
     [0.0, 0.0],
     [0.18, 0.0],
@@ -63,6 +87,12 @@ pub const LETTER_A_OUTLINE: [[f64; 2]; 8] = [
     [0.4, 1.0],
 ];
 /// The hole of the "A" (clockwise).
+///
+/// ```
+/// use alphashade_core::generate::LETTER_A_HOLE as ring;
+/// use alphashade_core::geometry::orientation;
+/// assert!(orientation(ring[0], ring[1], ring[2]) < 0.0); // clockwise
+/// ```
 pub const LETTER_A_HOLE: [[f64; 2]; 3] = [[0.36, 0.46], [0.5, 0.82], [0.64, 0.46]];
 
 /// `n` points uniform inside a capital "A" (one region with one hole): the classic

@@ -17,10 +17,22 @@
 ///
 /// Plain f64 gets `D` to about `4·ε·(|ux·vy| + |uy·vx|)`; above this ratio that is a relative
 /// error below `4·2⁻⁵³·2¹⁰ ≈ 4.5e-13`, inside the 1e-12 the filtration promises.
+///
+/// ```
+/// use alphashade_core::geometry::{is_ill_conditioned, ILL_CONDITIONED_RATIO};
+/// assert_eq!(ILL_CONDITIONED_RATIO, 2f64.powi(-10));
+/// assert!(is_ill_conditioned(0.5 * ILL_CONDITIONED_RATIO, 1.0, 0.0));
+/// ```
 pub const ILL_CONDITIONED_RATIO: f64 = 1.0 / 1024.0;
 
 /// True when `det` (computed in plain arithmetic from the products `l = ux·vy`, `r = uy·vx`)
 /// must be refined.
+///
+/// ```
+/// use alphashade_core::geometry::is_ill_conditioned;
+/// assert!(is_ill_conditioned(1e-6, 1.0, 1.0 - 1e-6)); // the products cancel
+/// assert!(!is_ill_conditioned(0.5, 1.0, 0.5));
+/// ```
 #[inline]
 pub fn is_ill_conditioned(det: f64, l: f64, r: f64) -> bool {
     det.abs() < ILL_CONDITIONED_RATIO * (l.abs() + r.abs())
@@ -52,6 +64,14 @@ pub fn orientation(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 }
 
 /// The exact orientation determinant, rounded once to f64.
+///
+/// ```
+/// use alphashade_core::geometry::exact_orientation;
+/// assert_eq!(exact_orientation([0.0, 0.0], [1.0, 0.0], [0.0, 1.0]), 1.0);
+/// let (a, b) = ([1e6, 1e6], [1e6 + 1.0, 1e6 + 1.0]);
+/// assert_eq!(exact_orientation(a, b, [1e6 + 0.5, 1e6 + 0.5]), 0.0); // collinear
+/// assert_eq!(exact_orientation(a, b, [1e6 + 0.5, 1e6 + 0.5 + 2f64.powi(-33)]), 2f64.powi(-33));
+/// ```
 #[cold]
 pub fn exact_orientation(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
     // u = b - a and v = c - a exactly, as two-term expansions.
@@ -89,6 +109,14 @@ pub fn squared_circumradius(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 }
 
 /// The squared circumradius given the orientation determinant `d` (from [`orientation`]).
+///
+/// ```
+/// use alphashade_core::geometry::{orientation, squared_circumradius, squared_circumradius_with};
+/// let (a, b, c) = ([0.0, 0.0], [2.0, 0.0], [0.0, 2.0]);
+/// let d = orientation(a, b, c);
+/// assert_eq!(squared_circumradius_with(a, b, c, d), 2.0);
+/// assert_eq!(squared_circumradius_with(a, b, c, d), squared_circumradius(a, b, c));
+/// ```
 #[inline]
 pub fn squared_circumradius_with(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: f64) -> f64 {
     let ab = squared_distance(a, b);
@@ -100,6 +128,10 @@ pub fn squared_circumradius_with(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: f64) 
 }
 
 /// `|pq|²`.
+///
+/// ```
+/// assert_eq!(alphashade_core::geometry::squared_distance([1.0, 2.0], [4.0, 6.0]), 25.0);
+/// ```
 #[inline]
 pub fn squared_distance(p: [f64; 2], q: [f64; 2]) -> f64 {
     let dx = q[0] - p[0];
@@ -113,6 +145,14 @@ pub fn squared_distance(p: [f64; 2], q: [f64; 2]) -> f64 {
 ///
 /// An edge with such an opposite vertex is *attached*: it enters the α-complex with that
 /// triangle, not at `(|ab|/2)²`.
+///
+/// ```
+/// use alphashade_core::geometry::in_diametral_circle;
+/// let (a, b) = ([0.0, 0.0], [2.0, 0.0]);
+/// assert!(in_diametral_circle(a, b, [1.0, 0.5])); // obtuse at c
+/// assert!(!in_diametral_circle(a, b, [1.0, 1.0])); // on the circle: not strictly inside
+/// assert!(!in_diametral_circle(a, b, [1.0, 1.5]));
+/// ```
 #[inline]
 pub fn in_diametral_circle(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> bool {
     let (px, py) = (a[0] - c[0], a[1] - c[1]);
@@ -150,6 +190,13 @@ fn exact_dot_sign(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 /// Error-free transformations (Dekker, Knuth, Shewchuk) for the rare exact refinements.
 mod expansion {
     /// `a - b = hi + lo` exactly.
+    ///
+    /// ```
+    /// // Private; seen through `exact_orientation`, which takes `b − a` and `c − a` with it:
+    /// // 1 − 1e-20 and 2 − 1e-20 round to 1 and 2, but the exact differences keep the sign.
+    /// use alphashade_core::geometry::exact_orientation;
+    /// assert_eq!(exact_orientation([1e-20, 0.0], [1.0, 1.0], [2.0, 2.0]), -1e-20);
+    /// ```
     #[inline]
     pub fn two_diff(a: f64, b: f64) -> (f64, f64) {
         let hi = a - b;
@@ -170,6 +217,14 @@ mod expansion {
     }
 
     /// `a · b = hi + lo` exactly (barring underflow).
+    ///
+    /// ```
+    /// // Private; seen through `exact_orientation`: (1 + e)(1 − e) − 1 is −e², which a rounded
+    /// // product (1 − e² → 1) loses.
+    /// use alphashade_core::geometry::exact_orientation;
+    /// let e = 2f64.powi(-30);
+    /// assert_eq!(exact_orientation([0.0, 0.0], [1.0 + e, 1.0], [1.0, 1.0 - e]), -e * e);
+    /// ```
     #[inline]
     pub fn two_product(a: f64, b: f64) -> (f64, f64) {
         let hi = a * b;
@@ -180,6 +235,15 @@ mod expansion {
     /// The exact sum of `terms`, rounded faithfully: terms are accumulated into a
     /// non-overlapping expansion (Shewchuk's Grow-Expansion), then its components are
     /// added from the smallest up.
+    ///
+    /// ```
+    /// // Private; seen through `exact_orientation`, which adds its product terms with it:
+    /// // (1 + e)(1 − e) − (1 + e)·1 has the terms 1, −e² and −(1 + e), whose sum −e − e²
+    /// // plain left-to-right addition rounds to −e.
+    /// use alphashade_core::geometry::exact_orientation;
+    /// let e = 2f64.powi(-30);
+    /// assert_eq!(exact_orientation([0.0, 0.0], [1.0 + e, 1.0 + e], [1.0, 1.0 - e]), -e - e * e);
+    /// ```
     pub fn exact_sum(terms: &[f64]) -> f64 {
         let mut e = [0.0f64; 32];
         let mut len = 0usize;

@@ -2,6 +2,16 @@
 //! million terms add up to within a few ulps and in a fixed order (CPU and GPU agree).
 
 /// Compensated (Neumaier) summation: areas and lengths of millions of terms, to ~1 ulp.
+///
+/// ```
+/// use alphashade_core::measure::CompensatedSum;
+/// let mut sum = CompensatedSum::default();
+/// sum.add(1.0);
+/// for _ in 0..10 {
+///     sum.add(1e-16); // each lost to plain rounding
+/// }
+/// assert_eq!(sum.value(), 1.0 + 1e-15);
+/// ```
 #[derive(Debug, Clone, Copy, Default)]
 pub struct CompensatedSum {
     sum: f64,
@@ -10,6 +20,14 @@ pub struct CompensatedSum {
 
 impl CompensatedSum {
     /// Adds `x`.
+    ///
+    /// ```
+    /// let mut sum = alphashade_core::measure::CompensatedSum::default();
+    /// for x in [1e16, 1.0, -1e16] {
+    ///     sum.add(x);
+    /// }
+    /// assert_eq!(sum.value(), 1.0); // plain f64: 0
+    /// ```
     #[inline]
     pub fn add(&mut self, x: f64) {
         let t = self.sum + x;
@@ -22,6 +40,13 @@ impl CompensatedSum {
     }
 
     /// The sum so far.
+    ///
+    /// ```
+    /// let mut sum = alphashade_core::measure::CompensatedSum::default();
+    /// assert_eq!(sum.value(), 0.0);
+    /// (0..10).for_each(|_| sum.add(0.1));
+    /// assert_eq!(sum.value(), 1.0); // plain f64: 0.9999999999999999
+    /// ```
     pub fn value(&self) -> f64 {
         self.sum + self.compensation
     }

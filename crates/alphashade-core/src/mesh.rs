@@ -46,6 +46,16 @@ pub struct Mesh {
 
 impl Mesh {
     /// The mesh of the INTERIOR triangles of `c`.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mesh, MeshOptions, Mode};
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let alpha = Alpha::radius(1.0).unwrap();
+    /// let mesh = Mesh::from_classification(family.triangulation(), &family.classify(alpha, Mode::Regularized));
+    /// assert_eq!(mesh.input_indices, vec![0, 1, 2, 3, 4]); // vertex i is point i
+    /// assert_eq!(mesh, family.mesh(alpha, &MeshOptions::default()).unwrap());
+    /// ```
     pub fn from_classification(t: &Triangulation, c: &Classification) -> Mesh {
         let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
         let reps = t.vertex_input();
@@ -107,11 +117,29 @@ impl Mesh {
     }
 
     /// Number of triangles.
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, MeshOptions};
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// # let family = AlphaShape::new(&points).unwrap();
+    /// # let mesh = family.mesh(Alpha::radius(1.0).unwrap(), &MeshOptions::default()).unwrap();
+    /// assert_eq!(mesh.triangle_count(), 4);
+    /// ```
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
     }
 
     /// The triangles as index triples.
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, MeshOptions};
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// # let family = AlphaShape::new(&points).unwrap();
+    /// # let mesh = family.mesh(Alpha::radius(1.0).unwrap(), &MeshOptions::default()).unwrap();
+    /// assert_eq!(mesh.triangles().len(), 4);
+    /// // Each starts at its smallest index; all four share the centre, vertex 4.
+    /// assert!(mesh.triangles().all(|[a, b, c]| a < b && a < c && [a, b, c].contains(&4)));
+    /// ```
     pub fn triangles(&self) -> impl ExactSizeIterator<Item = [u32; 3]> + '_ {
         self.indices.chunks_exact(3).map(|c| [c[0], c[1], c[2]])
     }
@@ -119,6 +147,15 @@ impl Mesh {
     /// Positions as `f32` for a vertex buffer, relative to `origin` (subtract a point near
     /// the data, such as the first vertex, so that far-from-origin coordinates keep their
     /// precision).
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, MeshOptions};
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// # let family = AlphaShape::new(&points).unwrap();
+    /// # let mesh = family.mesh(Alpha::radius(1.0).unwrap(), &MeshOptions::default()).unwrap();
+    /// let local = mesh.vertices_f32([0.5, 0.5]);
+    /// assert_eq!((local[0], local[4]), ([-0.5, -0.5], [0.0, 0.0]));
+    /// ```
     pub fn vertices_f32(&self, origin: [f64; 2]) -> Vec<[f32; 2]> {
         self.vertices
             .iter()
@@ -127,6 +164,14 @@ impl Mesh {
     }
 
     /// Σ of the triangles' areas (compensated).
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, MeshOptions};
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// # let family = AlphaShape::new(&points).unwrap();
+    /// # let mesh = family.mesh(Alpha::radius(1.0).unwrap(), &MeshOptions::default()).unwrap();
+    /// assert_eq!(mesh.area(), 1.0);
+    /// ```
     pub fn area(&self) -> f64 {
         let mut sum = CompensatedSum::default();
         for [a, b, c] in self.triangles() {
@@ -139,6 +184,18 @@ impl Mesh {
     /// Vertices (by mesh index) whose triangles form more than one fan: the pinch points
     /// that make a mesh non-manifold. Empty after
     /// [`prevent_windmills`](crate::mesh_options::MeshOptions::prevent_windmills).
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, MeshOptions};
+    /// // Two triangles that touch only at the origin (a bow tie): the wide top and bottom
+    /// // triangles (circumradius ≈ 1.82) stay out at radius 1.
+    /// let points = [[0.0, 0.0], [1.0, 0.3], [1.0, -0.3], [-1.0, 0.3], [-1.0, -0.3]];
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let alpha = Alpha::radius(1.0).unwrap();
+    /// assert_eq!(family.mesh(alpha, &MeshOptions::default()).unwrap().windmill_vertices(), vec![0]);
+    /// let manifold = MeshOptions { prevent_windmills: true, ..Default::default() };
+    /// assert!(family.mesh(alpha, &manifold).unwrap().windmill_vertices().is_empty());
+    /// ```
     pub fn windmill_vertices(&self) -> Vec<u32> {
         windmills(self.vertices.len(), &self.indices)
     }

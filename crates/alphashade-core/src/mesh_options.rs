@@ -42,6 +42,19 @@ use crate::triangulation::{Triangulation, NONE};
 
 /// Which triangles a mesh keeps beyond (or instead of) the REGULARIZED α-shape's interior.
 /// The default changes nothing.
+///
+/// ```
+/// use alphashade_core::{Alpha, AlphaShape, MeshOptions};
+/// // Two triangles that touch only at the origin (a bow tie): the wide top and bottom
+/// // triangles (circumradius ≈ 1.82) stay out at radius 1.
+/// let points = [[0.0, 0.0], [1.0, 0.3], [1.0, -0.3], [-1.0, 0.3], [-1.0, -0.3]];
+/// let family = AlphaShape::new(&points).unwrap();
+/// let alpha = Alpha::radius(1.0).unwrap();
+/// let count = |options: MeshOptions| family.mesh(alpha, &options).unwrap().triangle_count();
+/// assert_eq!(count(MeshOptions::default()), 2);
+/// assert_eq!(count(MeshOptions { prevent_windmills: true, ..Default::default() }), 3); // one gap filled
+/// assert_eq!(count(MeshOptions { largest_region_only: true, ..Default::default() }), 1);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct MeshOptions {
     /// Every input point keeps at least one triangle (BurstTriangulator `ProtectPoints`).
@@ -55,6 +68,12 @@ pub struct MeshOptions {
 
 impl MeshOptions {
     /// True when it changes nothing.
+    ///
+    /// ```
+    /// use alphashade_core::MeshOptions;
+    /// assert!(MeshOptions::default().is_identity());
+    /// assert!(!MeshOptions { protect_points: true, ..Default::default() }.is_identity());
+    /// ```
     pub fn is_identity(&self) -> bool {
         *self == MeshOptions::default()
     }
@@ -63,6 +82,22 @@ impl MeshOptions {
 impl Classification {
     /// Applies `options` to a REGULARIZED classification (triangles added or dropped, then
     /// edges and vertices classified again from their triangles); an error in GENERAL mode.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Class, MeshOptions, Mode};
+    /// // Two triangles that touch only at the origin (a bow tie): the wide top and bottom
+    /// // triangles (circumradius ≈ 1.82) stay out at radius 1.
+    /// let points = [[0.0, 0.0], [1.0, 0.3], [1.0, -0.3], [-1.0, 0.3], [-1.0, -0.3]];
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let alpha = Alpha::radius(1.0).unwrap();
+    /// let (t, f) = (family.triangulation(), family.filtration());
+    /// let options = MeshOptions { prevent_windmills: true, ..Default::default() };
+    /// let mut c = family.classify(alpha, Mode::Regularized);
+    /// c.apply_mesh_options(t, f, Mode::Regularized, &options).unwrap();
+    /// assert_eq!(c.triangles.iter().filter(|&&k| k == Class::Interior).count(), 3);
+    /// let mut general = family.classify(alpha, Mode::General);
+    /// assert!(general.apply_mesh_options(t, f, Mode::General, &options).is_err());
+    /// ```
     pub fn apply_mesh_options(
         &mut self,
         t: &Triangulation,

@@ -20,6 +20,13 @@ use crate::union_find::DisjointSets;
 
 /// A polygon: one counter-clockwise exterior ring and clockwise holes, each ring a list of
 /// representative input indices, the first not repeated at the end.
+///
+/// ```
+/// use alphashade_core::{Alpha, AlphaShape, Mode, Polygon};
+/// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+/// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+/// assert_eq!(shape.polygons, vec![Polygon { exterior: vec![0, 1, 2, 3], holes: vec![] }]);
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct Polygon {
     /// The outer ring, counter-clockwise.
@@ -31,6 +38,18 @@ pub struct Polygon {
 /// The region of each triangle ([`NONE`] when not interior) and the number of regions.
 /// Region ids follow the smallest triangle id in each region. `interior_edges[e]` is true
 /// for the INTERIOR edges (two interior triangles): the ones that join a region.
+///
+/// ```
+/// use alphashade_core::{polygons::regions, triangulation::NONE, Alpha, AlphaShape, Class, Mode};
+/// // A bow tie: two triangles that touch at one vertex are two regions.
+/// let points = [[0.0, 0.0], [1.0, 0.3], [1.0, -0.3], [-1.0, 0.3], [-1.0, -0.3]];
+/// let family = AlphaShape::new(&points).unwrap();
+/// let c = family.classify(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+/// let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
+/// let (region, count) = regions(family.triangulation(), &interior, c.edges.iter().map(|&k| k == Class::Interior));
+/// assert_eq!(count, 2);
+/// assert_eq!(region.iter().filter(|&&r| r == NONE).count(), 2); // the two exterior triangles
+/// ```
 pub fn regions(
     t: &Triangulation,
     interior: &[bool],
@@ -102,6 +121,16 @@ impl HalfEdges<'_> {
 }
 
 /// The half-edge of interior triangle `tri` that runs along edge `e` (`3·tri + k`).
+///
+/// ```
+/// use alphashade_core::{polygons::half_edge_of, Triangulation};
+/// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// for (tri, edges) in t.triangle_edges().iter().enumerate() {
+///     for (k, &e) in edges.iter().enumerate() {
+///         assert_eq!(half_edge_of(&t, tri as u32, e), (3 * tri + k) as u32);
+///     }
+/// }
+/// ```
 pub fn half_edge_of(t: &Triangulation, tri: u32, e: u32) -> u32 {
     let k = t.triangle_edges()[tri as usize]
         .iter()
@@ -113,6 +142,28 @@ pub fn half_edge_of(t: &Triangulation, tri: u32, e: u32) -> u32 {
 /// The polygons of every region, traced from the boundary half-edges (one per regular edge,
 /// in the interior triangle, see [`half_edge_of`]); sorted by exterior ring, holes sorted,
 /// each ring starting at its smallest index.
+///
+/// ```
+/// use alphashade_core::polygons::{half_edge_of, polygons, polygons_by_region, regions};
+/// use alphashade_core::{triangulation::NONE, Alpha, AlphaShape, Class, Mode};
+/// let points = [[0.0, 0.0], [1.0, 0.3], [1.0, -0.3], [-1.0, 0.3], [-1.0, -0.3]];
+/// let family = AlphaShape::new(&points).unwrap();
+/// let (t, alpha) = (family.triangulation(), Alpha::radius(1.0).unwrap());
+/// let c = family.classify(alpha, Mode::Regularized);
+/// let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
+/// let (region, n) = regions(t, &interior, c.edges.iter().map(|&k| k == Class::Interior));
+/// // One half-edge per regular edge, in its interior triangle.
+/// let boundary: Vec<u32> = (0..t.edges().len() as u32)
+///     .filter(|&e| c.edges[e as usize] == Class::Regular)
+///     .map(|e| {
+///         let [l, r] = t.edge_triangles()[e as usize];
+///         half_edge_of(t, if l != NONE && interior[l as usize] { l } else { r }, e)
+///     })
+///     .collect();
+/// let rings = polygons(t, &region, n, &boundary);
+/// assert_eq!(rings, family.at(alpha, Mode::Regularized).polygons);
+/// assert!(rings.iter().all(|p| p.exterior.len() == 3 && p.exterior[0] == 0)); // from the pinch
+/// ```
 pub fn polygons(
     t: &Triangulation,
     region: &[u32],
@@ -123,6 +174,31 @@ pub fn polygons(
 }
 
 /// [`polygons`], and for each region id the index of its polygon.
+///
+/// ```
+/// # use alphashade_core::polygons::{half_edge_of, polygons, polygons_by_region, regions};
+/// # use alphashade_core::{triangulation::NONE, Alpha, AlphaShape, Class, Mode};
+/// # let points = [[0.0, 0.0], [1.0, 0.3], [1.0, -0.3], [-1.0, 0.3], [-1.0, -0.3]];
+/// # let family = AlphaShape::new(&points).unwrap();
+/// # let (t, alpha) = (family.triangulation(), Alpha::radius(1.0).unwrap());
+/// # let c = family.classify(alpha, Mode::Regularized);
+/// # let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
+/// # let (region, n) = regions(t, &interior, c.edges.iter().map(|&k| k == Class::Interior));
+/// # // One half-edge per regular edge, in its interior triangle.
+/// # let boundary: Vec<u32> = (0..t.edges().len() as u32)
+/// #     .filter(|&e| c.edges[e as usize] == Class::Regular)
+/// #     .map(|e| {
+/// #         let [l, r] = t.edge_triangles()[e as usize];
+/// #         half_edge_of(t, if l != NONE && interior[l as usize] { l } else { r }, e)
+/// #     })
+/// #     .collect();
+/// // (the setup of `polygons`: a bow tie of two regions)
+/// let (rings, polygon_of_region) = polygons_by_region(t, &region, n, &boundary);
+/// assert_eq!(rings, polygons(t, &region, n, &boundary));
+/// let mut ids = polygon_of_region.clone();
+/// ids.sort();
+/// assert_eq!(ids, vec![0, 1]);
+/// ```
 pub fn polygons_by_region(
     t: &Triangulation,
     region: &[u32],

@@ -14,6 +14,17 @@ use crate::polygons;
 use crate::triangulation::{Triangulation, NONE};
 
 /// Where a point falls.
+///
+/// ```
+/// use alphashade_core::{Alpha, AlphaShape, Mode};
+/// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// let family = AlphaShape::new(&points).unwrap();
+/// let q = family.query(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+/// let hit = q.contains([0.25, 0.25]).unwrap();
+/// let mut corners = hit.triangle;
+/// corners.sort();
+/// assert_eq!((corners, hit.polygon), ([0, 1, 3], 0)); // below the diagonal from 1 to 3
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Hit {
     /// The interior triangle containing the point (input indices, counter-clockwise).
@@ -42,6 +53,15 @@ pub struct ShapeQuery<'a> {
 
 impl AlphaShape {
     /// The shape at `alpha` prepared for point queries.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let q = family.query(Alpha::radius(0.08).unwrap(), Mode::Regularized);
+    /// assert!(q.contains([0.75, 0.0]).is_some()); // in the ring
+    /// assert!(q.contains([0.0, 0.0]).is_none()); // in its hole
+    /// ```
     pub fn query(&self, alpha: Alpha, mode: Mode) -> ShapeQuery<'_> {
         let t = self.triangulation();
         let c = self.classify(alpha, mode);
@@ -86,6 +106,17 @@ impl AlphaShape {
 impl ShapeQuery<'_> {
     /// The triangle of the whole triangulation that contains `p` (on its closure), walking
     /// from `hint`; `None` outside the convex hull.
+    ///
+    /// ```
+    /// use alphashade_core::{geometry::orientation, Alpha, AlphaShape, Mode};
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let q = family.query(Alpha::radius(0.1).unwrap(), Mode::Regularized); // an empty shape
+    /// let tri = q.locate([0.25, 0.25], 0).unwrap(); // still in the triangulation
+    /// let [a, b, c] = family.triangulation().triangle_points(tri);
+    /// assert!([(a, b), (b, c), (c, a)].iter().all(|&(u, v)| orientation(u, v, [0.25, 0.25]) >= 0.0));
+    /// assert_eq!(q.locate([2.0, 2.0], tri), None); // outside the convex hull
+    /// ```
     pub fn locate(&self, p: [f64; 2], hint: u32) -> Option<u32> {
         let t = self.t;
         let n = t.triangles().len() as u32;
@@ -118,6 +149,16 @@ impl ShapeQuery<'_> {
     }
 
     /// The interior triangle and polygon containing `p`, if `p` is in the shape.
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    /// # let family = AlphaShape::new(&points).unwrap();
+    /// # let q = family.query(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+    /// assert!(q.contains([0.5, 0.5]).is_some());
+    /// assert!(q.contains([1.0, 0.5]).is_some()); // the boundary belongs to the shape
+    /// assert!(q.contains([1.5, 0.5]).is_none());
+    /// ```
     pub fn contains(&self, p: [f64; 2]) -> Option<Hit> {
         self.hit(p, 0).1
     }
@@ -171,6 +212,16 @@ impl ShapeQuery<'_> {
     }
 
     /// [`Self::contains`] for many points (each walk starts where the previous ended).
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    /// # let family = AlphaShape::new(&points).unwrap();
+    /// # let q = family.query(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+    /// let hits = q.contains_many(&[[0.25, 0.25], [2.0, 0.0], [0.75, 0.75]]);
+    /// assert_eq!(hits.iter().map(Option::is_some).collect::<Vec<_>>(), [true, false, true]);
+    /// assert_eq!(hits[0], q.contains([0.25, 0.25]));
+    /// ```
     pub fn contains_many(&self, points: &[[f64; 2]]) -> Vec<Option<Hit>> {
         let mut hint = 0;
         points
@@ -185,11 +236,32 @@ impl ShapeQuery<'_> {
 
     /// The distance from `p` to the nearest boundary (regular) edge; +∞ when the shape has
     /// no boundary.
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    /// # let family = AlphaShape::new(&points).unwrap();
+    /// # let q = family.query(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+    /// assert_eq!(q.distance_to_boundary([0.5, 0.5]), 0.5);
+    /// assert_eq!(q.distance_to_boundary([2.0, 0.5]), 1.0); // outside too
+    /// let empty = family.query(Alpha::radius(0.1).unwrap(), Mode::Regularized);
+    /// assert_eq!(empty.distance_to_boundary([0.5, 0.5]), f64::INFINITY);
+    /// ```
     pub fn distance_to_boundary(&self, p: [f64; 2]) -> f64 {
         self.grid.nearest(p)
     }
 
     /// [`Self::distance_to_boundary`] for many points.
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    /// # let family = AlphaShape::new(&points).unwrap();
+    /// # let q = family.query(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+    /// let d = q.distances_to_boundary(&[[0.5, 0.5], [0.5, 0.1]]);
+    /// assert_eq!(d[0], 0.5);
+    /// assert!((d[1] - 0.1).abs() < 1e-15);
+    /// ```
     pub fn distances_to_boundary(&self, points: &[[f64; 2]]) -> Vec<f64> {
         points.iter().map(|&p| self.grid.nearest(p)).collect()
     }

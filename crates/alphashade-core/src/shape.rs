@@ -12,6 +12,17 @@ use crate::triangulation::{Triangulation, NONE};
 
 /// The α-shape of a point set at one α and mode. Every index is a representative input
 /// index (0-based, the smallest of a group of duplicates).
+///
+/// ```
+/// use alphashade_core::{Alpha, AlphaShape, Mode};
+/// // GENERAL mode below the triangle's value: two edges and three vertices, no triangle.
+/// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+/// let shape = family.at(Alpha::squared(0.27).unwrap(), Mode::General);
+/// assert!(shape.triangles.is_empty() && shape.polygons.is_empty());
+/// assert_eq!(shape.singular_edges.len(), 2);
+/// assert_eq!(shape.singular_vertices, vec![0, 1, 2]);
+/// assert_eq!((shape.area, shape.betti), (0.0, [1, 0])); // connected, no hole
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Shape {
     /// The α it was computed at.
@@ -73,6 +84,15 @@ struct EdgeLists {
 
 impl Shape {
     /// Assembles the shape from the class of every simplex.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode, Shape};
+    /// let family = AlphaShape::new(&alphashade_core::generate::uniform(300, 1)).unwrap();
+    /// let (alpha, mode) = (Alpha::radius(0.08).unwrap(), Mode::General);
+    /// let c = family.classify(alpha, mode);
+    /// let shape = Shape::from_classification(family.triangulation(), &c, alpha, mode);
+    /// assert_eq!(shape, family.at(alpha, mode));
+    /// ```
     pub fn from_classification(
         t: &Triangulation,
         c: &Classification,
@@ -184,6 +204,13 @@ impl Shape {
     }
 
     /// Number of holes over all polygons.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
+    /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(0.08).unwrap(), Mode::Regularized);
+    /// assert_eq!(shape.holes(), 1);
+    /// ```
     pub fn holes(&self) -> usize {
         self.polygons.iter().map(|p| p.holes.len()).sum()
     }

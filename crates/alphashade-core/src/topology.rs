@@ -11,6 +11,16 @@ use crate::union_find::DisjointSets;
 /// interior triangles; in REGULARIZED mode only the interior triangles and their faces.
 /// `b0` by union-find, `b1` from the Euler characteristic `V − E + T = b0 − b1` (the complex
 /// is planar, so `b2 = 0`).
+///
+/// ```
+/// use alphashade_core::{topology::betti, Alpha, AlphaShape, Mode};
+/// // Edges enter at 0.15625, 0.25 and 0.28125, the triangle at 0.3125 (squared radii).
+/// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+/// let at = |r2: f64| betti(family.triangulation(), &family.classify(Alpha::squared(r2).unwrap(), Mode::General), Mode::General);
+/// assert_eq!(at(0.1), [3, 0]); // three points
+/// assert_eq!(at(0.3), [1, 1]); // a closed loop of edges around an empty triangle
+/// assert_eq!(at(0.4), [1, 0]); // the triangle fills it
+/// ```
 pub fn betti(t: &Triangulation, c: &Classification, mode: Mode) -> [usize; 2] {
     let in_complex_edge = |k: Class| match mode {
         Mode::General => k != Class::Exterior,
@@ -86,6 +96,15 @@ pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)
 }
 
 /// One persistence pair of the GENERAL α-filtration, as radii; `death: None` is infinite.
+///
+/// ```
+/// use alphashade_core::{AlphaShape, PersistencePair};
+/// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+/// let pairs = family.persistence();
+/// // The edge of length 1 merges two points at radius 0.5; one component lives forever.
+/// assert!(pairs.contains(&PersistencePair { dimension: 0, birth: 0.0, death: Some(0.5) }));
+/// assert!(pairs.contains(&PersistencePair { dimension: 0, birth: 0.0, death: None }));
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PersistencePair {
     /// Homology dimension (0: components, 1: holes).
@@ -106,6 +125,16 @@ pub struct PersistencePair {
 ///   kills its cycle.
 ///
 /// Zero-length pairs are dropped. Radii, not squared radii.
+///
+/// ```
+/// use alphashade_core::{topology::persistence, AlphaShape};
+/// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+/// let pairs = persistence(family.triangulation(), family.filtration());
+/// assert_eq!(pairs.iter().filter(|p| p.dimension == 0).count(), 3);
+/// // The loop closed by the last edge, filled by the triangle.
+/// let hole = pairs.iter().find(|p| p.dimension == 1).unwrap();
+/// assert!(hole.birth < hole.death.unwrap());
+/// ```
 pub fn persistence(t: &Triangulation, f: &Filtration) -> Vec<PersistencePair> {
     let order = f.order();
     let mut out = Vec::new();
@@ -174,6 +203,17 @@ pub fn persistence(t: &Triangulation, f: &Filtration) -> Vec<PersistencePair> {
 
 /// The automatic α values of the REGULARIZED shape (squared radii; `None` when the shape
 /// never qualifies, e.g. with fewer than 3 non-collinear points).
+///
+/// ```
+/// use alphashade_core::{AlphaShape, OptimalAlpha};
+/// // The four triangles around the centre of a unit square all have r² = 0.25.
+/// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+/// let best = AlphaShape::new(&points).unwrap().optimal_alpha();
+/// assert!((best.all_points.unwrap().squared_radius() - 0.25).abs() < 1e-15);
+/// assert!(best.one_region.unwrap() >= best.all_points.unwrap());
+/// let line = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]).unwrap();
+/// assert_eq!(line.optimal_alpha(), OptimalAlpha { all_points: None, one_region: None });
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OptimalAlpha {
     /// The smallest α at which every point lies on an interior triangle (CGAL's
@@ -186,6 +226,17 @@ pub struct OptimalAlpha {
 
 /// The smallest α ≥ `all_points` at which the regularized shape has at most `k` regions
 /// (every point covered), by one union-find sweep over the triangles in filtration order.
+///
+/// ```
+/// use alphashade_core::{topology::optimal_alpha_for_components, AlphaShape, Mode};
+/// let family = AlphaShape::new(&alphashade_core::generate::clusters(600, 3, 0.05, 1)).unwrap();
+/// let (t, f) = (family.triangulation(), family.filtration());
+/// let three = optimal_alpha_for_components(t, f, 3).unwrap();
+/// let one = optimal_alpha_for_components(t, f, 1).unwrap();
+/// assert!(three <= one);
+/// assert!(family.at(three, Mode::Regularized).regions <= 3);
+/// assert_eq!(family.at(one, Mode::Regularized).regions, 1);
+/// ```
 pub fn optimal_alpha_for_components(t: &Triangulation, f: &Filtration, k: usize) -> Option<Alpha> {
     let all_points = all_points_squared(f)?;
     let order = f.order();
@@ -223,6 +274,15 @@ pub fn optimal_alpha_for_components(t: &Triangulation, f: &Filtration, k: usize)
 
 /// Persistence pairs and both optimal α values together: the two sweeps share nothing but
 /// the sorted order, so they run side by side (with the `parallel` feature).
+///
+/// ```
+/// use alphashade_core::{topology, AlphaShape};
+/// let family = AlphaShape::new(&alphashade_core::generate::uniform(300, 2)).unwrap();
+/// let (t, f) = (family.triangulation(), family.filtration());
+/// let (pairs, optimal) = topology::persistence_and_optimal(t, f);
+/// assert_eq!(pairs, topology::persistence(t, f));
+/// assert_eq!(optimal, topology::optimal_alpha(t, f));
+/// ```
 pub fn persistence_and_optimal(
     t: &Triangulation,
     f: &Filtration,
@@ -235,6 +295,16 @@ pub fn persistence_and_optimal(
 }
 
 /// Both optimal α values.
+///
+/// ```
+/// use alphashade_core::{topology::optimal_alpha, AlphaShape, Mode};
+/// let family = AlphaShape::new(&alphashade_core::generate::uniform(300, 3)).unwrap();
+/// let best = optimal_alpha(family.triangulation(), family.filtration());
+/// let solid = family.at(best.all_points.unwrap(), Mode::Regularized);
+/// let used: std::collections::HashSet<u32> = solid.triangles.iter().flatten().copied().collect();
+/// assert_eq!(used.len(), 300); // every point on a triangle
+/// assert_eq!(family.at(best.one_region.unwrap(), Mode::Regularized).regions, 1);
+/// ```
 pub fn optimal_alpha(t: &Triangulation, f: &Filtration) -> OptimalAlpha {
     OptimalAlpha {
         all_points: all_points_squared(f).and_then(|v| Alpha::squared(v).ok()),

@@ -2,6 +2,15 @@
 //! triangles, and the merges of the persistence computation.
 
 /// A forest of disjoint sets over `0..len`.
+///
+/// ```
+/// use alphashade_core::union_find::DisjointSets;
+/// let mut sets = DisjointSets::new(5);
+/// sets.union(0, 1);
+/// sets.union(3, 4);
+/// assert_eq!(sets.find(0), sets.find(1));
+/// assert_ne!(sets.find(1), sets.find(3));
+/// ```
 #[derive(Debug, Clone)]
 pub struct DisjointSets {
     parent: Vec<u32>,
@@ -10,6 +19,11 @@ pub struct DisjointSets {
 
 impl DisjointSets {
     /// `len` singleton sets.
+    ///
+    /// ```
+    /// let mut sets = alphashade_core::union_find::DisjointSets::new(3);
+    /// assert_eq!((0..3).map(|x| sets.find(x)).collect::<Vec<_>>(), [0, 1, 2]); // singletons
+    /// ```
     pub fn new(len: usize) -> Self {
         DisjointSets {
             parent: (0..len as u32).collect(),
@@ -18,6 +32,13 @@ impl DisjointSets {
     }
 
     /// The representative of `x`'s set.
+    ///
+    /// ```
+    /// let mut sets = alphashade_core::union_find::DisjointSets::new(4);
+    /// let root = sets.union(2, 3).unwrap();
+    /// assert_eq!((sets.find(2), sets.find(3)), (root, root));
+    /// assert_eq!(sets.find(0), 0);
+    /// ```
     #[inline]
     pub fn find(&mut self, mut x: u32) -> u32 {
         while self.parent[x as usize] != x {
@@ -29,6 +50,12 @@ impl DisjointSets {
     }
 
     /// Merges the sets of `a` and `b`; returns the new root, or `None` if already one set.
+    ///
+    /// ```
+    /// let mut sets = alphashade_core::union_find::DisjointSets::new(3);
+    /// assert!(sets.union(0, 1).is_some());
+    /// assert_eq!(sets.union(1, 0), None); // already one set
+    /// ```
     #[inline]
     pub fn union(&mut self, a: u32, b: u32) -> Option<u32> {
         let (mut ra, mut rb) = (self.find(a), self.find(b));
@@ -45,6 +72,13 @@ impl DisjointSets {
 
     /// Merges `child`'s set into `root`'s set keeping `root` as the representative (the
     /// elder rule of persistence needs to choose who survives).
+    ///
+    /// ```
+    /// let mut sets = alphashade_core::union_find::DisjointSets::new(5);
+    /// sets.union(3, 4);
+    /// sets.attach(2, 4); // 2 survives, whatever the sizes
+    /// assert_eq!((sets.find(3), sets.find(4)), (2, 2));
+    /// ```
     #[inline]
     pub fn attach(&mut self, root: u32, child: u32) {
         let (r, c) = (self.find(root), self.find(child));

@@ -9,9 +9,34 @@ use crate::kernel::{self, WORKGROUP};
 use crate::resident::Resident;
 
 /// The source of the kernel.
+///
+/// ```
+/// for entry in ["classify_triangles", "classify_edges", "classify_vertices"] {
+///     assert!(alphashade_gpu::classify::SOURCE.contains(&format!("fn {entry}(")));
+/// }
+/// ```
 pub const SOURCE: &str = include_str!("../shaders/classify.wgsl");
 
 /// The three classification pipelines, compiled once.
+///
+/// ```
+/// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
+/// use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
+/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// // A unit square with its centre (four triangles of r² = 0.25) and a far point (r² ≈ 1.13).
+/// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
+/// let t = Triangulation::new(&points).unwrap();
+/// let r = Resident::upload(&ctx, &t).unwrap();
+/// thresholds::run(&ctx, &t, &r).unwrap(); // the values the classes are decided from
+/// let (nt, alpha) = (t.triangles().len() as u32, Alpha::radius(1.0).unwrap());
+/// // Triangles only (the edges and vertices would need the vertex intervals uploaded too).
+/// Classify::new(&ctx).run(&ctx, &r, [nt, 0, 0], alpha, Mode::Regularized).unwrap();
+/// let interior = Compact::new(&ctx).run(&ctx, &r.triangle_class, nt, Class::Interior as u32).unwrap();
+/// let cpu = AlphaShape::from_triangulation(t).classify(alpha, Mode::Regularized);
+/// let cpu_classes: Vec<u32> = cpu.triangles.iter().map(|&c| c as u32).collect();
+/// assert_eq!(interior, compact_cpu(&cpu_classes, Class::Interior as u32));
+/// assert_eq!(interior.len(), 4);
+/// ```
 #[derive(Debug)]
 pub struct Classify {
     triangles: wgpu::ComputePipeline,
@@ -21,6 +46,25 @@ pub struct Classify {
 
 impl Classify {
     /// Compiles the kernel.
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
+    /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
+    /// # let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// # // A unit square with its centre (four triangles of r² = 0.25) and a far point (r² ≈ 1.13).
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
+    /// # let t = Triangulation::new(&points).unwrap();
+    /// # let r = Resident::upload(&ctx, &t).unwrap();
+    /// # thresholds::run(&ctx, &t, &r).unwrap(); // the values the classes are decided from
+    /// # let (nt, alpha) = (t.triangles().len() as u32, Alpha::radius(1.0).unwrap());
+    /// // (the setup of `Classify`: the uploaded values of six points)
+    /// let (classify, compact) = (Classify::new(&ctx), Compact::new(&ctx)); // compiled once
+    /// for (radius, interior) in [(0.1, 0), (1.0, 4), (2.0, 5)] {
+    ///     classify.run(&ctx, &r, [nt, 0, 0], Alpha::radius(radius).unwrap(), Mode::Regularized).unwrap();
+    ///     let ids = compact.run(&ctx, &r.triangle_class, nt, Class::Interior as u32).unwrap();
+    ///     assert_eq!(ids.len(), interior);
+    /// }
+    /// ```
     pub fn new(ctx: &GpuContext) -> Self {
         let module = kernel::module(ctx, "classify", SOURCE);
         Classify {
@@ -32,6 +76,26 @@ impl Classify {
 
     /// Classifies the first `counts = [triangles, edges, vertices]` simplices at `alpha`
     /// (triangles first: edges read them; a zero count skips that kind).
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
+    /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
+    /// # let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// # // A unit square with its centre (four triangles of r² = 0.25) and a far point (r² ≈ 1.13).
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
+    /// # let t = Triangulation::new(&points).unwrap();
+    /// # let r = Resident::upload(&ctx, &t).unwrap();
+    /// # thresholds::run(&ctx, &t, &r).unwrap(); // the values the classes are decided from
+    /// # let (nt, alpha) = (t.triangles().len() as u32, Alpha::radius(1.0).unwrap());
+    /// // (the setup of `Classify`: the uploaded values of six points)
+    /// let ne = t.edges().len() as u32; // edges read the triangles' classes: one run
+    /// Classify::new(&ctx).run(&ctx, &r, [nt, ne, 0], alpha, Mode::Regularized).unwrap();
+    /// let regular = Compact::new(&ctx).run(&ctx, &r.edge_class, ne, Class::Regular as u32).unwrap();
+    /// let cpu = AlphaShape::from_triangulation(t).classify(alpha, Mode::Regularized);
+    /// let cpu_edges: Vec<u32> = cpu.edges.iter().map(|&c| c as u32).collect();
+    /// assert_eq!(regular, compact_cpu(&cpu_edges, Class::Regular as u32));
+    /// assert_eq!(regular.len(), 4); // the square's sides
+    /// ```
     pub fn run(
         &self,
         ctx: &GpuContext,

@@ -6,11 +6,23 @@ use crate::error::GpuError;
 use crate::kernel;
 
 /// The source of the kernel.
+///
+/// ```
+/// for entry in ["count_blocks", "scan_blocks", "scatter"] {
+///     assert!(alphashade_gpu::compact::SOURCE.contains(&format!("fn {entry}(")));
+/// }
+/// ```
 pub const SOURCE: &str = include_str!("../shaders/compact.wgsl");
 
 const BLOCK: u32 = 4096;
 
 /// The CPU reference: ids `i` with `classes[i] == wanted`, ascending.
+///
+/// ```
+/// use alphashade_gpu::compact::compact_cpu;
+/// assert_eq!(compact_cpu(&[2, 0, 2, 3, 2], 2), vec![0, 2, 4]);
+/// assert!(compact_cpu(&[0, 1], 3).is_empty());
+/// ```
 pub fn compact_cpu(classes: &[u32], wanted: u32) -> Vec<u32> {
     (0..classes.len() as u32)
         .filter(|&i| classes[i as usize] == wanted)
@@ -19,6 +31,25 @@ pub fn compact_cpu(classes: &[u32], wanted: u32) -> Vec<u32> {
 
 /// The compaction pipelines, compiled once, and their scratch buffers, grown as needed and
 /// reused by every α.
+///
+/// ```
+/// # fn upload(ctx: &alphashade_gpu::GpuContext, words: &[u32]) -> wgpu::Buffer {
+/// #     let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+/// #     let usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
+/// #     let buffer = ctx.device().create_buffer(&wgpu::BufferDescriptor { label: None, size: bytes.len() as u64, usage, mapped_at_creation: false });
+/// #     ctx.queue().write_buffer(&buffer, 0, &bytes);
+/// #     buffer
+/// # }
+/// use alphashade_gpu::{compact::{compact_cpu, Compact}, ContextOptions, GpuContext};
+/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// // Several blocks of 4096, so the block sums are scanned too.
+/// let classes: Vec<u32> = (0..10_000u32).map(|i| i.wrapping_mul(2_654_435_761) >> 30).collect();
+/// let buffer = upload(&ctx, &classes); // a storage buffer of u32 (hidden helper)
+/// let compact = Compact::new(&ctx);
+/// for wanted in 0..4 {
+///     assert_eq!(compact.run(&ctx, &buffer, 10_000, wanted).unwrap(), compact_cpu(&classes, wanted));
+/// }
+/// ```
 #[derive(Debug)]
 pub struct Compact {
     count: wgpu::ComputePipeline,
@@ -36,6 +67,22 @@ struct Scratch {
 
 impl Compact {
     /// Compiles the kernel.
+    ///
+    /// ```
+    /// # fn upload(ctx: &alphashade_gpu::GpuContext, words: &[u32]) -> wgpu::Buffer {
+    /// #     let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+    /// #     let usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
+    /// #     let buffer = ctx.device().create_buffer(&wgpu::BufferDescriptor { label: None, size: bytes.len() as u64, usage, mapped_at_creation: false });
+    /// #     ctx.queue().write_buffer(&buffer, 0, &bytes);
+    /// #     buffer
+    /// # }
+    /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let compact = Compact::new(&ctx); // its scratch buffers grow on demand, then are reused
+    /// let buffer = upload(&ctx, &[1, 2, 1]);
+    /// assert_eq!(compact.run(&ctx, &buffer, 3, 1).unwrap(), vec![0, 2]);
+    /// assert_eq!(compact.run(&ctx, &buffer, 2, 1).unwrap(), vec![0]); // only the first 2
+    /// ```
     pub fn new(ctx: &GpuContext) -> Self {
         let module = kernel::module(ctx, "compact", SOURCE);
         Compact {
@@ -48,6 +95,32 @@ impl Compact {
 
     /// Exclusive prefix sum of the first `len` words of `buffer`, in place, the total written
     /// at `[len]` (the radix sort's tile counts use this too).
+    ///
+    /// ```
+    /// # fn upload(ctx: &alphashade_gpu::GpuContext, words: &[u32]) -> wgpu::Buffer {
+    /// #     let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+    /// #     let usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
+    /// #     let buffer = ctx.device().create_buffer(&wgpu::BufferDescriptor { label: None, size: bytes.len() as u64, usage, mapped_at_creation: false });
+    /// #     ctx.queue().write_buffer(&buffer, 0, &bytes);
+    /// #     buffer
+    /// # }
+    /// # fn read(ctx: &alphashade_gpu::GpuContext, buffer: &wgpu::Buffer, words: u64) -> Vec<u32> {
+    /// #     let usage = wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST;
+    /// #     let staging = ctx.device().create_buffer(&wgpu::BufferDescriptor { label: None, size: 4 * words, usage, mapped_at_creation: false });
+    /// #     let mut encoder = ctx.device().create_command_encoder(&Default::default());
+    /// #     encoder.copy_buffer_to_buffer(buffer, 0, &staging, 0, 4 * words);
+    /// #     ctx.queue().submit([encoder.finish()]);
+    /// #     staging.map_async(wgpu::MapMode::Read, .., |r| r.unwrap());
+    /// #     ctx.device().poll(wgpu::PollType::wait_indefinitely()).unwrap();
+    /// #     let view = staging.get_mapped_range(..).unwrap();
+    /// #     view.chunks_exact(4).map(|w| u32::from_le_bytes([w[0], w[1], w[2], w[3]])).collect()
+    /// # }
+    /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let buffer = upload(&ctx, &[3, 1, 4, 1, 5, 0]); // 5 words and room for the total
+    /// Compact::new(&ctx).scan_in_place(&ctx, &buffer, 5).unwrap();
+    /// assert_eq!(read(&ctx, &buffer, 6), vec![0, 3, 4, 8, 9, 14]); // (hidden read-back helper)
+    /// ```
     pub fn scan_in_place(
         &self,
         ctx: &GpuContext,
@@ -63,6 +136,22 @@ impl Compact {
     }
 
     /// The ids of the first `count` entries of `classes` equal to `wanted`, ascending.
+    ///
+    /// ```
+    /// # fn upload(ctx: &alphashade_gpu::GpuContext, words: &[u32]) -> wgpu::Buffer {
+    /// #     let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+    /// #     let usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
+    /// #     let buffer = ctx.device().create_buffer(&wgpu::BufferDescriptor { label: None, size: bytes.len() as u64, usage, mapped_at_creation: false });
+    /// #     ctx.queue().write_buffer(&buffer, 0, &bytes);
+    /// #     buffer
+    /// # }
+    /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let buffer = upload(&ctx, &[2, 2, 0, 2, 3]); // hidden helper: a storage buffer of u32
+    /// let compact = Compact::new(&ctx);
+    /// assert_eq!(compact.run(&ctx, &buffer, 5, 2).unwrap(), vec![0, 1, 3]);
+    /// assert!(compact.run(&ctx, &buffer, 5, 1).unwrap().is_empty());
+    /// ```
     pub fn run(
         &self,
         ctx: &GpuContext,

@@ -9,6 +9,19 @@ use crate::error::GpuError;
 /// the CPU reference bit for bit on adapters that do not contract `a·b + c`, such as
 /// lavapipe), else in f32 on coordinates re-centred and scaled to the unit box in f64 before
 /// the cast. Either way, ill-conditioned values are flagged and refined on the CPU.
+///
+/// ```
+/// use alphashade_core::{Alpha, Mode, Triangulation};
+/// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext, Precision};
+/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let f32_ctx = GpuContext::new(&ContextOptions { force_f32: true, ..Default::default() }).unwrap();
+/// assert_eq!(f32_ctx.precision(), Precision::F32);
+/// // A unit square with its centre (four triangles of r² = 0.25) and a far point (r² ≈ 1.13).
+/// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
+/// let t = Triangulation::new(&points).unwrap();
+/// let at = |ctx: &GpuContext| GpuAlphaShape::new(ctx, t.clone()).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized).unwrap();
+/// assert_eq!(at(&ctx), at(&f32_ctx)); // away from ties, both tiers give the same shape
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Precision {
     /// `f64` kernels.
@@ -21,6 +34,19 @@ pub enum Precision {
 }
 
 /// How to choose the adapter.
+///
+/// ```
+/// use alphashade_core::{Alpha, Mode, Triangulation};
+/// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
+/// let nothing = ContextOptions { adapter_name: Some("no such adapter".into()), ..Default::default() };
+/// assert!(matches!(GpuContext::new(&nothing), Err(GpuError::NoAdapter(_))));
+/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// // A 2-D dispatch (at most 2 workgroups a row) gives the same classes as a wide one.
+/// let narrow = GpuContext::new(&ContextOptions { max_workgroups_per_dimension: Some(2), ..Default::default() }).unwrap();
+/// let t = Triangulation::new(&alphashade_core::generate::uniform(5000, 1)).unwrap();
+/// let ids = |ctx: &GpuContext| GpuAlphaShape::new(ctx, t.clone()).unwrap().regular_edge_ids(Alpha::radius(0.02).unwrap(), Mode::Regularized).unwrap();
+/// assert_eq!(ids(&narrow), ids(&ctx));
+/// ```
 #[derive(Debug, Clone, Default)]
 pub struct ContextOptions {
     /// Only adapters whose name contains this (case-insensitive). Default: the
@@ -34,6 +60,17 @@ pub struct ContextOptions {
 }
 
 /// A device and queue with what the kernels need to know about them. Cheap to clone.
+///
+/// ```
+/// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
+/// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let points = alphashade_core::generate::uniform(1000, 1);
+/// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+/// let cpu = AlphaShape::new(&points).unwrap();
+/// let alpha = Alpha::radius(0.05).unwrap();
+/// assert_eq!(gpu.at(alpha, Mode::Regularized).unwrap(), cpu.at(alpha, Mode::Regularized));
+/// ```
 #[derive(Debug, Clone)]
 pub struct GpuContext {
     pub(crate) device: wgpu::Device,
@@ -52,6 +89,13 @@ impl GpuContext {
     /// Opens our own device: Vulkan first (then Metal, DX12), filtered by
     /// [`ContextOptions::adapter_name`] or `ALPHASHADE_ADAPTER`, with the adapter's full limits
     /// and `SHADER_F64` where it has it. No adapter → [`GpuError::NoAdapter`].
+    ///
+    /// ```
+    /// use alphashade_gpu::{ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let backend = ctx.adapter_name().rsplit(" / ").next().unwrap().to_string();
+    /// assert!(["Vulkan", "Metal", "Dx12"].contains(&backend.as_str()));
+    /// ```
     pub fn new(options: &ContextOptions) -> Result<Self, GpuError> {
         let wanted = options
             .adapter_name
@@ -111,6 +155,23 @@ impl GpuContext {
 
     /// Uses the host's device and queue (bring your own device): the f64 tier when the
     /// device was created with `SHADER_F64`, else f32.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
+    /// use alphashade_gpu::{GpuAlphaShape, GpuContext, Precision};
+    /// // The host's device: no optional features, default limits.
+    /// let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle();
+    /// descriptor.backends = wgpu::Backends::PRIMARY;
+    /// let instance = wgpu::Instance::new(descriptor);
+    /// let Ok(adapter) = pollster::block_on(instance.request_adapter(&Default::default())) else { return };
+    /// let Ok((device, queue)) = pollster::block_on(adapter.request_device(&Default::default())) else { return };
+    /// let ctx = GpuContext::from_device(&device, &queue, adapter.get_info());
+    /// assert_eq!(ctx.precision(), Precision::F32); // created without SHADER_F64
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    /// let alpha = Alpha::radius(1.0).unwrap();
+    /// assert_eq!(gpu.at(alpha, Mode::Regularized).unwrap(), AlphaShape::new(&points).unwrap().at(alpha, Mode::Regularized));
+    /// ```
     pub fn from_device(
         device: &wgpu::Device,
         queue: &wgpu::Queue,
@@ -146,26 +207,71 @@ impl GpuContext {
     }
 
     /// The adapter's name and backend, e.g. `llvmpipe (LLVM 15.0.6, 256 bits) / Vulkan`.
+    ///
+    /// ```
+    /// use alphashade_gpu::{ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let name = ctx.adapter_name(); // e.g. "llvmpipe (LLVM 15.0.6, 256 bits) / Vulkan"
+    /// let adapter = name.rsplit_once(" / ").unwrap().0;
+    /// // The name selects the same adapter again.
+    /// let again = GpuContext::new(&ContextOptions { adapter_name: Some(adapter.into()), ..Default::default() }).unwrap();
+    /// assert_eq!(again.adapter_name(), name);
+    /// ```
     pub fn adapter_name(&self) -> String {
         format!("{} / {:?}", self.info.name, self.info.backend)
     }
 
     /// True for a software rasterizer (lavapipe, WARP): correct, but no faster than the CPU.
+    ///
+    /// ```
+    /// use alphashade_gpu::{ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// if ctx.adapter_name().starts_with("llvmpipe") {
+    ///     assert!(ctx.is_software()); // lavapipe
+    /// }
+    /// ```
     pub fn is_software(&self) -> bool {
         self.info.device_type == wgpu::DeviceType::Cpu
     }
 
     /// The precision tier the kernels run in.
+    ///
+    /// ```
+    /// use alphashade_gpu::{ContextOptions, GpuContext, Precision};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// // F64 exactly where the device was opened with SHADER_F64.
+    /// let f64_device = ctx.device().features().contains(wgpu::Features::SHADER_F64);
+    /// assert_eq!(ctx.precision() == Precision::F64, f64_device);
+    /// ```
     pub fn precision(&self) -> Precision {
         self.precision
     }
 
     /// The device.
+    ///
+    /// ```
+    /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
+    /// let classes = ctx.device().create_buffer(&wgpu::BufferDescriptor { label: None, size: 16, usage, mapped_at_creation: false });
+    /// // Zero-initialised: all four entries are class 0.
+    /// assert_eq!(Compact::new(&ctx).run(&ctx, &classes, 4, 0).unwrap(), vec![0, 1, 2, 3]);
+    /// ```
     pub fn device(&self) -> &wgpu::Device {
         &self.device
     }
 
     /// The queue.
+    ///
+    /// ```
+    /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
+    /// let classes = ctx.device().create_buffer(&wgpu::BufferDescriptor { label: None, size: 16, usage, mapped_at_creation: false });
+    /// let words: Vec<u8> = [3u32, 0, 3, 2].iter().flat_map(|w| w.to_le_bytes()).collect();
+    /// ctx.queue().write_buffer(&classes, 0, &words);
+    /// assert_eq!(Compact::new(&ctx).run(&ctx, &classes, 4, 3).unwrap(), vec![0, 2]);
+    /// ```
     pub fn queue(&self) -> &wgpu::Queue {
         &self.queue
     }

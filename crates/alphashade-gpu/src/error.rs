@@ -2,6 +2,14 @@
 //! caught by an error scope, a wait that timed out, a lost device. Never a panic.
 
 /// What went wrong on the GPU path.
+///
+/// ```
+/// use alphashade_gpu::{ContextOptions, GpuContext, GpuError};
+/// let options = ContextOptions { adapter_name: Some("no such adapter".into()), ..Default::default() };
+/// let err = GpuContext::new(&options).unwrap_err();
+/// assert!(matches!(err, GpuError::NoAdapter(_)));
+/// assert_eq!(err.to_string(), "no GPU adapter available whose name contains 'no such adapter'");
+/// ```
 #[derive(Debug, thiserror::Error)]
 pub enum GpuError {
     /// No adapter matched (none at all, or none whose name contains the requested substring).

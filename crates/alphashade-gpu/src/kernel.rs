@@ -14,6 +14,14 @@ pub(crate) const WORKGROUP: u32 = 256;
 /// f32 tier rewrites, together with the refinement thresholds: f32 flags every determinant
 /// below 1/16 of its terms (f64: 2⁻¹⁰) and every triangle flat enough for the rounding of
 /// its f32 coordinates to matter (see `thresholds.wgsl` and [`Precision::F32`]).
+///
+/// ```
+/// use alphashade_gpu::{kernel::shader_source, thresholds, Precision};
+/// use std::borrow::Cow;
+/// assert!(matches!(shader_source(thresholds::SOURCE, Precision::F64), Cow::Borrowed(s) if s == thresholds::SOURCE));
+/// let f32 = shader_source(thresholds::SOURCE, Precision::F32);
+/// assert!(f32.contains("alias real = f32;") && f32.contains("const ILL_CONDITIONED_RATIO = 0.0625;"));
+/// ```
 pub fn shader_source(source: &'static str, precision: Precision) -> Cow<'static, str> {
     match precision {
         Precision::F64 => Cow::Borrowed(source),

@@ -11,17 +11,40 @@ use crate::kernel;
 use crate::resident::Resident;
 
 /// The source of the kernel.
+///
+/// ```
+/// for entry in ["make_keys", "count", "scatter"] {
+///     assert!(alphashade_gpu::radix_sort::SOURCE.contains(&format!("fn {entry}(")));
+/// }
+/// ```
 pub const SOURCE: &str = include_str!("../shaders/radix_sort.wgsl");
 
 const TILE: u32 = 1024;
 const TRIANGLE: u32 = 0x8000_0000;
 
 /// The CPU reference of the GPU passes: a stable sort of `(key, payload)` by key.
+///
+/// ```
+/// let mut pairs = [(3, 0), (1, 1), (3, 2), (0, 3)];
+/// alphashade_gpu::radix_sort::sort_cpu(&mut pairs);
+/// assert_eq!(pairs, [(0, 3), (1, 1), (3, 0), (3, 2)]); // stable: (3, 0) stays before (3, 2)
+/// ```
 pub fn sort_cpu(pairs: &mut [(u32, u32)]) {
     pairs.sort_by_key(|p| p.0);
 }
 
 /// The radix sort pipelines, compiled once.
+///
+/// ```
+/// use alphashade_gpu::{compact::Compact, radix_sort::{sort_cpu, RadixSort}, ContextOptions, GpuContext};
+/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// // Keys over all 32 bits, with repeats.
+/// let pairs: Vec<(u32, u32)> = (0..5000u32).map(|i| ((i % 1000).wrapping_mul(2_654_435_761), i)).collect();
+/// let sorted = RadixSort::new(&ctx).sort_pairs(&ctx, &Compact::new(&ctx), &pairs).unwrap();
+/// let mut expected = pairs.clone();
+/// sort_cpu(&mut expected);
+/// assert_eq!(sorted, expected);
+/// ```
 #[derive(Debug)]
 pub struct RadixSort {
     make_keys: wgpu::ComputePipeline,
@@ -31,6 +54,14 @@ pub struct RadixSort {
 
 impl RadixSort {
     /// Compiles the kernel.
+    ///
+    /// ```
+    /// use alphashade_gpu::{compact::Compact, radix_sort::RadixSort, ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let (sort, scan) = (RadixSort::new(&ctx), Compact::new(&ctx)); // compiled once, reused
+    /// assert_eq!(sort.sort_pairs(&ctx, &scan, &[(2, 0), (1, 1)]).unwrap(), vec![(1, 1), (2, 0)]);
+    /// assert_eq!(sort.sort_pairs(&ctx, &scan, &[]).unwrap(), vec![]);
+    /// ```
     pub fn new(ctx: &GpuContext) -> Self {
         let module = kernel::module(ctx, "radix_sort", SOURCE);
         RadixSort {
@@ -41,6 +72,14 @@ impl RadixSort {
     }
 
     /// Sorts `(key, payload)` pairs by key on the GPU (stable); returns the sorted pairs.
+    ///
+    /// ```
+    /// use alphashade_gpu::{compact::Compact, radix_sort::RadixSort, ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let pairs = [(u32::MAX, 0), (5, 1), (0, 2), (5, 3)];
+    /// let sorted = RadixSort::new(&ctx).sort_pairs(&ctx, &Compact::new(&ctx), &pairs).unwrap();
+    /// assert_eq!(sorted, vec![(0, 2), (5, 1), (5, 3), (u32::MAX, 0)]); // stable
+    /// ```
     pub fn sort_pairs(
         &self,
         ctx: &GpuContext,
@@ -58,6 +97,18 @@ impl RadixSort {
     }
 
     /// The whole filtration order of the resident values, equal to [`Filtration::order`].
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_gpu::{compact::Compact, radix_sort::RadixSort, thresholds, ContextOptions, GpuContext, Resident};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(2000, 3)).unwrap();
+    /// let r = Resident::upload(&ctx, &t).unwrap();
+    /// let v = thresholds::run(&ctx, &t, &r).unwrap();
+    /// let f = Filtration::from_values(&t, v.triangle_squared, v.edge_squared, v.refined_triangles);
+    /// let order = RadixSort::new(&ctx).filtration_order(&ctx, &Compact::new(&ctx), &r, &f).unwrap();
+    /// assert_eq!(order, f.order()); // the CPU sort of the same values
+    /// ```
     pub fn filtration_order(
         &self,
         ctx: &GpuContext,

@@ -17,6 +17,20 @@ use crate::kernel;
 /// | `triangle_value`, `edge_value` | `array<real>` (f32 tier: × scale²) | triangle, edge |
 /// | `vertex_first`, `vertex_last` | `array<real>` | vertex |
 /// | `triangle_class`, `edge_class`, `vertex_class` | `array<u32>`: 0 exterior, 1 singular, 2 regular, 3 interior | simplex |
+///
+/// ```
+/// use alphashade_core::Triangulation;
+/// use alphashade_gpu::{ContextOptions, GpuContext, Precision, Resident};
+/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]]).unwrap();
+/// let r = Resident::upload(&ctx, &t).unwrap();
+/// assert_eq!(r.triangles.size(), 4 * 3 * 4); // 4 triangles of 3 u32
+/// assert_eq!(r.edge_triangles.size(), 8 * 2 * 4); // 8 edges of 2 u32
+/// match ctx.precision() {
+///     Precision::F64 => assert_eq!((r.centre, r.scale), ([0.0, 0.0], 1.0)),
+///     Precision::F32 => assert_eq!((r.centre, r.scale), ([0.5, 0.5], 2.0)), // onto [-1, 1]²
+/// }
+/// ```
 #[derive(Debug)]
 pub struct Resident {
     /// Vertex coordinates.
@@ -49,6 +63,17 @@ pub struct Resident {
 
 impl Resident {
     /// Uploads `t` (values are filled by the thresholds kernel).
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// use alphashade_gpu::{ContextOptions, GpuContext, Precision, Resident};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
+    /// let r = Resident::upload(&ctx, &t).unwrap();
+    /// let real = if ctx.precision() == Precision::F64 { 8 } else { 4 };
+    /// assert_eq!(r.points.size(), 2 * real * t.unique_points() as u64);
+    /// assert_eq!(r.edge_value.size(), real * t.edges().len() as u64);
+    /// ```
     pub fn upload(ctx: &GpuContext, t: &Triangulation) -> Result<Self, GpuError> {
         let precision = ctx.precision();
         let (centre, scale) = match precision {

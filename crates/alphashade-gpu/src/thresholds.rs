@@ -10,10 +10,30 @@ use crate::kernel::{self, WORKGROUP};
 use crate::resident::Resident;
 
 /// The source of the kernel.
+///
+/// ```
+/// use alphashade_core::geometry::ILL_CONDITIONED_RATIO;
+/// // The kernel flags exactly what the CPU reference refines.
+/// let line = format!("const ILL_CONDITIONED_RATIO = {ILL_CONDITIONED_RATIO};");
+/// assert!(alphashade_gpu::thresholds::SOURCE.contains(&line));
+/// ```
 pub const SOURCE: &str = include_str!("../shaders/thresholds.wgsl");
 
 /// What [`run`] leaves: values in f64 units, equal to the CPU reference's (bit for bit on
 /// adapters without contraction in the f64 tier), and how many were refined on the CPU.
+///
+/// ```
+/// use alphashade_core::{Filtration, Triangulation};
+/// use alphashade_gpu::{thresholds, ContextOptions, GpuContext, Resident};
+/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 2)).unwrap();
+/// let v = thresholds::run(&ctx, &t, &Resident::upload(&ctx, &t).unwrap()).unwrap();
+/// let cpu = Filtration::new(&t);
+/// assert_eq!((v.triangle_squared.len(), v.edge_squared.len()), (t.triangles().len(), t.edges().len()));
+/// // Bit for bit in the f64 tier on adapters without contraction; close in any tier.
+/// let close = |gpu: &[f64], cpu: &[f64]| gpu.iter().zip(cpu).all(|(g, c)| (g - c).abs() <= 1e-3 * c);
+/// assert!(close(&v.triangle_squared, cpu.triangle_squared()) && close(&v.edge_squared, cpu.edge_squared()));
+/// ```
 pub struct Values {
     /// Squared circumradius per triangle.
     pub triangle_squared: Vec<f64>,
@@ -31,6 +51,21 @@ fn params(count: u32, grid_width: u32) -> [u32; 4] {
 
 /// Computes every value on the GPU into `r.triangle_value` / `r.edge_value`, refines the
 /// flagged ones on the CPU (and writes them back), and returns them.
+///
+/// ```
+/// use alphashade_core::{Filtration, Triangulation};
+/// use alphashade_gpu::{thresholds, ContextOptions, GpuContext, Resident};
+/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 2)).unwrap();
+/// let v = thresholds::run(&ctx, &t, &Resident::upload(&ctx, &t).unwrap()).unwrap();
+/// let cpu = Filtration::new(&t);
+/// let worst = v.triangle_squared.iter().zip(cpu.triangle_squared()).map(|(g, c)| ((g - c) / c).abs()).fold(0.0, f64::max);
+/// assert!(worst <= 1e-3); // any tier
+/// if ctx.precision() == alphashade_gpu::Precision::F64 && ctx.adapter_name().starts_with("llvmpipe") {
+///     assert_eq!(v.triangle_squared, cpu.triangle_squared()); // no contraction: bit for bit
+///     assert_eq!(v.edge_squared, cpu.edge_squared());
+/// }
+/// ```
 pub fn run(ctx: &GpuContext, t: &Triangulation, r: &Resident) -> Result<Values, GpuError> {
     let module = kernel::module(ctx, "thresholds", SOURCE);
     let tri_pipeline = kernel::pipeline(ctx, &module, "triangle_thresholds");

@@ -9,6 +9,15 @@ use crate::error::{Error, Result};
 use crate::triangulation::check_coordinate;
 
 /// Input formats.
+///
+/// ```
+/// use alphashade_core::io::read::{read_points, InputFormat};
+/// assert_eq!("csv".parse::<InputFormat>(), Ok(InputFormat::Text));
+/// let ply = "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nend_header\n1 2\n3 4\n";
+/// assert_eq!(read_points(ply.as_bytes(), "p", InputFormat::Ply).unwrap(), vec![[1.0, 2.0], [3.0, 4.0]]);
+/// let geojson = r#"{"type": "MultiPoint", "coordinates": [[5, 6], [7, 8]]}"#;
+/// assert_eq!(read_points(geojson.as_bytes(), "g", InputFormat::GeoJson).unwrap().len(), 2);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum InputFormat {
     /// `x y` or `x,y` per line (also `;` and tabs); blank and `#` lines skipped; a
@@ -22,6 +31,14 @@ pub enum InputFormat {
 
 impl InputFormat {
     /// The format a file name's extension suggests (text when unknown).
+    ///
+    /// ```
+    /// use alphashade_core::io::read::InputFormat;
+    /// use std::path::Path;
+    /// assert_eq!(InputFormat::from_path(Path::new("towns.GeoJSON")), InputFormat::GeoJson);
+    /// assert_eq!(InputFormat::from_path(Path::new("scan.ply")), InputFormat::Ply);
+    /// assert_eq!(InputFormat::from_path(Path::new("points.csv")), InputFormat::Text);
+    /// ```
     pub fn from_path(path: &Path) -> InputFormat {
         match path
             .extension()
@@ -51,6 +68,16 @@ impl std::str::FromStr for InputFormat {
 }
 
 /// Reads the points of a file (`-` is standard input) in `format` (by extension if `None`).
+///
+/// ```
+/// use alphashade_core::io::read::read_points_file;
+/// let path = std::env::temp_dir().join(format!("alphashade-doc-{}.csv", std::process::id()));
+/// std::fs::write(&path, "0 0\n1 0\n0.5 1\n").unwrap();
+/// assert_eq!(read_points_file(&path, None).unwrap(), vec![[0.0, 0.0], [1.0, 0.0], [0.5, 1.0]]);
+/// std::fs::remove_file(&path).unwrap();
+/// let gone = read_points_file(&path, None).unwrap_err();
+/// assert!(matches!(gone, alphashade_core::Error::Io { .. }) && gone.is_user_error());
+/// ```
 pub fn read_points_file(path: &Path, format: Option<InputFormat>) -> Result<Vec<[f64; 2]>> {
     if path.as_os_str() == "-" {
         let stdin = std::io::stdin();

@@ -15,6 +15,12 @@ use crate::shape::Shape;
 use super::picture::{hex, View, FILL, OUTLINE, POINT, SINGULAR};
 
 /// Output formats.
+///
+/// ```
+/// use alphashade_core::io::write::OutputFormat;
+/// assert_eq!("wkt".parse::<OutputFormat>(), Ok(OutputFormat::Wkt));
+/// assert!("xyz".parse::<OutputFormat>().is_err());
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum OutputFormat {
     /// The CLI contract's JSON document.
@@ -36,6 +42,14 @@ pub enum OutputFormat {
 
 impl OutputFormat {
     /// The format named by a file's extension, if any.
+    ///
+    /// ```
+    /// use alphashade_core::io::write::OutputFormat;
+    /// use std::path::Path;
+    /// assert_eq!(OutputFormat::from_path(Path::new("shape.SVG")), Some(OutputFormat::Svg));
+    /// assert_eq!(OutputFormat::from_path(Path::new("shape.txt")), None);
+    /// assert_eq!(OutputFormat::from_path(Path::new("shape")), None);
+    /// ```
     pub fn from_path(path: &Path) -> Option<OutputFormat> {
         let ext = path.extension()?.to_str()?.to_ascii_lowercase();
         ext.parse().ok()
@@ -64,6 +78,16 @@ impl std::str::FromStr for OutputFormat {
 
 /// A shape with what a document about it needs besides: the input coordinates (by input
 /// index), the point counts and duplicate groups, and which backend computed it.
+///
+/// ```
+/// use alphashade_core::{io::write::ShapeDocument, Alpha, AlphaShape, Mode};
+/// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None };
+/// let mut wkt = Vec::new();
+/// alphashade_core::io::write::write_shape(&doc, alphashade_core::io::write::OutputFormat::Wkt, &mut wkt).unwrap();
+/// assert!(String::from_utf8(wkt).unwrap().starts_with("MULTIPOLYGON"));
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub struct ShapeDocument<'a> {
     /// The shape.
@@ -118,6 +142,19 @@ impl Serialize for Polygon {
 }
 
 /// Writes `doc` in `format`.
+///
+/// ```
+/// use alphashade_core::io::write::{write_shape, OutputFormat};
+/// # use alphashade_core::{io::write::ShapeDocument, Alpha, AlphaShape, Mode};
+/// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// # let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+/// # let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None };
+/// let mut obj = Vec::new();
+/// write_shape(&doc, OutputFormat::Obj, &mut obj).unwrap();
+/// let obj = String::from_utf8(obj).unwrap();
+/// assert_eq!(obj.lines().filter(|l| l.starts_with("v ")).count(), 4);
+/// assert_eq!(obj.lines().filter(|l| l.starts_with("f ")).count(), 2);
+/// ```
 pub fn write_shape<W: Write + ?Sized>(
     doc: &ShapeDocument<'_>,
     format: OutputFormat,
@@ -140,6 +177,17 @@ pub fn write_shape<W: Write + ?Sized>(
 }
 
 /// The CLI contract's JSON (see `design/CLI.md`).
+///
+/// ```
+/// use alphashade_core::{io::write::ShapeDocument, Alpha, AlphaShape, Mode};
+/// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None };
+/// let mut json = Vec::new();
+/// alphashade_core::io::write::write_json(&doc, &mut json).unwrap();
+/// let json = String::from_utf8(json).unwrap();
+/// assert!(json.contains(r#""area":1.0"#) && json.contains(r#""betti":[1,0]"#));
+/// ```
 pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
     let s = doc.shape;
     let json = ShapeJson {
@@ -179,6 +227,16 @@ fn ring_coords(ring: &[u32], points: &[[f64; 2]]) -> geo_types::LineString<f64> 
 }
 
 /// The polygons as a geo-types MultiPolygon (exterior counter-clockwise, holes clockwise).
+///
+/// ```
+/// use alphashade_core::{io::write::to_multi_polygon, Alpha, AlphaShape, Mode};
+/// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
+/// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(0.08).unwrap(), Mode::Regularized);
+/// let multi = to_multi_polygon(&shape, &points);
+/// assert_eq!((multi.0.len(), multi.0[0].interiors().len()), (1, 1)); // one polygon, one hole
+/// let ring = &multi.0[0].exterior().0;
+/// assert_eq!(ring.first(), ring.last()); // closed, as OGC wants
+/// ```
 pub fn to_multi_polygon(shape: &Shape, points: &[[f64; 2]]) -> geo_types::MultiPolygon<f64> {
     geo_types::MultiPolygon(
         shape
@@ -424,6 +482,17 @@ fn write_ply<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io
 /// Writes a file through a temporary file in the same directory and a rename, so a reader
 /// never sees a half-written file and a failure leaves nothing behind. Refuses to write over
 /// any of `inputs` or onto a directory.
+///
+/// ```
+/// use alphashade_core::io::write::write_file_atomically;
+/// use std::io::Write;
+/// let path = std::env::temp_dir().join(format!("alphashade-doc-{}.txt", std::process::id()));
+/// write_file_atomically(&path, &[], |w| w.write_all(b"hello")).unwrap();
+/// assert_eq!(std::fs::read_to_string(&path).unwrap(), "hello");
+/// let refused = write_file_atomically(&path, &[path.clone()], |w| w.write_all(b"bye"));
+/// assert!(refused.unwrap_err().to_string().contains("refusing to overwrite the input"));
+/// std::fs::remove_file(&path).unwrap();
+/// ```
 pub fn write_file_atomically(
     path: &Path,
     inputs: &[PathBuf],
