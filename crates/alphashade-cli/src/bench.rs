@@ -1,5 +1,7 @@
-//! `alphashade bench`: per-stage wall times on seeded uniform points, the numbers the
-//! performance targets are checked against (never timed asserts in tests).
+//! `alphashade bench`: per-stage wall times on seeded uniform points (or a pathological
+//! case: an integer grid, points on one circle, collinear points, copies of three points, a
+//! cluster with a far outlier), the numbers the performance targets are checked against
+//! (never timed asserts in tests).
 
 use std::io::Write;
 use std::time::Instant;
@@ -7,7 +9,7 @@ use std::time::Instant;
 use alphashade::io::read::{read_points_file, InputFormat};
 use alphashade::io::write::{write_shape, OutputFormat, ShapeDocument};
 use alphashade::{Alpha, AlphaShape, Classification, Mode, Shape, Triangulation};
-use clap::Args;
+use clap::{Args, ValueEnum};
 
 use crate::Failure;
 
@@ -35,6 +37,62 @@ pub struct BenchArgs {
     /// Also time the GPU pipeline's stages (needs an adapter; exit 3 without).
     #[arg(long)]
     pub gpu: bool,
+    /// Which point set: uniform (default) or a pathological case.
+    #[arg(long, value_enum, default_value = "uniform")]
+    pub case: Case,
+}
+
+/// Point sets for the benchmark; α is `--alpha-factor` times the case's typical spacing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Case {
+    /// Seeded uniform points in the unit square.
+    Uniform,
+    /// A √n × √n integer grid: every square cocircular.
+    Grid,
+    /// n points on the unit circle: all (nearly) cocircular.
+    Circle,
+    /// n points on one line.
+    Collinear,
+    /// n copies of three points.
+    Copies,
+    /// Uniform points with one outlier a million units away.
+    Outlier,
+}
+
+impl Case {
+    /// The points and their typical spacing.
+    fn points(self, n: usize, seed: u64) -> (Vec<[f64; 2]>, f64) {
+        match self {
+            Case::Uniform => (
+                alphashade::generate::uniform(n, seed),
+                1.0 / (n as f64).sqrt(),
+            ),
+            Case::Grid => {
+                let side = ((n as f64).sqrt().round() as usize).max(1);
+                let grid = (0..side * side)
+                    .map(|i| [(i % side) as f64, (i / side) as f64])
+                    .collect();
+                (grid, 1.0)
+            }
+            Case::Circle => {
+                let step = std::f64::consts::TAU / n as f64;
+                let circle = (0..n)
+                    .map(|i| [(i as f64 * step).cos(), (i as f64 * step).sin()])
+                    .collect();
+                (circle, step)
+            }
+            Case::Collinear => ((0..n).map(|i| [i as f64, 2.0 * i as f64]).collect(), 2.3),
+            Case::Copies => {
+                let three = [[0.0, 0.0], [1.0, 0.0], [0.3, 0.8]];
+                ((0..n).map(|i| three[i % 3]).collect(), 1.0)
+            }
+            Case::Outlier => {
+                let mut points = alphashade::generate::uniform(n.saturating_sub(1).max(1), seed);
+                points.push([1e6, 1e6]);
+                (points, 1.0 / (n as f64).sqrt())
+            }
+        }
+    }
 }
 
 fn parse_count(s: &str) -> Result<usize, Failure> {
@@ -92,7 +150,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     let mut gpu_stages: Vec<GpuRow> = Vec::new();
     let result = (|| -> Result<(), Failure> {
         for &n in &sizes {
-            let points = alphashade::generate::uniform(n, args.seed);
+            let (points, spacing) = args.case.points(n, args.seed);
             let path = dir.join(format!("uniform_{n}.txt"));
             {
                 let mut w = std::io::BufWriter::new(
@@ -104,7 +162,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
                 }
             }
             drop(points);
-            let alpha = Alpha::radius(args.alpha_factor / (n as f64).sqrt())?;
+            let alpha = Alpha::radius(args.alpha_factor * spacing)?;
 
             let t_all = Instant::now();
             let t = Instant::now();
@@ -151,10 +209,9 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
             // A new α on the built filtration: classification + shape, median of runs.
             let queries: Vec<f64> = (0..args.queries.max(1))
                 .map(|i| {
-                    let a = Alpha::radius(
-                        args.alpha_factor * (1.0 + 0.01 * (i + 1) as f64) / (n as f64).sqrt(),
-                    )
-                    .unwrap_or(alpha);
+                    let a =
+                        Alpha::radius(args.alpha_factor * (1.0 + 0.01 * (i + 1) as f64) * spacing)
+                            .unwrap_or(alpha);
                     let t = Instant::now();
                     let s = family.at(a, args.mode);
                     std::hint::black_box(&s);

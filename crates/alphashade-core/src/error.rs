@@ -4,6 +4,13 @@
 use std::path::PathBuf;
 
 /// Everything that can go wrong, with a human message.
+///
+/// ```
+/// use alphashade_core::{Error, Triangulation};
+/// let e = Triangulation::new(&[]).unwrap_err();
+/// assert!(matches!(e, Error::NoPoints { .. }));
+/// assert_eq!(e.to_string(), "<points>: no points");
+/// ```
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// The point set is empty (after skipping blank and comment lines).
@@ -33,7 +40,7 @@ pub enum Error {
         message: String,
     },
     /// A coordinate outside the range the exact triangulation can represent.
-    #[error("{source_name}:{line}: coordinate {value:e} is out of range (the points span more than the exact predicates can handle: |x| must stay between about 1e-300 and 1e300 and the set must not mix both ends)")]
+    #[error("{source_name}:{line}: coordinate {value:e} is out of range: exact predicates need 0 or a magnitude between 2^-142 (about 1.8e-43) and 2^201 (about 3.2e60); scale the data into that range")]
     OutOfRange {
         /// Where the point came from.
         source_name: String,
@@ -62,10 +69,26 @@ pub enum Error {
 }
 
 /// The library's result type.
+///
+/// ```
+/// use alphashade_core::Alpha;
+/// fn half(r: f64) -> alphashade_core::Result<Alpha> {
+///     Alpha::radius(r / 2.0)
+/// }
+/// assert_eq!(half(1.0).unwrap().radius_value(), 0.5);
+/// assert!(half(-1.0).is_err());
+/// ```
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
 impl Error {
     /// Wraps an I/O error with the path it concerns.
+    ///
+    /// ```
+    /// use alphashade_core::Error;
+    /// let e = Error::io("points.txt", std::io::Error::new(std::io::ErrorKind::NotFound, "missing"));
+    /// assert_eq!(e.to_string(), "points.txt: missing");
+    /// assert!(e.is_user_error());
+    /// ```
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Error::Io {
             path: path.into(),
@@ -74,6 +97,12 @@ impl Error {
     }
 
     /// True when the error is the user's (bad input or usage) rather than a bug.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, Error};
+    /// assert!(Alpha::radius(-1.0).unwrap_err().is_user_error());
+    /// assert!(!Error::Triangulation("a bug".into()).is_user_error());
+    /// ```
     pub fn is_user_error(&self) -> bool {
         !matches!(self, Error::Triangulation(_))
     }

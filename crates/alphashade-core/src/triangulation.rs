@@ -9,6 +9,14 @@ use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation as _};
 use crate::error::{Error, Result};
 
 /// "No such element": a hull edge's missing triangle.
+///
+/// ```
+/// use alphashade_core::{triangulation::NONE, Triangulation};
+/// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap();
+/// // One triangle: every edge is on the hull, with the outer face on one side.
+/// assert!(t.edge_triangles().iter().all(|&[a, b]| (a == NONE) != (b == NONE)));
+/// assert_eq!(NONE, u32::MAX);
+/// ```
 pub const NONE: u32 = u32::MAX;
 
 /// The flattened Delaunay triangulation of the unique input points.
@@ -53,6 +61,14 @@ impl HasPosition for InputVertex {
 impl Triangulation {
     /// Triangulates `points` (input order). Errors on an empty set, a non-finite coordinate
     /// or a coordinate outside the range exact predicates support (see [`check_coordinate`]).
+    ///
+    /// ```
+    /// use alphashade_core::{Error, Triangulation};
+    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!((t.triangles().len(), t.edges().len()), (2, 5));
+    /// assert!(matches!(Triangulation::new(&[]), Err(Error::NoPoints { .. })));
+    /// assert!(matches!(Triangulation::new(&[[0.0, f64::NAN]]), Err(Error::NonFinite { line: 1, .. })));
+    /// ```
     pub fn new(points: &[[f64; 2]]) -> Result<Self> {
         if points.is_empty() {
             return Err(Error::NoPoints {
@@ -282,15 +298,31 @@ impl Triangulation {
             .collect();
         drop(keyed);
 
-        // Triangles by smallest corner, edges by smaller end.
-        let order_by = |items: &mut dyn Iterator<Item = u32>| -> (Vec<u32>, Vec<u32>) {
-            let mut keyed: Vec<u64> = items
-                .enumerate()
-                .map(|(i, v)| ((v as u64) << 32) | i as u64)
-                .collect();
-            sort_keys(&mut keyed);
-            let old_of: Vec<u32> = keyed.iter().map(|&k| (k & 0xffff_ffff) as u32).collect();
-            let mut new_of = vec![0u32; old_of.len()];
+        // Triangles by smallest corner then the corner after it (counter-clockwise), edges by
+        // smaller then larger end: an order that depends on the vertex numbering alone, not
+        // on the triangulator's internals. A counting sort on the first key (vertex ids),
+        // then the few items of each bucket by the second: linear, where a comparison sort
+        // of millions of keys was the most expensive step here.
+        let order_by = |keys: Vec<[u32; 2]>| -> (Vec<u32>, Vec<u32>) {
+            let mut start = vec![0u32; n + 1];
+            for k in &keys {
+                start[k[0] as usize + 1] += 1;
+            }
+            for i in 0..n {
+                start[i + 1] += start[i];
+            }
+            let bucket_ends = start[1..].to_vec();
+            let mut old_of = vec![0u32; keys.len()];
+            for (old, k) in keys.iter().enumerate() {
+                old_of[start[k[0] as usize] as usize] = old as u32;
+                start[k[0] as usize] += 1;
+            }
+            let mut begin = 0;
+            for &end in &bucket_ends {
+                old_of[begin..end as usize].sort_unstable_by_key(|&old| keys[old as usize][1]);
+                begin = end as usize;
+            }
+            let mut new_of = vec![0u32; keys.len()];
             for (new, &old) in old_of.iter().enumerate() {
                 new_of[old as usize] = new as u32;
             }
@@ -302,9 +334,21 @@ impl Triangulation {
         for e in &mut self.edges {
             *e = e.map(|v| vertex_new[v as usize]);
         }
-        let (tri_old, tri_new) =
-            order_by(&mut self.triangles.iter().map(|t| t[0].min(t[1]).min(t[2])));
-        let (edge_old, edge_new) = order_by(&mut self.edges.iter().map(|e| e[0].min(e[1])));
+        let (tri_old, tri_new) = order_by(
+            self.triangles
+                .iter()
+                .map(|t| {
+                    let k = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
+                    [t[k], t[(k + 1) % 3]]
+                })
+                .collect(),
+        );
+        let (edge_old, edge_new) = order_by(
+            self.edges
+                .iter()
+                .map(|e| [e[0].min(e[1]), e[0].max(e[1])])
+                .collect(),
+        );
         let remap_t = |t: u32| if t == NONE { NONE } else { tri_new[t as usize] };
         self.triangles = tri_old
             .iter()
@@ -376,43 +420,120 @@ impl Triangulation {
     }
 
     /// Unique point coordinates by vertex id.
+    ///
+    /// ```
+    /// # use alphashade_core::Triangulation;
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 0.0]]; // point 3 repeats point 1
+    /// # let t = Triangulation::new(&points).unwrap();
+    /// assert_eq!(t.vertices().len(), 3); // duplicates merged
+    /// assert!(t.vertices().contains(&[1.0, 0.0]));
+    /// ```
     pub fn vertices(&self) -> &[[f64; 2]] {
         &self.vertices
     }
     /// The representative input index of each vertex.
+    ///
+    /// ```
+    /// # use alphashade_core::Triangulation;
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 0.0]]; // point 3 repeats point 1
+    /// # let t = Triangulation::new(&points).unwrap();
+    /// let mut reps = t.vertex_input().to_vec();
+    /// reps.sort();
+    /// assert_eq!(reps, vec![0, 1, 2]); // point 3 is represented by point 1
+    /// ```
     pub fn vertex_input(&self) -> &[u32] {
         &self.vertex_input
     }
     /// Counter-clockwise vertex ids of each triangle.
+    ///
+    /// ```
+    /// use alphashade_core::{geometry::orientation, Triangulation};
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 1)).unwrap();
+    /// assert!(t.triangles().iter().all(|tri| {
+    ///     let [a, b, c] = tri.map(|v| t.vertex(v));
+    ///     orientation(a, b, c) > 0.0 // counter-clockwise
+    /// }));
+    /// ```
     pub fn triangles(&self) -> &[[u32; 3]] {
         &self.triangles
     }
     /// Edge ids of each triangle: `[k]` runs from corner `k` to corner `k + 1`.
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(50, 2)).unwrap();
+    /// for (corners, edges) in t.triangles().iter().zip(t.triangle_edges()) {
+    ///     let [a, b] = t.edges()[edges[0] as usize]; // from corner 0 to corner 1
+    ///     assert!([a, b] == [corners[0], corners[1]] || [b, a] == [corners[0], corners[1]]);
+    /// }
+    /// ```
     pub fn triangle_edges(&self) -> &[[u32; 3]] {
         &self.triangle_edges
     }
     /// Endpoint vertex ids of each edge.
+    ///
+    /// ```
+    /// # use alphashade_core::Triangulation;
+    /// # let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(t.edges().len(), 5); // four sides and one diagonal
+    /// assert!(t.edges().iter().all(|&[a, b]| a != b));
+    /// ```
     pub fn edges(&self) -> &[[u32; 2]] {
         &self.edges
     }
     /// The triangles beside each edge ([`NONE`] for the outer face).
+    ///
+    /// ```
+    /// use alphashade_core::{triangulation::NONE, Triangulation};
+    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let inner = t.edge_triangles().iter().filter(|s| !s.contains(&NONE)).count();
+    /// assert_eq!(inner, 1); // the diagonal, between both triangles
+    /// ```
     pub fn edge_triangles(&self) -> &[[u32; 2]] {
         &self.edge_triangles
     }
     /// Number of input points, duplicates included.
+    ///
+    /// ```
+    /// # use alphashade_core::Triangulation;
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 0.0]]; // point 3 repeats point 1
+    /// # let t = Triangulation::new(&points).unwrap();
+    /// assert_eq!(t.input_points(), 4);
+    /// ```
     pub fn input_points(&self) -> usize {
         self.input_points
     }
     /// Number of unique points (vertices).
+    ///
+    /// ```
+    /// # use alphashade_core::Triangulation;
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 0.0]]; // point 3 repeats point 1
+    /// # let t = Triangulation::new(&points).unwrap();
+    /// assert_eq!(t.unique_points(), 3);
+    /// ```
     pub fn unique_points(&self) -> usize {
         self.vertices.len()
     }
     /// Groups of input indices with identical coordinates, each ascending (its first element
     /// is the representative), groups ordered by representative.
+    ///
+    /// ```
+    /// # use alphashade_core::Triangulation;
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 0.0]]; // point 3 repeats point 1
+    /// # let t = Triangulation::new(&points).unwrap();
+    /// assert_eq!(t.duplicate_groups(), &[vec![1, 3]]);
+    /// ```
     pub fn duplicate_groups(&self) -> &[Vec<u32>] {
         &self.duplicate_groups
     }
     /// The Delaunay dimension: 0 (one point), 1 (all points collinear) or 2.
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// assert_eq!(Triangulation::new(&[[1.0, 2.0]; 3]).unwrap().dimension(), 0);
+    /// assert_eq!(Triangulation::new(&[[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]).unwrap().dimension(), 1);
+    /// assert_eq!(Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap().dimension(), 2);
+    /// ```
     pub fn dimension(&self) -> usize {
         if !self.triangles.is_empty() {
             2
@@ -423,16 +544,37 @@ impl Triangulation {
         }
     }
     /// Coordinates of a vertex.
+    ///
+    /// ```
+    /// # use alphashade_core::Triangulation;
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 0.0]]; // point 3 repeats point 1
+    /// # let t = Triangulation::new(&points).unwrap();
+    /// for v in 0..t.unique_points() as u32 {
+    ///     assert_eq!(t.vertex(v), points[t.vertex_input()[v as usize] as usize]);
+    /// }
+    /// ```
     #[inline]
     pub fn vertex(&self, v: u32) -> [f64; 2] {
         self.vertices[v as usize]
     }
     /// Coordinates of a triangle's corners.
+    ///
+    /// ```
+    /// # use alphashade_core::Triangulation;
+    /// # let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(t.triangle_points(1), t.triangles()[1].map(|v| t.vertex(v)));
+    /// ```
     #[inline]
     pub fn triangle_points(&self, t: u32) -> [[f64; 2]; 3] {
         self.triangles[t as usize].map(|v| self.vertices[v as usize])
     }
     /// Heap memory held, in bytes.
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
+    /// assert!(t.heap_bytes() >= 16 * t.vertices().len() + 24 * t.triangles().len() + 16 * t.edges().len());
+    /// ```
     pub fn heap_bytes(&self) -> usize {
         self.vertices.capacity() * 16
             + self.vertex_input.capacity() * 4
@@ -534,6 +676,14 @@ fn perturbed_in_circle(p0: [f64; 2], p1: [f64; 2], p2: [f64; 2], p: [f64; 2]) ->
 
 /// Accepts a coordinate the exact triangulation can handle: finite, `|c| ≤ 2²⁰¹` and either
 /// zero or `|c| ≥ 2⁻¹⁴²` (spade's documented range; squared values stay inside f64 too).
+///
+/// ```
+/// use alphashade_core::triangulation::{check_coordinate, CoordinateError};
+/// assert!(check_coordinate(0.0).is_ok() && check_coordinate(-1.5e60).is_ok());
+/// assert!(matches!(check_coordinate(f64::INFINITY), Err(CoordinateError::NonFinite(_))));
+/// assert!(matches!(check_coordinate(1e300), Err(CoordinateError::OutOfRange(_))));
+/// assert!(matches!(check_coordinate(1e-300), Err(CoordinateError::OutOfRange(_))));
+/// ```
 pub fn check_coordinate(c: f64) -> std::result::Result<(), CoordinateError> {
     if !c.is_finite() {
         Err(CoordinateError::NonFinite(c))
@@ -546,6 +696,14 @@ pub fn check_coordinate(c: f64) -> std::result::Result<(), CoordinateError> {
 }
 
 /// Why a coordinate was refused (see [`check_coordinate`]).
+///
+/// ```
+/// use alphashade_core::triangulation::{check_coordinate, CoordinateError};
+/// match check_coordinate(f64::NAN) {
+///     Err(CoordinateError::NonFinite(v)) => assert!(v.is_nan()),
+///     other => panic!("{other:?}"),
+/// }
+/// ```
 #[derive(Debug, Clone, Copy)]
 pub enum CoordinateError {
     /// NaN or ±∞.
@@ -556,6 +714,12 @@ pub enum CoordinateError {
 
 impl CoordinateError {
     /// The error, located at `line` of `source_name`.
+    ///
+    /// ```
+    /// use alphashade_core::triangulation::check_coordinate;
+    /// let e = check_coordinate(f64::NAN).unwrap_err().at("points.txt", 3);
+    /// assert_eq!(e.to_string(), "points.txt:3: coordinate NaN is not a finite number");
+    /// ```
     pub fn at(self, source_name: &str, line: usize) -> Error {
         match self {
             CoordinateError::NonFinite(value) => Error::NonFinite {
