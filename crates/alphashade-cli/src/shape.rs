@@ -401,8 +401,7 @@ impl Batch<'_> {
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_else(|| "points".into())
         };
-        let mut runs = Vec::with_capacity(alphas.len());
-        for (index, &alpha) in alphas.iter().enumerate() {
+        let one = |(index, &alpha): (usize, &Alpha)| {
             self.progress
                 .set_message(format!("{name}: radius {}", alpha.radius_value()));
             let mut run = Run {
@@ -421,10 +420,14 @@ impl Batch<'_> {
                 run.error = Some(failure.message().to_string());
                 run.failure = Some(failure);
             }
-            runs.push(run);
             self.progress.inc(1);
-        }
-        runs
+            run
+        };
+        // Several α of one filtration run side by side: the shape assembly is only partly
+        // parallel and the writers not at all, so this keeps both cores busy. (In input
+        // order in the summary, whatever finishes first.)
+        use rayon::prelude::*;
+        alphas.par_iter().enumerate().map(one).collect()
     }
 
     #[allow(clippy::too_many_arguments)]

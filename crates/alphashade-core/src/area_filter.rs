@@ -127,10 +127,7 @@ impl Classification {
                 .iter()
                 .map(|&k| k == Class::Interior)
                 .collect();
-            let interior_edges = t.edge_triangles().iter().map(|s| {
-                s[0] != NONE && s[1] != NONE && interior[s[0] as usize] && interior[s[1] as usize]
-            });
-            let (region, regions) = polygons::regions(t, &interior, interior_edges);
+            let (region, regions) = polygons::regions(t, &interior);
             let mut area = vec![CompensatedSum::default(); regions];
             for tri in 0..n {
                 if region[tri] != NONE {

@@ -77,11 +77,7 @@ impl Mesh {
         for (i, &v) in by_input.iter().enumerate() {
             index_of[v as usize] = i as u32;
         }
-
-        let interior_edges = t.edge_triangles().iter().map(|s| {
-            s[0] != NONE && s[1] != NONE && interior[s[0] as usize] && interior[s[1] as usize]
-        });
-        let (region, regions) = polygons::regions(t, &interior, interior_edges);
+        let (region, regions) = polygons::regions(t, &interior);
 
         let mut indices = Vec::new();
         let mut triangle_regions = Vec::new();

@@ -342,11 +342,7 @@ fn prevent_windmills(t: &Triangulation, f: &Filtration, fans: &Fans, kept: &mut 
 }
 
 fn keep_largest_region(t: &Triangulation, kept: &mut [bool]) {
-    let interior_edges = t
-        .edge_triangles()
-        .iter()
-        .map(|s| s[0] != NONE && s[1] != NONE && kept[s[0] as usize] && kept[s[1] as usize]);
-    let (region, regions) = polygons::regions(t, kept, interior_edges);
+    let (region, regions) = polygons::regions(t, kept);
     if regions < 2 {
         return;
     }

@@ -16,7 +16,6 @@
 
 use crate::geometry::orientation;
 use crate::triangulation::{Triangulation, NONE};
-use crate::union_find::DisjointSets;
 
 /// A polygon: one counter-clockwise exterior ring and clockwise holes, each ring a list of
 /// representative input indices, the first not repeated at the end.
@@ -36,8 +35,8 @@ pub struct Polygon {
 }
 
 /// The region of each triangle ([`NONE`] when not interior) and the number of regions.
-/// Region ids follow the smallest triangle id in each region. `interior_edges[e]` is true
-/// for the INTERIOR edges (two interior triangles): the ones that join a region.
+/// Regions are joined across the edges between two interior triangles (INTERIOR edges);
+/// region ids follow the smallest triangle id in each region.
 ///
 /// ```
 /// use alphashade_core::{polygons::regions, triangulation::NONE, Alpha, AlphaShape, Class, Mode};
@@ -46,34 +45,37 @@ pub struct Polygon {
 /// let family = AlphaShape::new(&points).unwrap();
 /// let c = family.classify(Alpha::radius(1.0).unwrap(), Mode::Regularized);
 /// let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
-/// let (region, count) = regions(family.triangulation(), &interior, c.edges.iter().map(|&k| k == Class::Interior));
+/// let (region, count) = regions(family.triangulation(), &interior);
 /// assert_eq!(count, 2);
 /// assert_eq!(region.iter().filter(|&&r| r == NONE).count(), 2); // the two exterior triangles
 /// ```
-pub fn regions(
-    t: &Triangulation,
-    interior: &[bool],
-    interior_edges: impl Iterator<Item = bool>,
-) -> (Vec<u32>, usize) {
-    let mut sets = DisjointSets::new(t.triangles().len());
-    for (sides, joins) in t.edge_triangles().iter().zip(interior_edges) {
-        if joins {
-            sets.union(sides[0], sides[1]);
-        }
-    }
-    let mut label = vec![NONE; t.triangles().len()];
+pub fn regions(t: &Triangulation, interior: &[bool]) -> (Vec<u32>, usize) {
+    // A flood fill across the edges between interior triangles, started from each
+    // unlabelled interior triangle in id order — so region ids follow the smallest
+    // triangle id — stepping across edges through the twin table (one load per step).
+    let twins = t.half_edge_twins();
     let mut region = vec![NONE; t.triangles().len()];
+    let mut stack = Vec::new();
     let mut count = 0u32;
-    for tri in 0..t.triangles().len() as u32 {
-        if !interior[tri as usize] {
+    for start in 0..t.triangles().len() {
+        if !interior[start] || region[start] != NONE {
             continue;
         }
-        let root = sets.find(tri) as usize;
-        if label[root] == NONE {
-            label[root] = count;
-            count += 1;
+        region[start] = count;
+        stack.push(start as u32);
+        while let Some(tri) = stack.pop() {
+            for &h in &twins[3 * tri as usize..3 * tri as usize + 3] {
+                if h == NONE {
+                    continue;
+                }
+                let other = (h / 3) as usize;
+                if interior[other] && region[other] == NONE {
+                    region[other] = count;
+                    stack.push(other as u32);
+                }
+            }
         }
-        region[tri as usize] = label[root];
+        count += 1;
     }
     (region, count as usize)
 }
@@ -81,6 +83,7 @@ pub fn regions(
 /// Half-edge `3·t + k` runs from corner `k` of triangle `t` to corner `k + 1`.
 struct HalfEdges<'a> {
     t: &'a Triangulation,
+    twins: &'a [u32],
 }
 
 impl HalfEdges<'_> {
@@ -107,16 +110,7 @@ impl HalfEdges<'_> {
     /// The opposite half-edge in the neighbouring triangle, [`NONE`] on the hull.
     #[inline]
     fn twin(&self, h: u32) -> u32 {
-        let (tri, k) = (h / 3, (h % 3) as usize);
-        let e = self.t.triangle_edges()[tri as usize][k];
-        let [a, b] = self.t.edge_triangles()[e as usize];
-        let other = if a == tri { b } else { a };
-        if other == NONE {
-            return NONE;
-        }
-        let es = self.t.triangle_edges()[other as usize];
-        let k2 = es.iter().position(|&x| x == e).unwrap_or(0);
-        3 * other + k2 as u32
+        self.twins[h as usize]
     }
 }
 
@@ -151,7 +145,7 @@ pub fn half_edge_of(t: &Triangulation, tri: u32, e: u32) -> u32 {
 /// let (t, alpha) = (family.triangulation(), Alpha::radius(1.0).unwrap());
 /// let c = family.classify(alpha, Mode::Regularized);
 /// let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
-/// let (region, n) = regions(t, &interior, c.edges.iter().map(|&k| k == Class::Interior));
+/// let (region, n) = regions(t, &interior);
 /// // One half-edge per regular edge, in its interior triangle.
 /// let boundary: Vec<u32> = (0..t.edges().len() as u32)
 ///     .filter(|&e| c.edges[e as usize] == Class::Regular)
@@ -183,7 +177,7 @@ pub fn polygons(
 /// # let (t, alpha) = (family.triangulation(), Alpha::radius(1.0).unwrap());
 /// # let c = family.classify(alpha, Mode::Regularized);
 /// # let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
-/// # let (region, n) = regions(t, &interior, c.edges.iter().map(|&k| k == Class::Interior));
+/// # let (region, n) = regions(t, &interior);
 /// # // One half-edge per regular edge, in its interior triangle.
 /// # let boundary: Vec<u32> = (0..t.edges().len() as u32)
 /// #     .filter(|&e| c.edges[e as usize] == Class::Regular)
@@ -205,7 +199,10 @@ pub fn polygons_by_region(
     regions: usize,
     boundary: &[u32],
 ) -> (Vec<Polygon>, Vec<u32>) {
-    let he = HalfEdges { t };
+    let he = HalfEdges {
+        t,
+        twins: t.half_edge_twins(),
+    };
     let in_region = |h: u32, r: u32| h != NONE && region[HalfEdges::triangle(h) as usize] == r;
     // The boundary half-edge that follows `h` around its region (see the module docs).
     let next_boundary = |h: u32| -> u32 {

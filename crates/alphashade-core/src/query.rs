@@ -66,8 +66,7 @@ impl AlphaShape {
         let t = self.triangulation();
         let c = self.classify(alpha, mode);
         let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
-        let (region, regions) =
-            polygons::regions(t, &interior, c.edges.iter().map(|&k| k == Class::Interior));
+        let (region, regions) = polygons::regions(t, &interior);
         let boundary: Vec<u32> = (0..c.edges.len())
             .filter(|&e| c.edges[e] == Class::Regular)
             .map(|e| {

@@ -104,53 +104,77 @@ impl Shape {
         let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
 
         // Interior triangles (input indices, rotated to start at the smallest) and their area.
-        let triangle_chunks = chunked(t.triangles().len(), |range| {
-            let mut list = Vec::new();
-            let mut area = CompensatedSum::default();
-            for tri in range {
-                if !interior[tri] {
-                    continue;
+        let triangle_chunks = || {
+            chunked(t.triangles().len(), |range| {
+                let mut list = Vec::new();
+                let mut area = CompensatedSum::default();
+                for tri in range {
+                    if !interior[tri] {
+                        continue;
+                    }
+                    let corners = t.triangles()[tri];
+                    let [a, b, cc] = corners.map(|v| t.vertex(v));
+                    area.add(0.5 * orientation(a, b, cc));
+                    let mut ids = corners.map(rep);
+                    let start = (0..3).min_by_key(|&k| ids[k]).unwrap_or(0);
+                    ids.rotate_left(start);
+                    list.push(ids);
                 }
-                let corners = t.triangles()[tri];
-                let [a, b, cc] = corners.map(|v| t.vertex(v));
-                area.add(0.5 * orientation(a, b, cc));
-                let mut ids = corners.map(rep);
-                let start = (0..3).min_by_key(|&k| ids[k]).unwrap_or(0);
-                ids.rotate_left(start);
-                list.push(ids);
-            }
-            (list, area)
-        });
+                (list, area)
+            })
+        };
         // Regular edges (interior on the left), their half-edges, singular edges, perimeter.
-        let edge_chunks = chunked(c.edges.len(), |range| {
-            let mut out = EdgeLists::default();
-            for e in range {
-                let [a, b] = t.edges()[e];
-                match c.edges[e] {
-                    Class::Regular => {
-                        out.perimeter.add(
-                            crate::geometry::squared_distance(t.vertex(a), t.vertex(b)).sqrt(),
-                        );
-                        // Side 0 is the triangle left of a→b.
-                        let [left, right] = t.edge_triangles()[e];
-                        if left != NONE && interior[left as usize] {
-                            out.regular.push([rep(a), rep(b)]);
-                            out.boundary.push(polygons::half_edge_of(t, left, e as u32));
-                        } else {
-                            out.regular.push([rep(b), rep(a)]);
-                            out.boundary
-                                .push(polygons::half_edge_of(t, right, e as u32));
+        let edge_chunks = || {
+            chunked(c.edges.len(), |range| {
+                let mut out = EdgeLists::default();
+                for e in range {
+                    let [a, b] = t.edges()[e];
+                    match c.edges[e] {
+                        Class::Regular => {
+                            out.perimeter.add(
+                                crate::geometry::squared_distance(t.vertex(a), t.vertex(b)).sqrt(),
+                            );
+                            // Side 0 is the triangle left of a→b.
+                            let [left, right] = t.edge_triangles()[e];
+                            if left != NONE && interior[left as usize] {
+                                out.regular.push([rep(a), rep(b)]);
+                                out.boundary.push(polygons::half_edge_of(t, left, e as u32));
+                            } else {
+                                out.regular.push([rep(b), rep(a)]);
+                                out.boundary
+                                    .push(polygons::half_edge_of(t, right, e as u32));
+                            }
                         }
+                        Class::Singular => {
+                            let (p, q) = (rep(a), rep(b));
+                            out.singular.push([p.min(q), p.max(q)]);
+                        }
+                        _ => {}
                     }
-                    Class::Singular => {
-                        let (p, q) = (rep(a), rep(b));
-                        out.singular.push([p.min(q), p.max(q)]);
-                    }
-                    _ => {}
                 }
-            }
-            out
-        });
+                out
+            })
+        };
+
+        // Regions (which need only the triangles' classes) and the Betti numbers run beside
+        // the lists; the rings, which need both regions and boundary, come last.
+        let regions_of = || polygons::regions(t, &interior);
+        let betti_and_singular = || {
+            let mut singular: Vec<u32> = c
+                .vertices
+                .iter()
+                .enumerate()
+                .filter(|&(_, &k)| k == Class::Singular)
+                .map(|(v, _)| rep(v as u32))
+                .collect();
+            singular.sort_unstable();
+            (topology::betti(t, c, mode), singular)
+        };
+        let (((triangle_chunks, edge_chunks), (region, regions)), (betti, singular_vertices)) =
+            join(
+                || join(|| join(triangle_chunks, edge_chunks), regions_of),
+                betti_and_singular,
+            );
 
         let mut triangles = Vec::with_capacity(triangle_chunks.iter().map(|c| c.0.len()).sum());
         let mut area = CompensatedSum::default();
@@ -165,29 +189,7 @@ impl Shape {
             edges.singular.extend_from_slice(&chunk.singular);
             edges.perimeter.add(chunk.perimeter.value());
         }
-
-        // Regions and rings on one thread, Betti numbers and singular vertices on the other.
-        let ((regions, polygons), (betti, singular_vertices)) = join(
-            || {
-                let interior_edges = c.edges.iter().map(|&k| k == Class::Interior);
-                let (region, regions) = polygons::regions(t, &interior, interior_edges);
-                (
-                    regions,
-                    polygons::polygons(t, &region, regions, &edges.boundary),
-                )
-            },
-            || {
-                let mut singular: Vec<u32> = c
-                    .vertices
-                    .iter()
-                    .enumerate()
-                    .filter(|&(_, &k)| k == Class::Singular)
-                    .map(|(v, _)| rep(v as u32))
-                    .collect();
-                singular.sort_unstable();
-                (topology::betti(t, c, mode), singular)
-            },
-        );
+        let polygons = polygons::polygons(t, &region, regions, &edges.boundary);
         Shape {
             alpha,
             mode,

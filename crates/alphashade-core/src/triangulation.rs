@@ -43,6 +43,8 @@ pub struct Triangulation {
     edge_triangles: Vec<[u32; 2]>,
     input_points: usize,
     duplicate_groups: Vec<Vec<u32>>,
+    /// Built on first use: see [`Triangulation::half_edge_twins`].
+    twins: std::sync::OnceLock<Vec<u32>>,
 }
 
 #[derive(Clone, Copy)]
@@ -159,6 +161,7 @@ impl Triangulation {
             triangle_edges: Vec::new(),
             input_points: points.len(),
             duplicate_groups,
+            twins: Default::default(),
         })
     }
 
@@ -206,6 +209,7 @@ impl Triangulation {
             edge_triangles,
             input_points: points.len(),
             duplicate_groups,
+            twins: Default::default(),
         }
     }
 
@@ -568,6 +572,44 @@ impl Triangulation {
     pub fn triangle_points(&self, t: u32) -> [[f64; 2]; 3] {
         self.triangles[t as usize].map(|v| self.vertices[v as usize])
     }
+    /// The opposite of every half-edge: half-edge `3·t + k` runs from corner `k` of triangle
+    /// `t` to corner `k + 1`, and its twin is the same edge in the neighbouring triangle
+    /// ([`NONE`] on the hull). Built once, on first use (region flood fills and ring walks
+    /// step across edges with it in one load).
+    ///
+    /// ```
+    /// use alphashade_core::{triangulation::NONE, Triangulation};
+    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let twins = t.half_edge_twins();
+    /// assert_eq!(twins.len(), 6);
+    /// assert_eq!(twins.iter().filter(|&&h| h != NONE).count(), 2); // the diagonal, both ways
+    /// for (h, &o) in twins.iter().enumerate() {
+    ///     if o != NONE {
+    ///         assert_eq!(twins[o as usize], h as u32);
+    ///     }
+    /// }
+    /// ```
+    pub fn half_edge_twins(&self) -> &[u32] {
+        self.twins.get_or_init(|| {
+            let mut twins = vec![NONE; 3 * self.triangles.len()];
+            let half_edge = |tri: u32, e: u32| {
+                let k = self.triangle_edges[tri as usize]
+                    .iter()
+                    .position(|&x| x == e)
+                    .unwrap_or(0);
+                3 * tri + k as u32
+            };
+            for (e, &[a, b]) in self.edge_triangles.iter().enumerate() {
+                if a != NONE && b != NONE {
+                    let (ha, hb) = (half_edge(a, e as u32), half_edge(b, e as u32));
+                    twins[ha as usize] = hb;
+                    twins[hb as usize] = ha;
+                }
+            }
+            twins
+        })
+    }
+
     /// Heap memory held, in bytes.
     ///
     /// ```
@@ -582,6 +624,7 @@ impl Triangulation {
             + self.triangle_edges.capacity() * 12
             + self.edges.capacity() * 8
             + self.edge_triangles.capacity() * 8
+            + self.twins.get().map_or(0, |t| t.capacity() * 4)
     }
 }
 
