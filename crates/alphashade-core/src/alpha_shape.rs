@@ -36,11 +36,30 @@ pub struct AlphaShape {
 
 impl AlphaShape {
     /// Triangulates `points` (input order; duplicates merged) and computes the filtration.
+    ///
+    /// ```
+    /// use alphashade_core::AlphaShape;
+    /// // The last point repeats the first: one vertex.
+    /// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.0, 0.0]]).unwrap();
+    /// assert_eq!(family.triangulation().input_points(), 4);
+    /// assert_eq!(family.triangulation().unique_points(), 3);
+    /// assert_eq!(family.triangulation().triangles().len(), 1);
+    /// assert!(AlphaShape::new(&[]).is_err());
+    /// ```
     pub fn new(points: &[[f64; 2]]) -> Result<Self> {
         Ok(Self::from_triangulation(Triangulation::new(points)?))
     }
 
     /// Computes the filtration of an existing triangulation.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
+    /// let points = alphashade_core::generate::uniform(500, 1);
+    /// let family = AlphaShape::from_triangulation(Triangulation::new(&points).unwrap());
+    /// let alpha = Alpha::radius(0.05).unwrap();
+    /// let direct = AlphaShape::new(&points).unwrap();
+    /// assert_eq!(family.at(alpha, Mode::General), direct.at(alpha, Mode::General));
+    /// ```
     pub fn from_triangulation(triangulation: Triangulation) -> Self {
         let filtration = Filtration::new(&triangulation);
         AlphaShape {
@@ -50,21 +69,64 @@ impl AlphaShape {
     }
 
     /// The triangulation.
+    ///
+    /// ```
+    /// use alphashade_core::AlphaShape;
+    /// // A unit square with its centre: four triangles around the centre.
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let t = family.triangulation();
+    /// assert_eq!((t.triangles().len(), t.edges().len()), (4, 8));
+    /// // Every triangle has the centre as a corner.
+    /// assert!(t.triangles().iter().all(|tri| tri.iter().any(|&v| t.vertex(v) == [0.5, 0.5])));
+    /// ```
     pub fn triangulation(&self) -> &Triangulation {
         &self.triangulation
     }
 
     /// The filtration values.
+    ///
+    /// ```
+    /// use alphashade_core::AlphaShape;
+    /// // A unit square with its centre: four right triangles of circumradius 0.5.
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let f = family.filtration();
+    /// assert_eq!(f.triangle_squared().len(), family.triangulation().triangles().len());
+    /// assert!(f.triangle_squared().iter().all(|&v| (v - 0.25).abs() < 1e-15));
+    /// ```
     pub fn filtration(&self) -> &Filtration {
         &self.filtration
     }
 
     /// The class of every simplex at `alpha`.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Class, Mode};
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// let c = AlphaShape::new(&points).unwrap().classify(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+    /// assert!(c.triangles.iter().all(|&k| k == Class::Interior));
+    /// let count = |classes: &[Class], k: Class| classes.iter().filter(|&&c| c == k).count();
+    /// assert_eq!(count(&c.edges, Class::Regular), 4); // the sides of the square
+    /// assert_eq!(count(&c.edges, Class::Interior), 4); // the spokes to the centre
+    /// assert_eq!(count(&c.vertices, Class::Interior), 1); // the centre
+    /// ```
     pub fn classify(&self, alpha: Alpha, mode: Mode) -> Classification {
         Classification::new(&self.triangulation, &self.filtration, alpha, mode)
     }
 
     /// The α-shape at `alpha` in `mode`.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0]]).unwrap();
+    /// let alpha = Alpha::radius(0.6).unwrap(); // the edge enters at radius 0.5
+    /// let general = family.at(alpha, Mode::General);
+    /// assert_eq!(general.singular_edges, vec![[0, 1]]);
+    /// assert!(general.triangles.is_empty() && general.area == 0.0);
+    /// // No triangle, so nothing at all in the regularized shape.
+    /// assert!(family.at(alpha, Mode::Regularized).singular_edges.is_empty());
+    /// ```
     pub fn at(&self, alpha: Alpha, mode: Mode) -> Shape {
         let c = self.classify(alpha, mode);
         Shape::from_classification(&self.triangulation, &c, alpha, mode)
@@ -72,6 +134,19 @@ impl AlphaShape {
 
     /// The regularized α-shape at `alpha` with small holes filled and small regions dropped
     /// (see [`AreaFilter`]); an error in GENERAL mode.
+    ///
+    /// ```
+    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, Mode};
+    /// let family = AlphaShape::new(&alphashade_core::generate::clusters(2000, 3, 0.1, 1)).unwrap();
+    /// let alpha = Alpha::radius(0.03).unwrap();
+    /// let shape = family.at(alpha, Mode::Regularized);
+    /// assert_eq!(shape.regions, 2); // of areas about 0.115 and 0.063
+    /// let big_only = AreaFilter { drop_regions_below: 0.1, ..Default::default() };
+    /// let kept = family.at_filtered(alpha, Mode::Regularized, &big_only).unwrap();
+    /// assert!(kept.regions == 1 && kept.area > 0.1 && kept.area < shape.area);
+    /// let unchanged = family.at_filtered(alpha, Mode::Regularized, &AreaFilter::default());
+    /// assert_eq!(unchanged.unwrap(), shape);
+    /// ```
     pub fn at_filtered(&self, alpha: Alpha, mode: Mode, filter: &AreaFilter) -> Result<Shape> {
         self.at_with(alpha, mode, filter, &MeshOptions::default())
     }
@@ -136,22 +211,64 @@ impl AlphaShape {
     /// Values that differ by no more than 4 ulps are one value (exactly equal values, such
     /// as the two triangles of a cocircular square, come out of the circumradius formula as
     /// neighbouring doubles).
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let family = AlphaShape::new(&alphashade_core::generate::uniform(300, 1)).unwrap();
+    /// let radii = family.spectrum(Mode::Regularized);
+    /// assert!(radii.windows(2).all(|w| w[0] < w[1]));
+    /// assert!(radii.len() < family.spectrum(Mode::General).len()); // plus the edges
+    /// // The first value is where the first triangle enters.
+    /// let at = |r: f64| family.at(Alpha::radius(r).unwrap(), Mode::Regularized).triangles.len();
+    /// assert_eq!((at(radii[0] * (1.0 - 1e-9)), at(radii[0])), (0, 1));
+    /// ```
     pub fn spectrum(&self, mode: Mode) -> Vec<f64> {
         self.filtration.spectrum(mode)
     }
 
     /// Persistence pairs (dimensions 0 and 1) of the GENERAL filtration, as radii.
+    ///
+    /// ```
+    /// use alphashade_core::AlphaShape;
+    /// let pairs = AlphaShape::new(&alphashade_core::generate::uniform(300, 1)).unwrap().persistence();
+    /// assert!(pairs.iter().all(|p| p.death.is_none_or(|d| p.birth <= d)));
+    /// // Every point is a component; all but one die when they merge.
+    /// assert_eq!(pairs.iter().filter(|p| p.dimension == 0).count(), 300);
+    /// assert_eq!(pairs.iter().filter(|p| p.death.is_none()).count(), 1);
+    /// assert!(pairs.iter().any(|p| p.dimension == 1)); // and some holes
+    /// ```
     pub fn persistence(&self) -> Vec<PersistencePair> {
         topology::persistence(&self.triangulation, &self.filtration)
     }
 
     /// The automatic α values: every point covered, and one region.
+    ///
+    /// ```
+    /// use alphashade_core::{AlphaShape, Mode};
+    /// let points = alphashade_core::generate::annulus(1000, 0.5, 1.0, 2);
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let best = family.optimal_alpha();
+    /// let solid = family.at(best.all_points.unwrap(), Mode::Regularized);
+    /// let covered: std::collections::HashSet<u32> = solid.triangles.iter().flatten().copied().collect();
+    /// assert_eq!(covered.len(), points.len()); // every point on a triangle
+    /// assert_eq!(family.at(best.one_region.unwrap(), Mode::Regularized).regions, 1);
+    /// ```
     pub fn optimal_alpha(&self) -> OptimalAlpha {
         topology::optimal_alpha(&self.triangulation, &self.filtration)
     }
 
     /// The smallest α at which the regularized shape covers every point in at most `k`
     /// regions (`None` if it never does).
+    ///
+    /// ```
+    /// use alphashade_core::{AlphaShape, Mode};
+    /// let family = AlphaShape::new(&alphashade_core::generate::clusters(900, 3, 0.05, 2)).unwrap();
+    /// let three = family.optimal_alpha_for_components(3).unwrap();
+    /// assert!(family.at(three, Mode::Regularized).regions <= 3);
+    /// let one = family.optimal_alpha_for_components(1);
+    /// assert!(three <= one.unwrap() && one == family.optimal_alpha().one_region);
+    /// assert_eq!(family.optimal_alpha_for_components(0), None); // never no region
+    /// ```
     pub fn optimal_alpha_for_components(&self, k: usize) -> Option<Alpha> {
         topology::optimal_alpha_for_components(&self.triangulation, &self.filtration, k)
     }
@@ -172,6 +289,15 @@ impl AlphaShape {
     }
 
     /// Heap memory held by the triangulation and filtration, in bytes.
+    ///
+    /// ```
+    /// use alphashade_core::AlphaShape;
+    /// let family = AlphaShape::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
+    /// let (t, f) = (family.triangulation(), family.filtration());
+    /// assert!(family.heap_bytes() > 0);
+    /// assert_eq!(family.heap_bytes(), t.heap_bytes() + f.heap_bytes());
+    /// assert!(family.heap_bytes() >= 16 * 1000); // at least the coordinates
+    /// ```
     pub fn heap_bytes(&self) -> usize {
         self.triangulation.heap_bytes() + self.filtration.heap_bytes()
     }

@@ -18,15 +18,17 @@ use crate::thresholds;
 /// `alphashade_core::AlphaShape` for every α (polygons are assembled on the CPU from the
 /// GPU's classes).
 ///
-/// ```no_run
-/// use alphashade_core::{Alpha, Mode, Triangulation};
+/// ```
+/// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
 /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-/// let ctx = GpuContext::new(&ContextOptions::default())?;
-/// let t = Triangulation::new(&alphashade_core::generate::uniform(10_000, 1))?;
-/// let family = GpuAlphaShape::new(&ctx, t)?;
-/// let shape = family.at(Alpha::radius(0.01)?, Mode::Regularized)?;
-/// let boundary = family.regular_edge_ids(Alpha::radius(0.02)?, Mode::Regularized)?;
-/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
+/// let family = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+/// let alpha = Alpha::radius(0.06).unwrap();
+/// let shape = family.at(alpha, Mode::Regularized).unwrap();
+/// assert_eq!(shape, AlphaShape::new(&points).unwrap().at(alpha, Mode::Regularized));
+/// let boundary = family.regular_edge_ids(alpha, Mode::Regularized).unwrap();
+/// assert_eq!(boundary.len(), shape.regular_edges.len());
 /// ```
 #[derive(Debug)]
 pub struct GpuAlphaShape {
@@ -41,6 +43,19 @@ pub struct GpuAlphaShape {
 
 impl GpuAlphaShape {
     /// Uploads `triangulation` and computes its filtration on the GPU.
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(2000, 1)).unwrap();
+    /// let cpu = Filtration::new(&t);
+    /// let gpu = GpuAlphaShape::new(&ctx, t).unwrap();
+    /// // Bit for bit in the f64 tier on adapters without contraction; close in any tier.
+    /// let close = |gpu: &[f64], cpu: &[f64]| gpu.iter().zip(cpu).all(|(g, c)| (g - c).abs() <= 1e-3 * c);
+    /// assert!(close(gpu.filtration().triangle_squared(), cpu.triangle_squared()));
+    /// assert!(close(gpu.filtration().edge_squared(), cpu.edge_squared()));
+    /// ```
     pub fn new(ctx: &GpuContext, triangulation: Triangulation) -> Result<Self, GpuError> {
         ctx.scoped(|| {
             let resident = Resident::upload(ctx, &triangulation)?;
@@ -79,6 +94,20 @@ impl GpuAlphaShape {
 
     /// Sorts the filtration on the GPU and installs the order in [`Self::filtration`] (so
     /// the spectrum and persistence use it); a no-op if it is already sorted.
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&alphashade_core::generate::uniform(2000, 2)).unwrap()).unwrap();
+    /// assert!(!gpu.filtration().is_sorted());
+    /// gpu.sort_on_gpu().unwrap();
+    /// assert!(gpu.filtration().is_sorted());
+    /// // The order the CPU sort gives for the same values.
+    /// let f = gpu.filtration();
+    /// let cpu = Filtration::from_values(gpu.triangulation(), f.triangle_squared().to_vec(), f.edge_squared().to_vec(), 0);
+    /// assert_eq!(f.order(), cpu.order());
+    /// ```
     pub fn sort_on_gpu(&self) -> Result<(), GpuError> {
         if self.filtration.is_sorted() {
             return Ok(());
@@ -96,26 +125,79 @@ impl GpuAlphaShape {
     }
 
     /// The triangulation.
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 3)).unwrap();
+    /// let gpu = GpuAlphaShape::new(&ctx, t.clone()).unwrap();
+    /// assert_eq!(gpu.triangulation().triangles(), t.triangles());
+    /// assert_eq!(gpu.triangulation().unique_points(), 1000);
+    /// ```
     pub fn triangulation(&self) -> &Triangulation {
         &self.triangulation
     }
 
     /// The filtration values (from the GPU, refined where flagged).
+    ///
+    /// ```
+    /// use alphashade_core::{topology::optimal_alpha, AlphaShape, Triangulation};
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    /// // The core's topology runs on the GPU's values.
+    /// let best = optimal_alpha(gpu.triangulation(), gpu.filtration()).all_points.unwrap();
+    /// let cpu = AlphaShape::new(&points).unwrap().optimal_alpha().all_points.unwrap();
+    /// assert!((best.squared_radius() - cpu.squared_radius()).abs() <= 1e-3 * cpu.squared_radius());
+    /// ```
     pub fn filtration(&self) -> &Filtration {
         &self.filtration
     }
 
     /// The GPU buffers (layouts in [`Resident`]), for hosts that draw from them.
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&alphashade_core::generate::uniform(1000, 4)).unwrap()).unwrap();
+    /// let (r, t) = (gpu.resident(), gpu.triangulation());
+    /// assert_eq!(r.triangles.size(), 3 * 4 * t.triangles().len() as u64); // 3 u32 each
+    /// assert_eq!(r.edge_class.size(), 4 * t.edges().len() as u64); // one u32 class each
+    /// assert_eq!(r.vertex_class.size(), 4 * t.unique_points() as u64);
+    /// ```
     pub fn resident(&self) -> &Resident {
         &self.resident
     }
 
     /// How many (triangle, edge) values the CPU refined.
+    ///
+    /// ```
+    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// // Nearly collinear: the determinant cancels, and the CPU recomputes it exactly.
+    /// let sliver = Triangulation::new(&[[0.0, 0.0], [1.0, 1.0], [0.5, 0.5 + 1e-9]]).unwrap();
+    /// let gpu = GpuAlphaShape::new(&ctx, sliver.clone()).unwrap();
+    /// assert_eq!(gpu.refined().0, 1);
+    /// assert_eq!(gpu.filtration().triangle_squared(), Filtration::new(&sliver).triangle_squared());
+    /// ```
     pub fn refined(&self) -> (usize, usize) {
         (self.filtration.refined_triangles(), self.refined_edges)
     }
 
     /// The context.
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap()).unwrap();
+    /// assert_eq!(gpu.context().adapter_name(), ctx.adapter_name());
+    /// assert_eq!(gpu.context().precision(), ctx.precision());
+    /// ```
     pub fn context(&self) -> &GpuContext {
         &self.ctx
     }
@@ -131,6 +213,20 @@ impl GpuAlphaShape {
 
     /// Runs the classification at `alpha`, leaving the classes in the resident buffers
     /// (for a host that draws from them): no read-back.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
+    /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    /// let alpha = Alpha::radius(0.06).unwrap();
+    /// gpu.classify_on_gpu(alpha, Mode::Regularized).unwrap();
+    /// // The classes stay on the GPU; compact them there to see which triangles are in.
+    /// let n = gpu.triangulation().triangles().len() as u32;
+    /// let inside = Compact::new(&ctx).run(&ctx, &gpu.resident().triangle_class, n, Class::Interior as u32).unwrap();
+    /// assert_eq!(inside.len(), AlphaShape::new(&points).unwrap().at(alpha, Mode::Regularized).triangles.len());
+    /// ```
     pub fn classify_on_gpu(&self, alpha: Alpha, mode: Mode) -> Result<(), GpuError> {
         self.ctx.scoped(|| {
             self.classify
@@ -140,11 +236,36 @@ impl GpuAlphaShape {
 
     /// Waits until the GPU has finished the submitted work (timing, or before a host reads the
     /// resident buffers from another queue).
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, Mode, Triangulation};
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&alphashade_core::generate::uniform(5000, 1)).unwrap()).unwrap();
+    /// gpu.wait().unwrap(); // nothing in flight: returns at once
+    /// let start = std::time::Instant::now();
+    /// gpu.classify_on_gpu(Alpha::radius(0.02).unwrap(), Mode::General).unwrap();
+    /// gpu.wait().unwrap(); // the dispatch has finished: `start.elapsed()` times it
+    /// assert!(start.elapsed() < std::time::Duration::from_secs(120)); // within the timeout
+    /// ```
     pub fn wait(&self) -> Result<(), GpuError> {
         self.ctx.wait()
     }
 
     /// The class of every simplex at `alpha`, classified on the GPU.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    /// let cpu = AlphaShape::new(&points).unwrap();
+    /// let alpha = Alpha::radius(0.06).unwrap();
+    /// for mode in [Mode::General, Mode::Regularized] {
+    ///     assert_eq!(gpu.classify(alpha, mode).unwrap(), cpu.classify(alpha, mode));
+    /// }
+    /// ```
     pub fn classify(&self, alpha: Alpha, mode: Mode) -> Result<Classification, GpuError> {
         self.ctx.scoped(|| {
             self.classify
@@ -165,6 +286,18 @@ impl GpuAlphaShape {
     }
 
     /// The α-shape at `alpha`: classified on the GPU, assembled on the CPU.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    /// let alpha = Alpha::radius(0.06).unwrap();
+    /// let shape = gpu.at(alpha, Mode::General).unwrap();
+    /// assert_eq!(shape, AlphaShape::new(&points).unwrap().at(alpha, Mode::General));
+    /// assert_eq!(shape.betti, [1, 1]); // one ring around the annulus' hole
+    /// ```
     pub fn at(&self, alpha: Alpha, mode: Mode) -> Result<Shape, GpuError> {
         let c = self.classify(alpha, mode)?;
         Ok(Shape::from_classification(
@@ -180,6 +313,19 @@ impl GpuAlphaShape {
     /// `alphashade_core::AlphaShape::mesh`. (Hosts that draw straight from the GPU bind
     /// [`Self::resident`]'s `points`, `triangles` and `triangle_class` after
     /// [`Self::classify_on_gpu`] instead.)
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, MeshOptions, Triangulation};
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// // A unit square with its centre: four triangles of circumradius 0.5.
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    /// let (alpha, options) = (Alpha::radius(1.0).unwrap(), MeshOptions::default());
+    /// let mesh = gpu.mesh(alpha, &options).unwrap();
+    /// assert_eq!(mesh.triangle_count(), 4);
+    /// assert_eq!(mesh, AlphaShape::new(&points).unwrap().mesh(alpha, &options).unwrap());
+    /// ```
     pub fn mesh(&self, alpha: Alpha, options: &MeshOptions) -> Result<Mesh, GpuError> {
         let mut c = self.classify(alpha, Mode::Regularized)?;
         c.apply_mesh_options(
@@ -194,6 +340,19 @@ impl GpuAlphaShape {
 
     /// Only the ids of the regular (boundary) edges at `alpha`, ascending: one classification
     /// and a compaction on the GPU, and a read-back of just those ids.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    /// let alpha = Alpha::radius(0.06).unwrap();
+    /// let ids = gpu.regular_edge_ids(alpha, Mode::Regularized).unwrap();
+    /// let cpu = AlphaShape::from_triangulation(gpu.triangulation().clone()).classify(alpha, Mode::Regularized);
+    /// let expected: Vec<u32> = (0..).zip(&cpu.edges).filter(|(_, &k)| k == Class::Regular).map(|(e, _)| e).collect();
+    /// assert_eq!(ids, expected); // ascending
+    /// ```
     pub fn regular_edge_ids(&self, alpha: Alpha, mode: Mode) -> Result<Vec<u32>, GpuError> {
         // Triangles and edges only: the vertices' classes are not needed for the boundary.
         let [nt, ne, _] = self.counts();

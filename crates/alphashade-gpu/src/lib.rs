@@ -33,6 +33,19 @@ pub use error::GpuError;
 pub use resident::Resident;
 
 /// Every kernel's WGSL source by file name, for validation and for hosts.
+///
+/// ```
+/// use alphashade_gpu::{kernel::shader_source, Precision, SHADERS};
+/// use naga::valid::{Capabilities, ValidationFlags, Validator};
+/// for (name, source) in SHADERS {
+///     assert!(name.ends_with(".wgsl") && source.contains("@compute"));
+///     // Both tiers parse and validate, the f64 one with only the FLOAT64 capability.
+///     for (precision, caps) in [(Precision::F64, Capabilities::FLOAT64), (Precision::F32, Capabilities::empty())] {
+///         let module = naga::front::wgsl::parse_str(&shader_source(source, precision)).unwrap();
+///         assert!(Validator::new(ValidationFlags::all(), caps).validate(&module).is_ok());
+///     }
+/// }
+/// ```
 pub const SHADERS: [(&str, &str); 4] = [
     ("thresholds.wgsl", thresholds::SOURCE),
     ("radix_sort.wgsl", radix_sort::SOURCE),
