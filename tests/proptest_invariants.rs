@@ -531,7 +531,7 @@ proptest! {
 
     /// The spectrum is strictly ascending and positive, and the shape changes exactly at its
     /// values: it is constant inside each gap (the middle and the double just below the
-    /// gap's end agree) and different at the gap's end; below the first value it is the
+    /// gap's end, below the 4-ulp group it stands for, agree) and different at the gap's end; below the first value it is the
     /// shape at 0, and just above the last value it no longer changes (checked at 10⁶ times
     /// it; α = ∞ itself is `infinite_alpha_is_the_limit`).
     #[test]
@@ -558,9 +558,12 @@ proptest! {
             for k in gaps(s.len(), offset) {
                 let (a, b) = (s[k], s[k + 1]);
                 let mid = 0.5 * (a + b);
+                // Values within 4 ulps are one critical value, reported as the group's largest
+                // (its members come out of the formulas as neighbouring doubles): just below b
+                // means below the whole group.
                 let (sm, sj, sb) = (
                     at(&family, mid, mode),
-                    at(&family, b.next_down(), mode),
+                    at(&family, (b * (1.0 - 8.0 * f64::EPSILON)).max(mid), mode),
                     at(&family, b, mode),
                 );
                 prop_assert_eq!(view(&sm), view(&sj), "{:?}: changes inside ({}, {})", mode, a, b);
@@ -576,7 +579,6 @@ proptest! {
     /// A spectrum value, passed back as α, gives the shape of the gap it opens (the shape at
     /// the gap's middle; at the last value, the shape of everything).
     #[test]
-    #[ignore = "library bug: a spectrum value merging several values within 4 ulps is the covering radius of the smallest, which leaves the larger ones out (betti_curve uses the largest)"]
     fn spectrum_value_gives_the_shape_of_its_gap(points in point_set(), offset in any::<Index>()) {
         let family = AlphaShape::new(&points).unwrap();
         for mode in [Mode::General, Mode::Regularized] {
@@ -601,7 +603,6 @@ proptest! {
     /// α = ∞ (documented: the convex hull) is the limit of large α: the shape at ∞ equals
     /// the shape above the last spectrum value, in both modes.
     #[test]
-    #[ignore = "library bug: classify_vertex(∞, ∞, r²=∞) is INTERIOR, so at α = ∞ a vertex on no triangle (0-D/1-D input) leaves the singular vertices (GENERAL) and enters the complex (REGULARIZED betti [n, 0])"]
     fn infinite_alpha_is_the_limit(points in point_set()) {
         let family = AlphaShape::new(&points).unwrap();
         let top = family.spectrum(Mode::General).last().copied().unwrap_or(1.0);

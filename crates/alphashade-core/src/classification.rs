@@ -136,7 +136,7 @@ impl Classification {
     /// assert_eq!(c.vertices, vec![Class::Singular; 3]);
     /// ```
     pub fn new(t: &Triangulation, f: &Filtration, alpha: Alpha, mode: Mode) -> Self {
-        let r2 = alpha.squared_radius();
+        let r2 = finite_squared_radius(alpha);
         let triangles: Vec<Class> = f
             .triangle_squared()
             .iter()
@@ -203,7 +203,22 @@ pub fn classify_edge(interior_triangles: usize, value: f64, r2: f64, mode: Mode)
     }
 }
 
-/// A vertex with CGAL interval (`first`, `last`) triangle values.
+/// The squared radius the classification compares with: α = ∞ becomes the largest finite
+/// value, so every finite simplex value is in while the `+∞` of the vertex intervals (no
+/// triangle at all; on the convex hull) still means "never": at α = ∞ a hull vertex is
+/// REGULAR and a vertex without triangles SINGULAR, the limit of every finite α.
+///
+/// ```
+/// use alphashade_core::{classification::finite_squared_radius, Alpha};
+/// assert_eq!(finite_squared_radius(Alpha::radius(2.0).unwrap()), 4.0);
+/// assert_eq!(finite_squared_radius(Alpha::radius(f64::INFINITY).unwrap()), f64::MAX);
+/// ```
+pub fn finite_squared_radius(alpha: Alpha) -> f64 {
+    alpha.squared_radius().min(f64::MAX)
+}
+
+/// A vertex with CGAL interval (`first`, `last`) triangle values (`+∞`: none / on the hull,
+/// never reached, even by `r2 = +∞`).
 ///
 /// ```
 /// use alphashade_core::{classification::classify_vertex, Class, Mode};
@@ -215,12 +230,12 @@ pub fn classify_edge(interior_triangles: usize, value: f64, r2: f64, mode: Mode)
 /// ```
 #[inline]
 pub fn classify_vertex(first: f64, last: f64, r2: f64, mode: Mode) -> Class {
-    if first > r2 {
+    if first > r2 || first == f64::INFINITY {
         match mode {
             Mode::General => Class::Singular,
             Mode::Regularized => Class::Exterior,
         }
-    } else if last > r2 {
+    } else if last > r2 || last == f64::INFINITY {
         Class::Regular
     } else {
         Class::Interior

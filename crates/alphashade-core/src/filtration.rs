@@ -234,7 +234,7 @@ impl Filtration {
     /// assert_eq!(general[1], 0.5); // the edge of length 1
     /// ```
     pub fn spectrum(&self, mode: crate::Mode) -> Vec<f64> {
-        let mut squared: Vec<f64> = self
+        let squared: Vec<f64> = self
             .order()
             .iter()
             .filter(|(v, s)| {
@@ -242,8 +242,21 @@ impl Filtration {
             })
             .map(|&(v, _)| v)
             .collect();
-        squared.dedup_by(|b, a| *b <= *a * (1.0 + 4.0 * f64::EPSILON));
-        let mut radii: Vec<f64> = squared
+        // A group of values within 4 ulps of its first is one critical value, reported as
+        // the group's largest: at that radius every simplex of the group is in (the Betti
+        // curve steps there too).
+        let mut merged: Vec<f64> = Vec::with_capacity(squared.len());
+        let mut anchor = f64::NAN;
+        for v in squared {
+            match merged.last_mut() {
+                Some(last) if v <= anchor * (1.0 + 4.0 * f64::EPSILON) => *last = v,
+                _ => {
+                    anchor = v;
+                    merged.push(v);
+                }
+            }
+        }
+        let mut radii: Vec<f64> = merged
             .into_iter()
             .map(crate::alpha::covering_radius)
             .collect();

@@ -107,10 +107,13 @@ impl Classify {
         let r2 = alpha.squared_radius() * r.scale * r.scale;
         let general = u32::from(mode == Mode::General);
         let params = |count: u32, grid_width: u32| -> Vec<u8> {
+            // α = ∞ is compared as the largest finite value: every finite value is in, while
+            // the +∞ markers (a vertex with no triangle, a vertex on the hull) stay out, as on
+            // the CPU (`classification::finite_squared_radius`).
             let mut b = match ctx.precision() {
-                Precision::F64 => r2.to_le_bytes().to_vec(),
+                Precision::F64 => r2.min(f64::MAX).to_le_bytes().to_vec(),
                 // The nearest f32: the f32 tier is exact only away from ties (see Precision).
-                Precision::F32 => (r2 as f32).to_le_bytes().to_vec(),
+                Precision::F32 => (r2 as f32).min(f32::MAX).to_le_bytes().to_vec(),
             };
             for w in [count, grid_width, general, 0] {
                 b.extend_from_slice(&w.to_le_bytes());
