@@ -23,14 +23,7 @@ pub fn export(input: &Path, output: &Path) -> alphashade::Result<Shape> {
         ))
     })?;
     let shape = family.at(alpha, Mode::Regularized);
-    let doc = ShapeDocument {
-        shape: &shape,
-        points: &points,
-        unique_points: family.triangulation().unique_points(),
-        duplicates: family.triangulation().duplicate_groups(),
-        backend: "cpu",
-        adapter: None,
-    };
+    let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
     // Atomic, and never over the input.
     write_file_atomically(output, &[input.to_path_buf()], |w| {
         write_shape(&doc, OutputFormat::GeoJson, w)

@@ -47,14 +47,7 @@ pub fn frame(seed: u64, out_dir: &Path) -> alphashade::Result<Frame> {
     write_file_atomically(&svg, &[], |w| write_mesh_svg(&mesh, w))?;
 
     let shape = family.at_with(alpha, Mode::Regularized, &AreaFilter::default(), &options())?;
-    let doc = ShapeDocument {
-        shape: &shape,
-        points: &points,
-        unique_points: family.triangulation().unique_points(),
-        duplicates: family.triangulation().duplicate_groups(),
-        backend: "cpu",
-        adapter: None,
-    };
+    let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
     let png = out_dir.join(format!("map_{seed:03}.png"));
     write_file_atomically(&png, &[], |w| write_shape(&doc, OutputFormat::Png, w))?;
     Ok(Frame {

@@ -192,14 +192,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
                     1 << 20,
                     std::fs::File::create(&out).map_err(|e| Failure::User(e.to_string()))?,
                 );
-                let doc = ShapeDocument {
-                    shape: &shape,
-                    points: &points,
-                    unique_points: family.triangulation().unique_points(),
-                    duplicates: family.triangulation().duplicate_groups(),
-                    backend: "cpu",
-                    adapter: None,
-                };
+                let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
                 write_shape(&doc, OutputFormat::Json, &mut w)
                     .map_err(|e| Failure::User(e.to_string()))?;
                 w.flush().map_err(|e| Failure::User(e.to_string()))?;

@@ -11,6 +11,7 @@ use crate::classification::Mode;
 use crate::error::{Error, Result};
 use crate::polygons::Polygon;
 use crate::shape::Shape;
+use crate::triangulation::Triangulation;
 
 use super::picture::{hex, View, FILL, OUTLINE, POINT, SINGULAR};
 
@@ -102,6 +103,33 @@ pub struct ShapeDocument<'a> {
     pub backend: &'a str,
     /// The GPU adapter's name, if the GPU computed it.
     pub adapter: Option<&'a str>,
+}
+
+impl<'a> ShapeDocument<'a> {
+    /// The document of a shape the CPU computed from triangulation `t` of `points`.
+    ///
+    /// ```
+    /// use alphashade_core::io::write::{write_shape, OutputFormat, ShapeDocument};
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 0.0]];
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let shape = family.at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+    /// let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
+    /// assert_eq!((doc.unique_points, doc.duplicates.len(), doc.backend), (3, 1, "cpu"));
+    /// let mut json = Vec::new();
+    /// write_shape(&doc, OutputFormat::Json, &mut json).unwrap();
+    /// assert!(String::from_utf8(json).unwrap().contains(r#""duplicates":[[1,3]]"#));
+    /// ```
+    pub fn cpu(shape: &'a Shape, points: &'a [[f64; 2]], t: &'a Triangulation) -> Self {
+        ShapeDocument {
+            shape,
+            points,
+            unique_points: t.unique_points(),
+            duplicates: t.duplicate_groups(),
+            backend: "cpu",
+            adapter: None,
+        }
+    }
 }
 
 #[derive(Serialize)]
