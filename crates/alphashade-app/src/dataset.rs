@@ -1,0 +1,184 @@
+//! A point set loaded for the app: its filtration, built once (off the UI thread), with the
+//! spectra and the automatic α the panel offers.
+
+use std::path::PathBuf;
+use std::sync::mpsc::{channel, Receiver};
+
+use alphashade::io::read::read_points_file;
+use alphashade::{AlphaShape, Mode, OptimalAlpha};
+
+/// Where points come from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Source {
+    /// A file (text/CSV, GeoJSON, PLY).
+    File(PathBuf),
+    /// A built-in, seeded example.
+    Example(Example),
+}
+
+/// The built-in examples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Example {
+    /// 3000 points sampled in a letter "A".
+    LetterA,
+    /// 4000 points in an annulus.
+    Annulus,
+    /// 5000 points in eight clusters.
+    Clusters,
+}
+
+impl Example {
+    /// Every example, for the menu.
+    pub const ALL: [Example; 3] = [Example::LetterA, Example::Annulus, Example::Clusters];
+
+    /// The menu label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Example::LetterA => "Letter A (3000 points)",
+            Example::Annulus => "Annulus (4000 points)",
+            Example::Clusters => "Clusters (5000 points)",
+        }
+    }
+
+    fn points(self) -> Vec<[f64; 2]> {
+        match self {
+            Example::LetterA => alphashade::generate::letter_a(3000, 1),
+            Example::Annulus => alphashade::generate::annulus(4000, 0.5, 1.0, 1),
+            Example::Clusters => alphashade::generate::clusters(5000, 8, 0.12, 1),
+        }
+    }
+}
+
+impl Source {
+    /// A short name for titles and exported files.
+    pub fn name(&self) -> String {
+        match self {
+            Source::File(p) => p
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "points".into()),
+            Source::Example(e) => match e {
+                Example::LetterA => "letter_a".into(),
+                Example::Annulus => "annulus".into(),
+                Example::Clusters => "clusters".into(),
+            },
+        }
+    }
+}
+
+/// A loaded point set.
+pub struct Dataset {
+    /// Where it came from.
+    pub source: Source,
+    /// The input points, by input index.
+    pub points: Vec<[f64; 2]>,
+    /// The triangulation and filtration.
+    pub family: AlphaShape,
+    /// Critical radii of each mode, ascending.
+    pub spectrum_general: Vec<f64>,
+    /// See `spectrum_general`.
+    pub spectrum_regularized: Vec<f64>,
+    /// The automatic α values.
+    pub optimal: OptimalAlpha,
+    /// Betti curve of the general filtration: (radius, b0, b1) at every critical radius.
+    pub betti_curve: Vec<(f64, usize, usize)>,
+}
+
+impl Dataset {
+    /// Reads (or generates) and builds everything, on the calling thread.
+    pub fn load(source: Source) -> Result<Dataset, String> {
+        let points = match &source {
+            Source::File(path) => read_points_file(path, None).map_err(|e| e.to_string())?,
+            Source::Example(e) => e.points(),
+        };
+        let family = AlphaShape::new(&points).map_err(|e| e.to_string())?;
+        let (t, f) = (family.triangulation(), family.filtration());
+        let (_, optimal) = alphashade::topology::persistence_and_optimal(t, f);
+        Ok(Dataset {
+            spectrum_general: family.spectrum(Mode::General),
+            spectrum_regularized: family.spectrum(Mode::Regularized),
+            betti_curve: alphashade::topology::betti_curve(t, f),
+            optimal,
+            family,
+            points,
+            source,
+        })
+    }
+
+    /// Loads on a worker thread; the receiver gets the result once.
+    pub fn load_in_background(
+        source: Source,
+        wake: impl Fn() + Send + 'static,
+    ) -> Receiver<Result<Dataset, String>> {
+        let (send, receive) = channel();
+        std::thread::spawn(move || {
+            // A panic in the worker is a bug; report it instead of losing the answer.
+            let result = std::panic::catch_unwind(|| Dataset::load(source)).unwrap_or_else(|_| {
+                Err("internal error while loading (a bug, please report it)".into())
+            });
+            let _ = send.send(result);
+            wake();
+        });
+        receive
+    }
+
+    /// The spectrum of `mode`.
+    pub fn spectrum(&self, mode: Mode) -> &[f64] {
+        match mode {
+            Mode::General => &self.spectrum_general,
+            Mode::Regularized => &self.spectrum_regularized,
+        }
+    }
+
+    /// A radius range for the slider: from below the first critical radius to above the last.
+    pub fn radius_range(&self) -> (f64, f64) {
+        let s = &self.spectrum_general;
+        match (s.first(), s.last()) {
+            (Some(&lo), Some(&hi)) if hi > lo => (lo * 0.5, hi * 2.0),
+            (Some(&lo), _) => (lo * 0.5, lo * 2.0),
+            _ => (1e-3, 1.0),
+        }
+    }
+}
+
+/// The critical radius just below or above `radius` in `spectrum` (keyboard steps).
+pub fn step(spectrum: &[f64], radius: f64, up: bool) -> Option<f64> {
+    if up {
+        spectrum.iter().copied().find(|&r| r > radius)
+    } else {
+        spectrum.iter().copied().rev().find(|&r| r < radius)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn examples_load_and_steps_walk_the_spectrum() {
+        let d = Dataset::load(Source::Example(Example::Annulus)).unwrap();
+        assert_eq!(d.points.len(), 4000);
+        let s = d.spectrum(Mode::Regularized);
+        assert!(s.len() > 100);
+        let (lo, hi) = d.radius_range();
+        assert!(lo < s[0] && hi > *s.last().unwrap());
+        let mid = s[s.len() / 2];
+        assert_eq!(step(s, mid, true), Some(s[s.len() / 2 + 1]));
+        assert_eq!(step(s, mid, false), Some(s[s.len() / 2 - 1]));
+        assert_eq!(step(s, f64::INFINITY, true), None);
+        assert!(d.optimal.one_region.is_some());
+    }
+
+    #[test]
+    fn a_bad_file_is_an_error_naming_it() {
+        let dir = std::env::temp_dir().join(format!("alphashade-app-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let bad = dir.join("bad.txt");
+        std::fs::write(&bad, "0 0\n1 nope\n").unwrap();
+        let err = Dataset::load(Source::File(bad)).err().unwrap();
+        assert!(err.contains("bad.txt:2"), "{err}");
+        let rx = Dataset::load_in_background(Source::File(dir.join("missing.txt")), || {});
+        assert!(rx.recv().unwrap().is_err());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
