@@ -91,16 +91,7 @@ impl AlphaShapeApp {
 
     /// The shape at the current α and mode (recomputed when either changes).
     fn current_shape(&mut self) -> Option<&Shape> {
-        let data = self.data.as_ref()?;
-        let alpha = Alpha::radius(self.radius).ok()?;
-        let stale = self
-            .shape
-            .as_ref()
-            .is_none_or(|s| s.alpha != alpha || s.mode != self.mode);
-        if stale {
-            self.shape = Some(data.family.at(alpha, self.mode));
-        }
-        self.shape.as_ref()
+        cached_shape(&mut self.shape, self.data.as_ref()?, self.radius, self.mode)
     }
 
     fn export(&mut self, format: OutputFormat, ext: &str) {
@@ -152,7 +143,7 @@ impl AlphaShapeApp {
         };
         ui.separator();
         let (lo, hi) = data.radius_range();
-        let spectrum = data.spectrum(self.mode).to_vec();
+        let spectrum = data.spectrum(self.mode);
         let mut radius = self.radius;
         ui.add(
             egui::Slider::new(&mut radius, lo..=hi)
@@ -169,10 +160,10 @@ impl AlphaShapeApp {
         }
         ui.horizontal(|ui| {
             if ui.button("< previous critical").clicked() {
-                radius = step(&spectrum, radius, false).unwrap_or(radius);
+                radius = step(spectrum, radius, false).unwrap_or(radius);
             }
             if ui.button("next critical >").clicked() {
-                radius = step(&spectrum, radius, true).unwrap_or(radius);
+                radius = step(spectrum, radius, true).unwrap_or(radius);
             }
         });
         ui.checkbox(&mut self.snap, "snap to critical radii");
@@ -220,9 +211,8 @@ impl AlphaShapeApp {
             data.family.triangulation().unique_points(),
         );
         let name = data.source.name();
-        let curve = data.betti_curve.clone();
         let adapter = self.adapter.clone();
-        if let Some(shape) = self.current_shape() {
+        if let Some(shape) = cached_shape(&mut self.shape, data, self.radius, self.mode) {
             ui.separator();
             egui::Grid::new("stats").num_columns(2).show(ui, |ui| {
                 let rows = [
@@ -245,7 +235,7 @@ impl AlphaShapeApp {
         }
         ui.separator();
         ui.label("Betti curves (general): b0 blue, b1 orange");
-        betti_plot(ui, &curve, r);
+        betti_plot(ui, &data.betti_curve, r);
         ui.separator();
         ui.horizontal(|ui| {
             ui.label("export:");
@@ -351,6 +341,24 @@ impl AlphaShapeApp {
             );
         }
     }
+}
+
+/// The shape of `data` at `radius` and `mode`, from `cache` unless either changed (a free
+/// function over the fields, so the panel can hold the data and the cache at once).
+fn cached_shape<'a>(
+    cache: &'a mut Option<Shape>,
+    data: &Dataset,
+    radius: f64,
+    mode: Mode,
+) -> Option<&'a Shape> {
+    let alpha = Alpha::radius(radius).ok()?;
+    if cache
+        .as_ref()
+        .is_none_or(|s| s.alpha != alpha || s.mode != mode)
+    {
+        *cache = Some(data.family.at(alpha, mode));
+    }
+    cache.as_ref()
 }
 
 /// b0 and b1 over log radius, with the current radius marked.

@@ -93,12 +93,11 @@ impl Dataset {
         };
         let family = AlphaShape::new(&points).map_err(|e| e.to_string())?;
         let (t, f) = (family.triangulation(), family.filtration());
-        let (_, optimal) = alphashade::topology::persistence_and_optimal(t, f);
         Ok(Dataset {
             spectrum_general: family.spectrum(Mode::General),
             spectrum_regularized: family.spectrum(Mode::Regularized),
             betti_curve: alphashade::topology::betti_curve(t, f),
-            optimal,
+            optimal: family.optimal_alpha(),
             family,
             points,
             source,
