@@ -40,6 +40,10 @@ pub struct BenchArgs {
     /// Which point set: uniform (default) or a pathological case.
     #[arg(long, value_enum, default_value = "uniform")]
     pub case: Case,
+    /// Triangulate in this many strips side by side (1: one bulk load; default: chosen
+    /// from the size and the threads, as every other command does).
+    #[arg(long)]
+    pub strips: Option<usize>,
 }
 
 /// Point sets for the benchmark; α is `--alpha-factor` times the case's typical spacing.
@@ -169,7 +173,10 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
             let points = read_points_file(&path, Some(InputFormat::Text))?;
             let read = ms(t);
             let t = Instant::now();
-            let tri = Triangulation::new(&points)?;
+            let tri = match args.strips {
+                Some(k) => Triangulation::with_strips(&points, k)?,
+                None => Triangulation::new(&points)?,
+            };
             let triang = ms(t);
             let t = Instant::now();
             let family = AlphaShape::from_triangulation(tri);

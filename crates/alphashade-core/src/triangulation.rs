@@ -4,9 +4,11 @@
 //! Duplicate coordinates are merged: a group's *representative* is its smallest input
 //! index, and every simplex is reported with representatives.
 
-use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation as _};
+use spade::{HasPosition, Point2};
 
 use crate::error::{Error, Result};
+
+mod strips;
 
 /// "No such element": a hull edge's missing triangle.
 ///
@@ -72,6 +74,40 @@ impl Triangulation {
     /// assert!(matches!(Triangulation::new(&[[0.0, f64::NAN]]), Err(Error::NonFinite { line: 1, .. })));
     /// ```
     pub fn new(points: &[[f64; 2]]) -> Result<Self> {
+        Self::build(points, None)
+    }
+
+    /// [`Triangulation::new`] built in `strips` vertical strips, triangulated side by side
+    /// and stitched along the seams (see the `strips` module); `1` is one bulk load of
+    /// everything. The result is the same for every strip count — `new` picks one from the
+    /// number of points and threads — so this is for measuring and testing that.
+    ///
+    /// ```
+    /// use alphashade_core::{generate, Triangulation};
+    /// let points = generate::uniform(3000, 7);
+    /// let one = Triangulation::with_strips(&points, 1).unwrap();
+    /// let five = Triangulation::with_strips(&points, 5).unwrap();
+    /// assert_eq!(one.triangles(), five.triangles());
+    /// assert_eq!(one.edges(), five.edges());
+    /// ```
+    pub fn with_strips(points: &[[f64; 2]], strips: usize) -> Result<Self> {
+        Self::build(points, Some(strips.max(1)))
+    }
+
+    /// The strip count `new` uses: one bulk load for small sets, else at least two strips
+    /// per thread and at most ~1.25M points a strip (where spade is still fast per point).
+    fn default_strips(points: usize) -> usize {
+        if points < 200_000 {
+            return 1;
+        }
+        #[cfg(feature = "parallel")]
+        let threads = rayon::current_num_threads();
+        #[cfg(not(feature = "parallel"))]
+        let threads = 1;
+        (2 * threads).max(points.div_ceil(1_250_000)).clamp(4, 64)
+    }
+
+    fn build(points: &[[f64; 2]], strips: Option<usize>) -> Result<Self> {
         if points.is_empty() {
             return Err(Error::NoPoints {
                 source_name: "<points>".into(),
@@ -84,29 +120,66 @@ impl Triangulation {
                 NONE - 1
             )));
         }
-        let mut input = Vec::with_capacity(points.len());
         for (i, p) in points.iter().enumerate() {
             for &c in p {
                 check_coordinate(c).map_err(|e| e.at("<points>", i + 1))?;
             }
-            input.push(InputVertex {
-                // +0.0 turns -0.0 into 0.0: the same position for the triangulation and us.
-                position: Point2::new(p[0] + 0.0, p[1] + 0.0),
-                input: i as u32,
-            });
         }
         if let Some(line) = Self::collinear(points) {
             return Ok(line);
         }
         // The fast bulk load (not bulk_load_stable, 60 % slower): the vertex carries its
         // input index, so the order it picks costs nothing.
-        let dt: DelaunayTriangulation<InputVertex> = DelaunayTriangulation::bulk_load(input)
-            .map_err(|e| Error::Triangulation(format!("{e:?}")))?;
-        let mut t = Self::flatten(&dt, points);
-        drop(dt);
-        t.resolve_cocircular();
-        t.renumber_spatially();
+        let input = || {
+            points
+                .iter()
+                .enumerate()
+                .map(|(i, p)| InputVertex {
+                    // +0.0 turns -0.0 into 0.0: one position for the triangulation and us.
+                    position: Point2::new(p[0] + 0.0, p[1] + 0.0),
+                    input: i as u32,
+                })
+                .collect::<Vec<_>>()
+        };
+        let single = || -> Result<Self> {
+            let raw = strips::single(input()).map_err(Error::Triangulation)?;
+            Ok(Self::from_raw(raw, points))
+        };
+        let strips_asked = strips;
+        let strips = strips.unwrap_or_else(|| Self::default_strips(points.len()));
+        let mut t = if strips > 1 {
+            let stitched = strips::in_strips(input(), strips)
+                .map(|raw| Self::from_raw(raw, points))
+                .and_then(|t| {
+                    Self::is_whole(&t).then_some(t).ok_or_else(|| {
+                        strips::StitchFailure("the triangles do not tile the hull once".into())
+                    })
+                });
+            match (stitched, strips_asked) {
+                (Ok(t), _) => t,
+                // Asked for by the caller: say so rather than hide it.
+                (Err(failure), Some(_)) => {
+                    return Err(Error::Triangulation(format!("strips: {}", failure.0)))
+                }
+                // Never expected; one bulk load is always right.
+                (Err(_), None) => single()?,
+            }
+        } else {
+            single()?
+        };
+        if t.resolve_cocircular() {
+            t.canonical_order();
+        }
         Ok(t)
+    }
+
+    /// Whether the triangles tile the convex hull once, with every vertex used: every edge
+    /// has at most two sides, and Euler's formula for a triangulated disk,
+    /// `T = 2V − 2 − H` (`H` hull edges), holds.
+    fn is_whole(t: &Self) -> bool {
+        let hull = t.edge_triangles.iter().filter(|s| s[1] == NONE).count();
+        t.triangles.len() + 2 + hull == 2 * t.vertices.len()
+            && t.edges.len() == t.triangles.len() + t.vertices.len() - 1
     }
 
     /// The 1-D (or 0-D) triangulation of points that all lie on one line (exactly), or
@@ -165,42 +238,82 @@ impl Triangulation {
         })
     }
 
-    fn flatten(dt: &DelaunayTriangulation<InputVertex>, points: &[[f64; 2]]) -> Self {
-        let n_vertices = dt.num_vertices();
-        let mut vertices = Vec::with_capacity(n_vertices);
-        let mut vertex_input = Vec::with_capacity(n_vertices);
-        for v in dt.vertices() {
-            let p = v.position();
-            vertices.push([p.x, p.y]);
-            vertex_input.push(v.data().input);
-        }
-        let duplicate_groups = if n_vertices < points.len() {
+    /// The flattened triangulation in its canonical order (see [`Self::canonical_order`]),
+    /// edges and adjacency from the triangles alone: half-edge `a → b` of a triangle is
+    /// matched with `b → a` among `b`'s outgoing half-edges.
+    ///
+    /// Vertices are renumbered first, along a Hilbert curve, and the triangles sorted, so
+    /// that every pass from here on — this one, the filtration, classification, regions,
+    /// rings, Betti numbers, the GPU kernels — walks memory mostly in order instead of
+    /// missing the cache on each neighbour (at 10M points that was most of the time).
+    fn from_raw(raw: strips::Raw, points: &[[f64; 2]]) -> Self {
+        let strips::Raw {
+            vertices,
+            vertex_input,
+            triangles,
+        } = raw;
+        let (vertices, mut vertex_input, triangles) =
+            spatial_order(vertices, &vertex_input, triangles);
+        let duplicate_groups = if vertices.len() < points.len() {
             merge_duplicates(points, &mut vertex_input)
         } else {
             Vec::new()
         };
+        let n = vertices.len();
+        let corner = |h: usize| triangles[h / 3][h % 3];
+        let next = |h: usize| triangles[h / 3][(h % 3 + 1) % 3];
+        // Outgoing half-edges grouped by their start (a counting sort).
+        let mut start = vec![0u32; n + 1];
+        for tri in &triangles {
+            for &v in tri {
+                start[v as usize + 1] += 1;
+            }
+        }
+        for v in 0..n {
+            start[v + 1] += start[v];
+        }
+        let mut cursor = start.clone();
+        // (end, half-edge) of each outgoing half-edge: the twin search reads only these.
+        let mut outgoing = vec![[0u32; 2]; 3 * triangles.len()];
+        for h in 0..outgoing.len() {
+            let from = corner(h) as usize;
+            outgoing[cursor[from] as usize] = [next(h), h as u32];
+            cursor[from] += 1;
+        }
+        drop(cursor);
+        let twin = |h: usize| -> u32 {
+            let (from, to) = (corner(h), next(h) as usize);
+            outgoing[start[to] as usize..start[to + 1] as usize]
+                .iter()
+                .find(|o| o[0] == from)
+                .map_or(NONE, |o| o[1])
+        };
+        let twins: Vec<u32> = parallel_map(3 * triangles.len(), twin);
+        drop(outgoing);
+        drop(start);
 
-        let n_triangles = dt.num_inner_faces();
-        let mut triangles = Vec::with_capacity(n_triangles);
-        let mut triangle_edges = Vec::with_capacity(n_triangles);
-        for f in dt.inner_faces() {
-            let [e0, e1, e2] = f.adjacent_edges();
-            triangles.push([e0, e1, e2].map(|e| e.from().fix().index() as u32));
-            triangle_edges.push([e0, e1, e2].map(|e| e.fix().as_undirected().index() as u32));
+        // One edge per hull half-edge and per inner pair, in half-edge order (close to the
+        // canonical order already): a hull edge runs along its triangle, an inner one from
+        // its smaller end.
+        let mut triangle_edges = vec![[NONE; 3]; triangles.len()];
+        let mut edges = Vec::with_capacity(n + triangles.len());
+        let mut edge_triangles = Vec::with_capacity(n + triangles.len());
+        for (h, &o) in twins.iter().enumerate() {
+            let (a, b) = (corner(h), next(h));
+            if o != NONE && a > b {
+                continue; // stored by its twin, from the smaller end
+            }
+            let e = edges.len() as u32;
+            edges.push([a, b]);
+            triangle_edges[h / 3][h % 3] = e;
+            if o != NONE {
+                edge_triangles.push([(h / 3) as u32, o / 3]);
+                triangle_edges[o as usize / 3][o as usize % 3] = e;
+            } else {
+                edge_triangles.push([(h / 3) as u32, NONE]);
+            }
         }
-        let n_edges = dt.num_undirected_edges();
-        let mut edges = Vec::with_capacity(n_edges);
-        let mut edge_triangles = Vec::with_capacity(n_edges);
-        let face_id =
-            |f: spade::handles::FaceHandle<'_, spade::handles::PossiblyOuterTag, _, _, _, _>| {
-                f.as_inner().map_or(NONE, |f| (f.fix().index() - 1) as u32)
-            };
-        for e in dt.undirected_edges() {
-            let d = e.as_directed();
-            edges.push([d.from().fix().index() as u32, d.to().fix().index() as u32]);
-            edge_triangles.push([face_id(d.face()), face_id(d.rev().face())]);
-        }
-        Triangulation {
+        let mut t = Triangulation {
             vertices,
             vertex_input,
             triangles,
@@ -210,7 +323,9 @@ impl Triangulation {
             input_points: points.len(),
             duplicate_groups,
             twins: Default::default(),
-        }
+        };
+        t.order_edges();
+        t
     }
 
     /// Makes the triangulation unique where the Delaunay condition alone leaves a choice
@@ -224,7 +339,7 @@ impl Triangulation {
     /// position, so the flips converge to their unique Delaunay triangulation. Only exactly
     /// cocircular quads are examined again, so input in general position pays one exact
     /// (filtered) in-circle test per edge.
-    fn resolve_cocircular(&mut self) {
+    fn resolve_cocircular(&mut self) -> bool {
         let cocircular = |t: &Triangulation, e: u32| -> Option<Quad> {
             let q = t.quad(e)?;
             let [a, b, c, d] = q.vertices.map(|v| t.vertex(v));
@@ -247,6 +362,7 @@ impl Triangulation {
             (0..self.edges.len()).filter_map(one).collect::<Vec<u32>>()
         };
         let mut stack = candidates;
+        let mut flipped = false;
         while let Some(e) = stack.pop() {
             let Some(q) = cocircular(self, e) else {
                 continue;
@@ -256,117 +372,84 @@ impl Triangulation {
                 continue;
             }
             self.flip(e, &q);
+            flipped = true;
             stack.extend_from_slice(&q.outer_edges);
         }
+        flipped
     }
 
-    /// Renumbers vertices along a Hilbert curve, and triangles and edges by their smallest
-    /// vertex, so that neighbours have nearby ids. Every later pass (classification, regions,
-    /// rings, Betti numbers, the GPU kernels) then walks memory mostly in order instead of
-    /// missing the cache on each neighbour. The ids stay deterministic for given points.
-    fn renumber_spatially(&mut self) {
+    /// Puts triangles and edges in their canonical order (after flips changed them):
+    /// triangles by smallest corner then the corner after it (counter-clockwise), edges by
+    /// smaller then larger end — an order that depends on the vertex numbering alone, not on
+    /// the triangulator's internals. Within each item the same: a triangle starts at its
+    /// smallest corner, an inner edge runs from its smaller end (the triangle on its left
+    /// first), a hull edge along its triangle.
+    fn canonical_order(&mut self) {
         let n = self.vertices.len();
-        if n < 2 {
-            return;
-        }
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for p in &self.vertices {
-            for k in 0..2 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
-        }
-        let span = (hi[0] - lo[0]).max(hi[1] - lo[1]);
-        let scale = if span > 0.0 { 65535.0 / span } else { 0.0 };
-        let mut keyed: Vec<u64> = self
-            .vertices
-            .iter()
-            .enumerate()
-            .map(|(v, p)| {
-                let q = |k: usize| (((p[k] - lo[k]) * scale) as u32).min(65535);
-                (hilbert_index(q(0), q(1)) << 32) | v as u64
-            })
-            .collect();
-        sort_keys(&mut keyed);
-        let mut vertex_new = vec![0u32; n];
-        for (new, &k) in keyed.iter().enumerate() {
-            vertex_new[(k & 0xffff_ffff) as usize] = new as u32;
-        }
-        self.vertices = keyed
-            .iter()
-            .map(|&k| self.vertices[(k & 0xffff_ffff) as usize])
-            .collect();
-        self.vertex_input = keyed
-            .iter()
-            .map(|&k| self.vertex_input[(k & 0xffff_ffff) as usize])
-            .collect();
-        drop(keyed);
-
-        // Triangles by smallest corner then the corner after it (counter-clockwise), edges by
-        // smaller then larger end: an order that depends on the vertex numbering alone, not
-        // on the triangulator's internals. A counting sort on the first key (vertex ids),
-        // then the few items of each bucket by the second: linear, where a comparison sort
-        // of millions of keys was the most expensive step here.
-        let order_by = |keys: Vec<[u32; 2]>| -> (Vec<u32>, Vec<u32>) {
-            let mut start = vec![0u32; n + 1];
-            for k in &keys {
-                start[k[0] as usize + 1] += 1;
-            }
-            for i in 0..n {
-                start[i + 1] += start[i];
-            }
-            let bucket_ends = start[1..].to_vec();
-            let mut old_of = vec![0u32; keys.len()];
-            for (old, k) in keys.iter().enumerate() {
-                old_of[start[k[0] as usize] as usize] = old as u32;
-                start[k[0] as usize] += 1;
-            }
-            let mut begin = 0;
-            for &end in &bucket_ends {
-                old_of[begin..end as usize].sort_unstable_by_key(|&old| keys[old as usize][1]);
-                begin = end as usize;
-            }
-            let mut new_of = vec![0u32; keys.len()];
-            for (new, &old) in old_of.iter().enumerate() {
-                new_of[old as usize] = new as u32;
-            }
-            (old_of, new_of)
-        };
-        for tri in &mut self.triangles {
-            *tri = tri.map(|v| vertex_new[v as usize]);
-        }
-        for e in &mut self.edges {
-            *e = e.map(|v| vertex_new[v as usize]);
-        }
+        let rotated = |t: &[u32; 3]| (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
+        let triangles = &self.triangles;
         let (tri_old, tri_new) = order_by(
-            self.triangles
-                .iter()
-                .map(|t| {
-                    let k = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
-                    [t[k], t[(k + 1) % 3]]
+            n,
+            &parallel_map(triangles.len(), |t| {
+                let (tri, k) = (triangles[t], rotated(&triangles[t]));
+                [tri[k], tri[(k + 1) % 3]]
+            }),
+        );
+        let (triangles, triangle_edges) = join(
+            || {
+                parallel_map(tri_old.len(), |new| {
+                    let mut t = self.triangles[tri_old[new] as usize];
+                    let k = rotated(&t);
+                    t.rotate_left(k);
+                    t
                 })
-                .collect(),
+            },
+            || {
+                parallel_map(tri_old.len(), |new| {
+                    let old = tri_old[new] as usize;
+                    let mut e = self.triangle_edges[old];
+                    e.rotate_left(rotated(&self.triangles[old]));
+                    e
+                })
+            },
         );
+        self.triangles = triangles;
+        self.triangle_edges = triangle_edges;
+        for sides in &mut self.edge_triangles {
+            *sides = sides.map(|t| if t == NONE { NONE } else { tri_new[t as usize] });
+        }
+        for (e, sides) in self.edges.iter_mut().zip(&mut self.edge_triangles) {
+            if sides[0] == NONE || (sides[1] != NONE && e[0] > e[1]) {
+                e.swap(0, 1);
+                sides.swap(0, 1);
+            }
+        }
+        self.order_edges();
+    }
+
+    /// Sorts the edges by smaller then larger end (see [`Self::canonical_order`]).
+    fn order_edges(&mut self) {
+        let edges = &self.edges;
         let (edge_old, edge_new) = order_by(
-            self.edges
-                .iter()
-                .map(|e| [e[0].min(e[1]), e[0].max(e[1])])
-                .collect(),
+            self.vertices.len(),
+            &parallel_map(edges.len(), |e| {
+                let [a, b] = edges[e];
+                [a.min(b), a.max(b)]
+            }),
         );
-        let remap_t = |t: u32| if t == NONE { NONE } else { tri_new[t as usize] };
-        self.triangles = tri_old
-            .iter()
-            .map(|&t| self.triangles[t as usize])
-            .collect();
-        self.triangle_edges = tri_old
-            .iter()
-            .map(|&t| self.triangle_edges[t as usize].map(|e| edge_new[e as usize]))
-            .collect();
-        self.edges = edge_old.iter().map(|&e| self.edges[e as usize]).collect();
-        self.edge_triangles = edge_old
-            .iter()
-            .map(|&e| self.edge_triangles[e as usize].map(remap_t))
-            .collect();
+        let (edges, edge_triangles) = join(
+            || parallel_map(edge_old.len(), |new| self.edges[edge_old[new] as usize]),
+            || {
+                parallel_map(edge_old.len(), |new| {
+                    self.edge_triangles[edge_old[new] as usize]
+                })
+            },
+        );
+        self.edges = edges;
+        self.edge_triangles = edge_triangles;
+        for es in &mut self.triangle_edges {
+            *es = es.map(|e| edge_new[e as usize]);
+        }
     }
 
     /// The two triangles beside interior edge `e`: `t0 = (a, b, c)` and `t1 = (b, a, d)`,
@@ -628,6 +711,70 @@ impl Triangulation {
     }
 }
 
+/// Renumbers vertices along a Hilbert curve (ties by position, so the order depends on the
+/// points alone), renames the triangles' corners, starts each triangle at its smallest
+/// corner and sorts the triangles by that corner then the next.
+fn spatial_order(
+    vertices: Vec<[f64; 2]>,
+    vertex_input: &[u32],
+    triangles: Vec<[u32; 3]>,
+) -> (Vec<[f64; 2]>, Vec<u32>, Vec<[u32; 3]>) {
+    let n = vertices.len();
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in &vertices {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let span = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    let scale = if span > 0.0 { 65535.0 / span } else { 0.0 };
+    let mut keyed: Vec<u64> = parallel_map(n, |v| {
+        let p = vertices[v];
+        let q = |k: usize| (((p[k] - lo[k]) * scale) as u32).min(65535);
+        (hilbert_index(q(0), q(1)) << 32) | v as u64
+    });
+    sort_keys(&mut keyed);
+    let mut begin = 0;
+    while begin < keyed.len() {
+        let cell = keyed[begin] >> 32;
+        let mut end = begin + 1;
+        while end < keyed.len() && keyed[end] >> 32 == cell {
+            end += 1;
+        }
+        if end - begin > 1 {
+            keyed[begin..end].sort_unstable_by(|&a, &b| {
+                let (p, q) = (
+                    vertices[(a & 0xffff_ffff) as usize],
+                    vertices[(b & 0xffff_ffff) as usize],
+                );
+                p[0].total_cmp(&q[0]).then(p[1].total_cmp(&q[1]))
+            });
+        }
+        begin = end;
+    }
+    let old_vertex = |new: usize| (keyed[new] & 0xffff_ffff) as usize;
+    let mut vertex_new = vec![0u32; n];
+    for new in 0..n {
+        vertex_new[old_vertex(new)] = new as u32;
+    }
+    let new_vertices = parallel_map(n, |new| vertices[old_vertex(new)]);
+    let new_input = parallel_map(n, |new| vertex_input[old_vertex(new)]);
+    drop(keyed);
+    let renamed = parallel_map(triangles.len(), |t| {
+        let t = triangles[t].map(|v| vertex_new[v as usize]);
+        let k = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
+        [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
+    });
+    drop(triangles);
+    let (tri_old, _) = order_by(
+        n,
+        &parallel_map(renamed.len(), |t| [renamed[t][0], renamed[t][1]]),
+    );
+    let sorted = parallel_map(tri_old.len(), |new| renamed[tri_old[new] as usize]);
+    (new_vertices, new_input, sorted)
+}
+
 /// The position of `(x, y)` on the Hilbert curve filling the 2¹⁶ × 2¹⁶ grid.
 fn hilbert_index(mut x: u32, mut y: u32) -> u64 {
     let n: u32 = 1 << 16;
@@ -647,6 +794,57 @@ fn hilbert_index(mut x: u32, mut y: u32) -> u64 {
         s /= 2;
     }
     d
+}
+
+/// `f` over `0..len` (in parallel with the `parallel` feature), results in order.
+fn parallel_map<U: Send>(len: usize, f: impl Fn(usize) -> U + Sync + Send) -> Vec<U> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        (0..len).into_par_iter().with_min_len(4096).map(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    (0..len).map(f).collect()
+}
+
+/// `a` and `b`, side by side with the `parallel` feature.
+fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
+    #[cfg(feature = "parallel")]
+    {
+        rayon::join(a, b)
+    }
+    #[cfg(not(feature = "parallel"))]
+    (a(), b())
+}
+
+/// The order of items by `keys` (vertex ids `[first, second]`, distinct pairs), as
+/// `(old id of each new position, new id of each old item)`. A counting sort on the first
+/// key, then the few items of each bucket by the second: linear, where a comparison sort of
+/// millions of keys was the most expensive step of the renumbering.
+fn order_by(vertices: usize, keys: &[[u32; 2]]) -> (Vec<u32>, Vec<u32>) {
+    let mut start = vec![0u32; vertices + 1];
+    for k in keys {
+        start[k[0] as usize + 1] += 1;
+    }
+    for i in 0..vertices {
+        start[i + 1] += start[i];
+    }
+    let bucket_ends = start[1..].to_vec();
+    let mut old_of = vec![0u32; keys.len()];
+    for (old, k) in keys.iter().enumerate() {
+        old_of[start[k[0] as usize] as usize] = old as u32;
+        start[k[0] as usize] += 1;
+    }
+    let mut begin = 0;
+    for &end in &bucket_ends {
+        old_of[begin..end as usize].sort_unstable_by_key(|&old| keys[old as usize][1]);
+        begin = end as usize;
+    }
+    let mut new_of = vec![0u32; keys.len()];
+    for (new, &old) in old_of.iter().enumerate() {
+        new_of[old as usize] = new as u32;
+    }
+    (old_of, new_of)
 }
 
 fn sort_keys(keys: &mut [u64]) {
