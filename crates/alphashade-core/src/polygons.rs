@@ -16,6 +16,7 @@
 
 use crate::geometry::orientation;
 use crate::triangulation::{Triangulation, NONE};
+use crate::union_find::unite_smallest;
 
 /// A polygon: one counter-clockwise exterior ring and clockwise holes, each ring a list of
 /// representative input indices, the first not repeated at the end.
@@ -50,32 +51,66 @@ pub struct Polygon {
 /// assert_eq!(region.iter().filter(|&&r| r == NONE).count(), 2); // the two exterior triangles
 /// ```
 pub fn regions(t: &Triangulation, interior: &[bool]) -> (Vec<u32>, usize) {
-    // A flood fill across the edges between interior triangles, started from each
-    // unlabelled interior triangle in id order — so region ids follow the smallest
-    // triangle id — stepping across edges through the twin table (one load per step).
+    // Union-find across the edges between interior triangles, every set represented by its
+    // smallest triangle id (so region ids follow it, whatever the order of the unions):
+    // ranges of triangle ids are united side by side — triangles are in spatial order, so
+    // few neighbours fall outside a range — then the pairs across ranges, then one pass in
+    // id order labels each triangle after its parent.
+    const RANGE: usize = 1 << 16;
     let twins = t.half_edge_twins();
-    let mut region = vec![NONE; t.triangles().len()];
-    let mut stack = Vec::new();
-    let mut count = 0u32;
-    for start in 0..t.triangles().len() {
-        if !interior[start] || region[start] != NONE {
-            continue;
-        }
-        region[start] = count;
-        stack.push(start as u32);
-        while let Some(tri) = stack.pop() {
+    let mut parent: Vec<u32> = (0..t.triangles().len() as u32).collect();
+    let unite_range = |(k, parent): (usize, &mut [u32])| -> Vec<[u32; 2]> {
+        let base = (k * RANGE) as u32;
+        let mut across = Vec::new();
+        for (i, _) in interior[base as usize..base as usize + parent.len()]
+            .iter()
+            .enumerate()
+            .filter(|(_, &inside)| inside)
+        {
+            let tri = base + i as u32;
             for &h in &twins[3 * tri as usize..3 * tri as usize + 3] {
-                if h == NONE {
-                    continue;
+                let other = h / 3; // NONE / 3 is past every triangle
+                if other >= tri || !interior[other as usize] {
+                    continue; // each pair once, from its larger triangle
                 }
-                let other = (h / 3) as usize;
-                if interior[other] && region[other] == NONE {
-                    region[other] = count;
-                    stack.push(other as u32);
+                if other >= base {
+                    unite_smallest(parent, base, tri, other);
+                } else {
+                    across.push([tri, other]);
                 }
             }
         }
-        count += 1;
+        across
+    };
+    #[cfg(feature = "parallel")]
+    let across: Vec<Vec<[u32; 2]>> = {
+        use rayon::prelude::*;
+        parent
+            .par_chunks_mut(RANGE)
+            .enumerate()
+            .map(unite_range)
+            .collect()
+    };
+    #[cfg(not(feature = "parallel"))]
+    let across: Vec<Vec<[u32; 2]>> = parent
+        .chunks_mut(RANGE)
+        .enumerate()
+        .map(unite_range)
+        .collect();
+    for &[a, b] in across.iter().flatten() {
+        unite_smallest(&mut parent, 0, a, b);
+    }
+    let mut count = 0u32;
+    let mut region = parent; // relabelled in place: parent[x] ≤ x is labelled before x
+    for tri in 0..region.len() {
+        if !interior[tri] {
+            region[tri] = NONE;
+        } else if region[tri] == tri as u32 {
+            region[tri] = count;
+            count += 1;
+        } else {
+            region[tri] = region[region[tri] as usize];
+        }
     }
     (region, count as usize)
 }
@@ -229,23 +264,52 @@ pub fn polygons_by_region(
     };
     let edge_of = |h: u32| t.triangle_edges()[(h / 3) as usize][(h % 3) as usize];
 
-    let mut visited = vec![false; t.edges().len()];
-    let mut rings_of: Vec<Vec<Vec<u32>>> = vec![Vec::new(); regions];
-    for &h0 in boundary {
-        if visited[edge_of(h0) as usize] {
-            continue;
-        }
-        let mut ring = Vec::new();
-        let mut h = h0;
-        loop {
-            visited[edge_of(h) as usize] = true;
-            ring.push(h);
-            h = next_boundary(h);
-            if h == h0 {
-                break;
+    // Rings traced side by side from chunks of the boundary. A chunk skips the half-edges
+    // already on a ring it (or, as it happens, another chunk) traced; two chunks may still
+    // trace one ring at the same time, so each ring is keyed by its smallest half-edge and
+    // kept once. Which chunk traces a ring changes nothing: rings are put in their
+    // canonical form below.
+    use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
+    let visited: Vec<AtomicBool> = (0..t.edges().len())
+        .map(|_| AtomicBool::new(false))
+        .collect();
+    let trace_chunk = |chunk: &[u32]| -> Vec<(u32, Vec<u32>)> {
+        let mut rings = Vec::new();
+        for &h0 in chunk {
+            if visited[edge_of(h0) as usize].load(Relaxed) {
+                continue;
             }
+            let mut ring = Vec::new();
+            let mut h = h0;
+            loop {
+                visited[edge_of(h) as usize].store(true, Relaxed);
+                ring.push(h);
+                h = next_boundary(h);
+                if h == h0 {
+                    break;
+                }
+            }
+            let smallest = ring.iter().copied().min().unwrap_or(h0);
+            rings.push((smallest, ring));
         }
-        rings_of[region[HalfEdges::triangle(h0) as usize] as usize].push(ring);
+        rings
+    };
+    const CHUNK: usize = 1 << 14;
+    #[cfg(feature = "parallel")]
+    let mut traced: Vec<(u32, Vec<u32>)> = {
+        use rayon::prelude::*;
+        boundary
+            .par_chunks(CHUNK)
+            .flat_map_iter(trace_chunk)
+            .collect()
+    };
+    #[cfg(not(feature = "parallel"))]
+    let mut traced: Vec<(u32, Vec<u32>)> = boundary.chunks(CHUNK).flat_map(trace_chunk).collect();
+    traced.sort_unstable_by_key(|r| r.0);
+    traced.dedup_by_key(|r| r.0);
+    let mut rings_of: Vec<Vec<Vec<u32>>> = vec![Vec::new(); regions];
+    for (_, ring) in traced {
+        rings_of[region[HalfEdges::triangle(ring[0]) as usize] as usize].push(ring);
     }
 
     let reps = t.vertex_input();

@@ -4,7 +4,6 @@
 
 use crate::alpha::Alpha;
 use crate::classification::{Class, Classification, Mode};
-use crate::geometry::orientation;
 use crate::measure::CompensatedSum;
 use crate::polygons::{self, Polygon};
 use crate::topology;
@@ -104,21 +103,16 @@ impl Shape {
         let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
 
         // Interior triangles (input indices, rotated to start at the smallest) and their area.
+        let (inputs, areas) = (t.input_triangles(), t.triangle_areas());
         let triangle_chunks = || {
             chunked(t.triangles().len(), |range| {
-                let mut list = Vec::new();
+                let mut list = Vec::with_capacity(range.len());
                 let mut area = CompensatedSum::default();
                 for tri in range {
-                    if !interior[tri] {
-                        continue;
+                    if interior[tri] {
+                        area.add(areas[tri]);
+                        list.push(inputs[tri]);
                     }
-                    let corners = t.triangles()[tri];
-                    let [a, b, cc] = corners.map(|v| t.vertex(v));
-                    area.add(0.5 * orientation(a, b, cc));
-                    let mut ids = corners.map(rep);
-                    let start = (0..3).min_by_key(|&k| ids[k]).unwrap_or(0);
-                    ids.rotate_left(start);
-                    list.push(ids);
                 }
                 (list, area)
             })
@@ -156,10 +150,10 @@ impl Shape {
             })
         };
 
-        // Regions (which need only the triangles' classes) and the Betti numbers run beside
-        // the lists; the rings, which need both regions and boundary, come last.
+        // Regions (which need only the triangles' classes) run beside the lists; the rings
+        // and the Betti numbers, which need both regions and boundary, come after.
         let regions_of = || polygons::regions(t, &interior);
-        let betti_and_singular = || {
+        let singular_vertices = || {
             let mut singular: Vec<u32> = c
                 .vertices
                 .iter()
@@ -168,13 +162,13 @@ impl Shape {
                 .map(|(v, _)| rep(v as u32))
                 .collect();
             singular.sort_unstable();
-            (topology::betti(t, c, mode), singular)
+            singular
         };
-        let (((triangle_chunks, edge_chunks), (region, regions)), (betti, singular_vertices)) =
-            join(
-                || join(|| join(triangle_chunks, edge_chunks), regions_of),
-                betti_and_singular,
-            );
+
+        let (((triangle_chunks, edge_chunks), (region, regions)), singular_vertices) = join(
+            || join(|| join(triangle_chunks, edge_chunks), regions_of),
+            singular_vertices,
+        );
 
         let mut triangles = Vec::with_capacity(triangle_chunks.iter().map(|c| c.0.len()).sum());
         let mut area = CompensatedSum::default();
@@ -189,7 +183,12 @@ impl Shape {
             edges.singular.extend_from_slice(&chunk.singular);
             edges.perimeter.add(chunk.perimeter.value());
         }
-        let polygons = polygons::polygons(t, &region, regions, &edges.boundary);
+
+        let (polygons, betti) = join(
+            || polygons::polygons(t, &region, regions, &edges.boundary),
+            || topology::betti_from_regions(t, c, mode, &region, regions, &edges.boundary),
+        );
+
         Shape {
             alpha,
             mode,
@@ -215,5 +214,46 @@ impl Shape {
     /// ```
     pub fn holes(&self) -> usize {
         self.polygons.iter().map(|p| p.holes.len()).sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{generate, AlphaShape};
+
+    /// The Betti numbers from regions and boundary equal the union-find over every edge
+    /// (`topology::betti`), across the spectrum, in both modes, on sets with pinches,
+    /// holes, singular edges and isolated points.
+    #[test]
+    fn betti_from_regions_equals_the_union_find_over_all_edges() {
+        let mut sets = vec![
+            generate::uniform(3000, 1),
+            generate::clusters(2500, 7, 0.02, 2),
+            generate::annulus(2000, 0.4, 1.0, 3),
+            generate::letter_a(1500, 4),
+        ];
+        // A grid with a gap and a few far points: cocircular squares, bridges, isolated ones.
+        let mut grid: Vec<[f64; 2]> = (0..900)
+            .map(|i| [(i % 30) as f64, (i / 30) as f64])
+            .filter(|p| !(10.0..14.0).contains(&p[0]) || p[1] > 20.0)
+            .collect();
+        grid.extend([[100.0, 100.0], [100.0, 101.5], [-40.0, 3.0]]);
+        sets.push(grid);
+        for points in sets {
+            let family = AlphaShape::new(&points).unwrap();
+            for mode in [Mode::General, Mode::Regularized] {
+                let spectrum = family.spectrum(mode);
+                for k in (0..spectrum.len()).step_by(spectrum.len().div_ceil(40).max(1)) {
+                    for radius in [spectrum[k], spectrum[k] * (1.0 - 1e-9)] {
+                        let alpha = Alpha::radius(radius).unwrap();
+                        let c = family.classify(alpha, mode);
+                        let shape = Shape::from_classification(family.triangulation(), &c, alpha, mode);
+                        let reference = topology::betti(family.triangulation(), &c, mode);
+                        assert_eq!(shape.betti, reference, "{mode:?} at radius {radius}");
+                    }
+                }
+            }
+        }
     }
 }

@@ -54,6 +54,65 @@ pub fn betti(t: &Triangulation, c: &Classification, mode: Mode) -> [usize; 2] {
     [b0, b1]
 }
 
+/// [`betti`] from what the shape has already found — the region of each triangle and one
+/// boundary half-edge per regular edge (`3·t + k`, interior triangle `t` on its left) —
+/// instead of a union-find over every edge: the complex's components are the regions
+/// joined where they share a vertex, plus (GENERAL mode) the singular edges and vertices.
+/// So the cost follows the boundary, not the triangulation.
+pub(crate) fn betti_from_regions(
+    t: &Triangulation,
+    c: &Classification,
+    mode: Mode,
+    region: &[u32],
+    regions: usize,
+    boundary: &[u32],
+) -> [usize; 2] {
+    let counted = |k: Class| mode == Mode::General || k != Class::Exterior;
+    let vertices = c.vertices.iter().filter(|&&k| counted(k)).count();
+    let edges = c
+        .edges
+        .iter()
+        .filter(|&&k| match mode {
+            Mode::General => k != Class::Exterior,
+            Mode::Regularized => k == Class::Regular || k == Class::Interior,
+        })
+        .count();
+    let triangles = region.iter().filter(|&&r| r != NONE).count();
+    // Nodes: the vertices, then one per region.
+    let n = t.unique_points() as u32;
+    let mut sets = DisjointSets::new(n as usize + regions);
+    for &h in boundary {
+        let (tri, k) = ((h / 3) as usize, (h % 3) as usize);
+        sets.union(t.triangles()[tri][k], n + region[tri]);
+    }
+    if mode == Mode::General {
+        for (e, &k) in c.edges.iter().enumerate() {
+            if k == Class::Singular {
+                let [a, b] = t.edges()[e];
+                sets.union(a, b);
+            }
+        }
+    }
+    // A component holds a region, or else a vertex outside every region.
+    let mut seen = vec![false; n as usize + regions];
+    let mut b0 = 0;
+    let outside = c
+        .vertices
+        .iter()
+        .enumerate()
+        .filter(|&(_, &k)| counted(k) && k != Class::Regular && k != Class::Interior)
+        .map(|(v, _)| v as u32);
+    for x in (n..n + regions as u32).chain(outside) {
+        let root = sets.find(x) as usize;
+        if !seen[root] {
+            seen[root] = true;
+            b0 += 1;
+        }
+    }
+    // V − E + T = b0 − b1.
+    [b0, (b0 + edges) - (vertices + triangles)]
+}
+
 /// The Betti curve of the GENERAL α-complex: `(radius, b0, b1)` at radius 0 and after each
 /// distinct value of the filtration (values within 4 ulps are one, as in the spectrum), by
 /// one union-find sweep: b0 drops when an edge joins two components, and

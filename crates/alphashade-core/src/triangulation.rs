@@ -47,6 +47,10 @@ pub struct Triangulation {
     duplicate_groups: Vec<Vec<u32>>,
     /// Built on first use: see [`Triangulation::half_edge_twins`].
     twins: std::sync::OnceLock<Vec<u32>>,
+    /// Built on first use: see [`Triangulation::input_triangles`].
+    input_triangles: std::sync::OnceLock<Vec<[u32; 3]>>,
+    /// Built on first use: see [`Triangulation::triangle_areas`].
+    triangle_areas: std::sync::OnceLock<Vec<f64>>,
 }
 
 #[derive(Clone, Copy)]
@@ -169,6 +173,7 @@ impl Triangulation {
         };
         if t.resolve_cocircular() {
             t.canonical_order();
+            t.twins = Default::default();
         }
         Ok(t)
     }
@@ -235,6 +240,8 @@ impl Triangulation {
             input_points: points.len(),
             duplicate_groups,
             twins: Default::default(),
+            input_triangles: Default::default(),
+            triangle_areas: Default::default(),
         })
     }
 
@@ -322,7 +329,10 @@ impl Triangulation {
             edge_triangles,
             input_points: points.len(),
             duplicate_groups,
-            twins: Default::default(),
+            // The twins just found hold as long as no flip renumbers the triangles.
+            twins: twins.into(),
+            input_triangles: Default::default(),
+            triangle_areas: Default::default(),
         };
         t.order_edges();
         t
@@ -693,6 +703,52 @@ impl Triangulation {
         })
     }
 
+    /// Each triangle's corners as representative input indices, counter-clockwise,
+    /// starting at the smallest: the form shapes report. Built once, on first use, so a
+    /// shape at a new α copies it instead of looking up three vertices per triangle.
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// for (corners, inputs) in t.triangles().iter().zip(t.input_triangles()) {
+    ///     let mut a = corners.map(|v| t.vertex_input()[v as usize]);
+    ///     let k = (0..3).min_by_key(|&k| a[k]).unwrap();
+    ///     a.rotate_left(k);
+    ///     assert_eq!(&a, inputs);
+    /// }
+    /// ```
+    pub fn input_triangles(&self) -> &[[u32; 3]] {
+        self.input_triangles.get_or_init(|| {
+            parallel_map(self.triangles.len(), |t| {
+                let [a, b, c] = self.triangles[t].map(|v| self.vertex_input[v as usize]);
+                if a < b && a < c {
+                    [a, b, c]
+                } else if b < c {
+                    [b, c, a]
+                } else {
+                    [c, a, b]
+                }
+            })
+        })
+    }
+
+    /// Each triangle's area (positive: triangles are counter-clockwise), as
+    /// [`crate::geometry::orientation`] gives it. Built once, on first use.
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// let t = Triangulation::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(t.triangle_areas(), &[1.0, 1.0]);
+    /// ```
+    pub fn triangle_areas(&self) -> &[f64] {
+        self.triangle_areas.get_or_init(|| {
+            parallel_map(self.triangles.len(), |t| {
+                let [a, b, c] = self.triangle_points(t as u32);
+                0.5 * crate::geometry::orientation(a, b, c)
+            })
+        })
+    }
+
     /// Heap memory held, in bytes.
     ///
     /// ```
@@ -708,6 +764,8 @@ impl Triangulation {
             + self.edges.capacity() * 8
             + self.edge_triangles.capacity() * 8
             + self.twins.get().map_or(0, |t| t.capacity() * 4)
+            + self.input_triangles.get().map_or(0, |t| t.capacity() * 12)
+            + self.triangle_areas.get().map_or(0, |t| t.capacity() * 8)
     }
 }
 

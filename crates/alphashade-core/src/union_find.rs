@@ -89,6 +89,54 @@ impl DisjointSets {
     }
 }
 
+/// Union-find on a forest where every set's representative is its **smallest** element
+/// (`parent[x] ≤ x` always), over the ids `base..base + parent.len()`: a union links the
+/// larger root under the smaller. The representatives do not depend on the order of the
+/// unions, so disjoint id ranges can be united side by side and their results joined — and
+/// labelling sets in id order needs one pass, as each element's parent is labelled first.
+///
+/// ```
+/// use alphashade_core::union_find::{smallest_root, unite_smallest};
+/// let mut parent: Vec<u32> = (10..16).collect(); // ids 10..16
+/// assert!(unite_smallest(&mut parent, 10, 15, 12));
+/// assert!(unite_smallest(&mut parent, 10, 12, 11));
+/// assert!(!unite_smallest(&mut parent, 10, 11, 15)); // already one set
+/// assert_eq!(smallest_root(&mut parent, 10, 15), 11);
+/// ```
+#[inline]
+pub fn smallest_root(parent: &mut [u32], base: u32, mut x: u32) -> u32 {
+    loop {
+        let p = parent[(x - base) as usize];
+        if p == x {
+            return x;
+        }
+        let grand = parent[(p - base) as usize];
+        parent[(x - base) as usize] = grand;
+        x = grand;
+    }
+}
+
+/// Unites the sets of `a` and `b` (see [`smallest_root`]); `false` when already one set.
+///
+/// ```
+/// use alphashade_core::union_find::{smallest_root, unite_smallest};
+/// let mut parent: Vec<u32> = (0..4).collect();
+/// unite_smallest(&mut parent, 0, 3, 2);
+/// assert_eq!(smallest_root(&mut parent, 0, 3), 2);
+/// ```
+#[inline]
+pub fn unite_smallest(parent: &mut [u32], base: u32, a: u32, b: u32) -> bool {
+    let (ra, rb) = (
+        smallest_root(parent, base, a),
+        smallest_root(parent, base, b),
+    );
+    if ra == rb {
+        return false;
+    }
+    parent[(ra.max(rb) - base) as usize] = ra.min(rb);
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
