@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use alphashade::io::read::{read_points_file, InputFormat};
-use alphashade::io::write::{write_file_atomically, OutputFormat};
+use alphashade::io::write::{write_file_atomically, JsonObject, OutputFormat};
 use alphashade::{topology, Alpha, AlphaShape, Mode};
 use clap::{ArgGroup, Args, ValueEnum};
 
@@ -105,40 +105,31 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
     let values = f.spectrum(args.mode);
     let (pairs, optimal) = topology::persistence_and_optimal(t, f);
     let adapter = family.adapter();
-    let doc = SpectrumDocument {
-        mode: args.mode.name(),
-        backend: family.backend(),
-        adapter: adapter.as_deref(),
-        values: &values,
-        persistence: pairs
-            .iter()
-            .map(|p| PairDocument {
-                dim: p.dimension,
-                birth: p.birth,
-                death: p.death,
-            })
-            .collect(),
-        optimal: OptimalDocument {
-            one_region: optimal.one_region.map(|a| a.radius_value()),
-            all_points: optimal.all_points.map(|a| a.radius_value()),
-        },
+    let persistence: Vec<PairDocument> = pairs
+        .iter()
+        .map(|p| PairDocument {
+            dim: p.dimension,
+            birth: p.birth,
+            death: p.death,
+        })
+        .collect();
+    let optimal = OptimalDocument {
+        one_region: optimal.one_region.map(|a| a.radius_value()),
+        all_points: optimal.all_points.map(|a| a.radius_value()),
     };
+    // The CLI.md document, field by field: millions of values and pairs, formatted on
+    // every core, no intermediate JSON tree.
     emit(&args.output, &args.input.input, |w| {
-        serde_json::to_writer(&mut *w, &doc)?;
+        let mut json = JsonObject::new(&mut *w)?;
+        json.field("mode", args.mode.name())?;
+        json.field("backend", family.backend())?;
+        json.field("adapter", &adapter.as_deref())?;
+        json.array("values", &values)?;
+        json.array("persistence", &persistence)?;
+        json.field("optimal", &optimal)?;
+        json.end()?;
         w.write_all(b"\n")
     })
-}
-
-/// The `spectrum` JSON (CLI.md), serialized straight from these structs: millions of values
-/// and pairs, no intermediate JSON tree.
-#[derive(serde::Serialize)]
-struct SpectrumDocument<'a> {
-    mode: &'a str,
-    backend: &'a str,
-    adapter: Option<&'a str>,
-    values: &'a [f64],
-    persistence: Vec<PairDocument>,
-    optimal: OptimalDocument,
 }
 
 #[derive(serde::Serialize)]

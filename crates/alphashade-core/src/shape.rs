@@ -248,7 +248,8 @@ mod tests {
                     for radius in [spectrum[k], spectrum[k] * (1.0 - 1e-9)] {
                         let alpha = Alpha::radius(radius).unwrap();
                         let c = family.classify(alpha, mode);
-                        let shape = Shape::from_classification(family.triangulation(), &c, alpha, mode);
+                        let shape =
+                            Shape::from_classification(family.triangulation(), &c, alpha, mode);
                         let reference = topology::betti(family.triangulation(), &c, mode);
                         assert_eq!(shape.betti, reference, "{mode:?} at radius {radius}");
                     }

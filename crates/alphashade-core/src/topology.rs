@@ -5,7 +5,7 @@ use crate::alpha::{covering_radius, Alpha};
 use crate::classification::{Class, Classification, Mode};
 use crate::filtration::{Filtration, Simplex};
 use crate::triangulation::{Triangulation, NONE};
-use crate::union_find::DisjointSets;
+use crate::union_find::{unite_smallest, DisjointSets};
 
 /// `[b0, b1]` of the complex: in GENERAL mode all vertices, the non-exterior edges and the
 /// interior triangles; in REGULARIZED mode only the interior triangles and their faces.
@@ -183,6 +183,13 @@ pub struct PersistencePair {
 ///   two dual components and the younger one — the smaller top value — is the triangle that
 ///   kills its cycle.
 ///
+/// The two sweeps are independent (and run side by side with the `parallel` feature): the
+/// edges that merge vertex components form the minimum spanning tree of the triangulation
+/// in filtration order, and in a plane graph the other edges form, dually, the maximum
+/// spanning tree of the triangles and the outer face — so the backward sweep recognises a
+/// cycle-creating edge by its two sides being in different dual components, with no word
+/// from the forward sweep.
+///
 /// Zero-length pairs are dropped. Radii, not squared radii.
 ///
 /// ```
@@ -196,22 +203,24 @@ pub struct PersistencePair {
 /// ```
 pub fn persistence(t: &Triangulation, f: &Filtration) -> Vec<PersistencePair> {
     let order = f.order();
-    let mut out = Vec::new();
+    let (mut out, holes) = join(|| components(t, order), || holes(t, f, order));
+    out.extend(holes);
+    out
+}
+
+/// The H0 pairs: the forward sweep over the edges.
+fn components(t: &Triangulation, order: &[(f64, Simplex)]) -> Vec<PersistencePair> {
+    let mut out = Vec::with_capacity(t.unique_points());
     let mut vertices = DisjointSets::new(t.unique_points());
-    let mut creates_cycle = vec![false; t.edges().len()];
     for &(value, s) in order {
         if let Simplex::Edge(e) = s {
             let [a, b] = t.edges()[e as usize];
-            if vertices.union(a, b).is_some() {
-                if value > 0.0 {
-                    out.push(PersistencePair {
-                        dimension: 0,
-                        birth: 0.0,
-                        death: Some(covering_radius(value)),
-                    });
-                }
-            } else {
-                creates_cycle[e as usize] = true;
+            if vertices.union(a, b).is_some() && value > 0.0 {
+                out.push(PersistencePair {
+                    dimension: 0,
+                    birth: 0.0,
+                    death: Some(covering_radius(value)),
+                });
             }
         }
     }
@@ -223,41 +232,48 @@ pub fn persistence(t: &Triangulation, f: &Filtration) -> Vec<PersistencePair> {
         birth: 0.0,
         death: None,
     }));
+    out
+}
 
+/// The H1 pairs: the backward sweep over the edges, on the dual (see [`persistence`]).
+fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<PersistencePair> {
     // Dual union-find: nodes are the triangles plus the outer face (index T). The root of a
     // dual set is its oldest member in reverse time (largest value; the outer face oldest).
+    let mut out = Vec::new();
     let outer = t.triangles().len() as u32;
     let mut dual = DisjointSets::new(t.triangles().len() + 1);
     let mut top = f.triangle_squared().to_vec();
     top.push(f64::INFINITY);
     for &(value, s) in order.iter().rev() {
-        match s {
-            Simplex::Edge(e) if creates_cycle[e as usize] => {
-                let [a, b] =
-                    t.edge_triangles()[e as usize].map(|x| if x == NONE { outer } else { x });
-                let (ra, rb) = (dual.find(a), dual.find(b));
-                if ra == rb {
-                    continue; // cannot happen in a planar triangulation; stay robust
-                }
-                let (elder, younger) = if (top[ra as usize], ra) >= (top[rb as usize], rb) {
-                    (ra, rb)
-                } else {
-                    (rb, ra)
-                };
-                let death = top[younger as usize];
-                dual.attach(elder, younger);
-                if death > value && death.is_finite() {
-                    out.push(PersistencePair {
-                        dimension: 1,
-                        birth: covering_radius(value),
-                        death: Some(covering_radius(death)),
-                    });
-                }
-            }
-            _ => {}
+        let Simplex::Edge(e) = s else { continue };
+        let [a, b] = t.edge_triangles()[e as usize].map(|x| if x == NONE { outer } else { x });
+        let (ra, rb) = (dual.find(a), dual.find(b));
+        if ra == rb {
+            continue; // an edge of the minimum spanning tree: it merged vertex components
+        }
+        let (elder, younger) = if (top[ra as usize], ra) >= (top[rb as usize], rb) {
+            (ra, rb)
+        } else {
+            (rb, ra)
+        };
+        let death = top[younger as usize];
+        dual.attach(elder, younger);
+        if death > value && death.is_finite() {
+            out.push(PersistencePair {
+                dimension: 1,
+                birth: covering_radius(value),
+                death: Some(covering_radius(death)),
+            });
         }
     }
     out
+}
+
+fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
+    #[cfg(feature = "parallel")]
+    return rayon::join(a, b);
+    #[cfg(not(feature = "parallel"))]
+    (a(), b())
 }
 
 /// The automatic α values of the REGULARIZED shape (squared radii; `None` when the shape
@@ -284,7 +300,8 @@ pub struct OptimalAlpha {
 }
 
 /// The smallest α ≥ `all_points` at which the regularized shape has at most `k` regions
-/// (every point covered), by one union-find sweep over the triangles in filtration order.
+/// (every point covered): the shape at `all_points` labelled at once, then a union-find
+/// sweep over the later triangles in filtration order.
 ///
 /// ```
 /// use alphashade_core::{topology::optimal_alpha_for_components, AlphaShape, Mode};
@@ -298,11 +315,28 @@ pub struct OptimalAlpha {
 /// ```
 pub fn optimal_alpha_for_components(t: &Triangulation, f: &Filtration, k: usize) -> Option<Alpha> {
     let all_points = all_points_squared(f)?;
+    // No answer lies below `all_points`: start from the shape there, labelled at once (in
+    // parallel), and sweep on from it only while it has more than k regions.
+    let squared = f.triangle_squared();
+    let mut interior: Vec<bool> = squared.iter().map(|&v| v <= all_points).collect();
+    let (labels, mut regions) = crate::polygons::regions(t, &interior);
+    if (1..=k).contains(&regions) {
+        return Alpha::squared(all_points).ok();
+    }
+    // Each triangle's parent: its region's smallest triangle (`regions` numbers regions in
+    // that order), for the smallest-root union-find.
+    let mut first = vec![NONE; regions];
+    let mut parent: Vec<u32> = (0..labels.len() as u32).collect();
+    for (tri, &r) in labels.iter().enumerate() {
+        if r != NONE {
+            if first[r as usize] == NONE {
+                first[r as usize] = tri as u32;
+            }
+            parent[tri] = first[r as usize];
+        }
+    }
     let order = f.order();
-    let mut sets = DisjointSets::new(t.triangles().len());
-    let mut interior = vec![false; t.triangles().len()];
-    let mut regions = 0usize;
-    let mut i = 0;
+    let mut i = order.partition_point(|&(v, _)| v <= all_points);
     while i < order.len() {
         let value = order[i].0;
         // Add every simplex of this value before looking at the count.
@@ -315,7 +349,7 @@ pub fn optimal_alpha_for_components(t: &Triangulation, f: &Filtration, k: usize)
                         if other != NONE
                             && other != tri
                             && interior[other as usize]
-                            && sets.union(tri, other).is_some()
+                            && unite_smallest(&mut parent, 0, tri, other)
                         {
                             regions -= 1;
                         }
@@ -324,15 +358,15 @@ pub fn optimal_alpha_for_components(t: &Triangulation, f: &Filtration, k: usize)
             }
             i += 1;
         }
-        if value >= all_points && regions <= k && regions > 0 {
+        if regions <= k && regions > 0 {
             return Alpha::squared(value).ok();
         }
     }
     None
 }
 
-/// Persistence pairs and both optimal α values together: the two sweeps share nothing but
-/// the sorted order, so they run side by side (with the `parallel` feature).
+/// Persistence pairs and both optimal α values together: the sweeps share nothing but the
+/// sorted order, so they run side by side (with the `parallel` feature).
 ///
 /// ```
 /// use alphashade_core::{topology, AlphaShape};

@@ -138,6 +138,9 @@ struct AlphaJson {
     squared: f64,
 }
 
+/// The shape JSON as one struct: what [`write_json`] writes field by field (a test checks
+/// they agree byte for byte).
+#[cfg(test)]
 #[derive(Serialize)]
 struct ShapeJson<'a> {
     alpha: AlphaJson,
@@ -217,31 +220,148 @@ pub fn write_shape<W: Write + ?Sized>(
 /// assert!(json.contains(r#""area":1.0"#) && json.contains(r#""betti":[1,0]"#));
 /// ```
 pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
+    // The fields of `ShapeJson`, in its order, with the long lists formatted in parallel:
+    // byte for byte what serde_json writes for the struct (a test checks), at a fraction of
+    // the time for millions of triangles.
     let s = doc.shape;
-    let json = ShapeJson {
-        alpha: AlphaJson {
-            radius: s.alpha.radius_value(),
-            squared: s.alpha.squared_radius(),
-        },
-        mode: s.mode.name(),
-        backend: doc.backend,
-        adapter: doc.adapter,
-        input_points: doc.points.len(),
-        unique_points: doc.unique_points,
-        duplicates: doc.duplicates,
-        triangles: &s.triangles,
-        regular_edges: &s.regular_edges,
-        singular_edges: &s.singular_edges,
-        singular_vertices: &s.singular_vertices,
-        polygons: &s.polygons,
-        area: s.area,
-        perimeter: s.perimeter,
-        regions: s.regions,
-        holes: s.holes(),
-        betti: s.betti,
+    let alpha = AlphaJson {
+        radius: s.alpha.radius_value(),
+        squared: s.alpha.squared_radius(),
     };
-    serde_json::to_writer(&mut *out, &json)?;
+    let mut json = JsonObject::new(out)?;
+    json.field("alpha", &alpha)?;
+    json.field("mode", s.mode.name())?;
+    json.field("backend", doc.backend)?;
+    json.field("adapter", &doc.adapter)?;
+    json.field("input_points", &doc.points.len())?;
+    json.field("unique_points", &doc.unique_points)?;
+    json.array("duplicates", doc.duplicates)?;
+    json.array("triangles", &s.triangles)?;
+    json.array("regular_edges", &s.regular_edges)?;
+    json.array("singular_edges", &s.singular_edges)?;
+    json.array("singular_vertices", &s.singular_vertices)?;
+    json.array("polygons", &s.polygons)?;
+    json.field("area", &s.area)?;
+    json.field("perimeter", &s.perimeter)?;
+    json.field("regions", &s.regions)?;
+    json.field("holes", &s.holes())?;
+    json.field("betti", &s.betti)?;
+    json.end()?;
     out.write_all(b"\n")
+}
+
+/// A JSON object written field by field, compact, as serde_json writes a struct — with
+/// [`JsonObject::array`] formatting long lists on every core.
+///
+/// ```
+/// use alphashade_core::io::write::JsonObject;
+/// let mut out = Vec::new();
+/// let mut json = JsonObject::new(&mut out).unwrap();
+/// json.field("name", "spectrum").unwrap();
+/// json.array("values", &[0.5, 1.0, 2.5]).unwrap();
+/// json.end().unwrap();
+/// assert_eq!(String::from_utf8(out).unwrap(), r#"{"name":"spectrum","values":[0.5,1.0,2.5]}"#);
+/// ```
+pub struct JsonObject<'w, W: Write + ?Sized> {
+    out: &'w mut W,
+    first: bool,
+}
+
+impl<'w, W: Write + ?Sized> JsonObject<'w, W> {
+    /// Opens the object.
+    ///
+    /// ```
+    /// let mut out = Vec::new();
+    /// alphashade_core::io::write::JsonObject::new(&mut out).unwrap().end().unwrap();
+    /// assert_eq!(out, b"{}");
+    /// ```
+    pub fn new(out: &'w mut W) -> std::io::Result<Self> {
+        out.write_all(b"{")?;
+        Ok(JsonObject { out, first: true })
+    }
+
+    fn key(&mut self, name: &str) -> std::io::Result<()> {
+        if !self.first {
+            self.out.write_all(b",")?;
+        }
+        self.first = false;
+        serde_json::to_writer(&mut *self.out, name)?;
+        self.out.write_all(b":")
+    }
+
+    /// A field with any serializable value.
+    ///
+    /// ```
+    /// let mut out = Vec::new();
+    /// let mut json = alphashade_core::io::write::JsonObject::new(&mut out).unwrap();
+    /// json.field("betti", &[1, 0]).unwrap();
+    /// json.field("adapter", &None::<&str>).unwrap();
+    /// json.end().unwrap();
+    /// assert_eq!(out, br#"{"betti":[1,0],"adapter":null}"#);
+    /// ```
+    pub fn field<T: Serialize + ?Sized>(&mut self, name: &str, value: &T) -> std::io::Result<()> {
+        self.key(name)?;
+        serde_json::to_writer(&mut *self.out, value)?;
+        Ok(())
+    }
+
+    /// A field holding a list, its items formatted in blocks side by side (with the
+    /// `parallel` feature) and written in order: the same bytes as [`JsonObject::field`].
+    ///
+    /// ```
+    /// let values: Vec<f64> = (0..100_000).map(|i| i as f64 / 7.0).collect();
+    /// let (mut a, mut b) = (Vec::new(), Vec::new());
+    /// alphashade_core::io::write::JsonObject::new(&mut a).unwrap().array("v", &values).unwrap();
+    /// alphashade_core::io::write::JsonObject::new(&mut b).unwrap().field("v", &values).unwrap();
+    /// assert_eq!(a, b);
+    /// ```
+    pub fn array<T: Serialize + Sync>(&mut self, name: &str, items: &[T]) -> std::io::Result<()> {
+        self.key(name)?;
+        self.out.write_all(b"[")?;
+        // Blocks of items formatted at once; a few blocks per core in flight, so memory
+        // stays bounded whatever the list's length.
+        const BLOCK: usize = 1 << 13;
+        const IN_FLIGHT: usize = 16;
+        let format = |block: &[T]| -> std::io::Result<Vec<u8>> {
+            let mut text = Vec::with_capacity(block.len() * 16);
+            for (i, item) in block.iter().enumerate() {
+                if i > 0 {
+                    text.push(b',');
+                }
+                serde_json::to_writer(&mut text, item)?;
+            }
+            Ok(text)
+        };
+        for (k, group) in items.chunks(BLOCK * IN_FLIGHT).enumerate() {
+            #[cfg(feature = "parallel")]
+            let texts: Vec<std::io::Result<Vec<u8>>> = {
+                use rayon::prelude::*;
+                group.par_chunks(BLOCK).map(format).collect()
+            };
+            #[cfg(not(feature = "parallel"))]
+            let texts: Vec<std::io::Result<Vec<u8>>> = group.chunks(BLOCK).map(format).collect();
+            for (i, text) in texts.into_iter().enumerate() {
+                if k > 0 || i > 0 {
+                    self.out.write_all(b",")?;
+                }
+                self.out.write_all(&text?)?;
+            }
+        }
+        self.out.write_all(b"]")
+    }
+
+    /// Closes the object.
+    ///
+    /// ```
+    /// let mut out = Vec::new();
+    /// let mut json = alphashade_core::io::write::JsonObject::new(&mut out).unwrap();
+    /// json.field("a", &1).unwrap();
+    /// json.end().unwrap();
+    /// assert_eq!(out, br#"{"a":1}"#);
+    /// ```
+    pub fn end(self) -> std::io::Result<()> {
+        self.out.write_all(b"}")
+    }
 }
 
 fn ring_coords(ring: &[u32], points: &[[f64; 2]]) -> geo_types::LineString<f64> {
@@ -561,4 +681,61 @@ pub fn write_file_atomically(
         return Err(Error::io(path, e));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{generate, Alpha, AlphaShape, Mode};
+
+    /// `write_json` writes exactly what serde_json writes for the whole `ShapeJson` struct,
+    /// on shapes with duplicates, holes, singular simplices, and lists longer than the
+    /// blocks formatted in parallel.
+    #[test]
+    fn field_by_field_json_equals_the_struct() {
+        let mut points = generate::annulus(100_000, 0.3, 1.0, 5);
+        points.extend_from_within(..10);
+        let family = AlphaShape::new(&points).unwrap();
+        for (radius, mode) in [
+            (0.004, Mode::General),
+            (0.01, Mode::Regularized),
+            (1e-9, Mode::General),
+        ] {
+            let shape = family.at(Alpha::radius(radius).unwrap(), mode);
+            let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
+            let mut ours = Vec::new();
+            write_json(&doc, &mut ours).unwrap();
+            let s = doc.shape;
+            let reference = ShapeJson {
+                alpha: AlphaJson {
+                    radius: s.alpha.radius_value(),
+                    squared: s.alpha.squared_radius(),
+                },
+                mode: s.mode.name(),
+                backend: doc.backend,
+                adapter: doc.adapter,
+                input_points: doc.points.len(),
+                unique_points: doc.unique_points,
+                duplicates: doc.duplicates,
+                triangles: &s.triangles,
+                regular_edges: &s.regular_edges,
+                singular_edges: &s.singular_edges,
+                singular_vertices: &s.singular_vertices,
+                polygons: &s.polygons,
+                area: s.area,
+                perimeter: s.perimeter,
+                regions: s.regions,
+                holes: s.holes(),
+                betti: s.betti,
+            };
+            let mut theirs = serde_json::to_vec(&reference).unwrap();
+            theirs.push(b'\n');
+            assert!(
+                ours == theirs,
+                "radius {radius}: {} vs {} bytes",
+                ours.len(),
+                theirs.len()
+            );
+        }
+    }
 }
