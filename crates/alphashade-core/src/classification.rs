@@ -137,29 +137,32 @@ impl Classification {
     /// ```
     pub fn new(t: &Triangulation, f: &Filtration, alpha: Alpha, mode: Mode) -> Self {
         let r2 = finite_squared_radius(alpha);
-        let triangles: Vec<Class> = f
-            .triangle_squared()
-            .iter()
-            .map(|&v| classify_triangle(v, r2))
-            .collect();
-        let edges = t
-            .edge_triangles()
-            .iter()
-            .zip(f.edge_squared())
-            .map(|(sides, &v)| {
-                let interior = sides
-                    .iter()
-                    .filter(|&&s| s != NONE && triangles[s as usize] == Class::Interior)
-                    .count();
-                classify_edge(interior, v, r2, mode)
-            })
-            .collect();
-        let vertices = f
-            .vertex_first_triangle_squared()
-            .iter()
-            .zip(f.vertex_last_triangle_squared())
-            .map(|(&first, &last)| classify_vertex(first, last, r2, mode))
-            .collect();
+        // Three passes, each split over the cores: every item reads only its own values.
+        let triangle_squared = f.triangle_squared();
+        let triangles: Vec<Class> = crate::parallel::map_indices(triangle_squared.len(), |tri| {
+            classify_triangle(triangle_squared[tri], r2)
+        });
+        let (edge_triangles, edge_squared) = (t.edge_triangles(), f.edge_squared());
+        let (edges, vertices) = crate::parallel::join(
+            || {
+                crate::parallel::map_indices(edge_squared.len(), |e| {
+                    let interior = edge_triangles[e]
+                        .iter()
+                        .filter(|&&s| s != NONE && triangles[s as usize] == Class::Interior)
+                        .count();
+                    classify_edge(interior, edge_squared[e], r2, mode)
+                })
+            },
+            || {
+                let (first, last) = (
+                    f.vertex_first_triangle_squared(),
+                    f.vertex_last_triangle_squared(),
+                );
+                crate::parallel::map_indices(first.len(), |v| {
+                    classify_vertex(first[v], last[v], r2, mode)
+                })
+            },
+        );
         Classification {
             triangles,
             edges,

@@ -207,13 +207,7 @@ impl Filtration {
             );
             // Values are non-negative: their bit patterns sort like the numbers.
             let key = |&(v, s): &(f64, Simplex)| (v.to_bits(), s);
-            #[cfg(feature = "parallel")]
-            {
-                use rayon::slice::ParallelSliceMut;
-                order.par_sort_unstable_by_key(key);
-            }
-            #[cfg(not(feature = "parallel"))]
-            order.sort_unstable_by_key(key);
+            crate::parallel::sort_by_key(&mut order, key);
             order
         })
     }
@@ -355,13 +349,7 @@ pub fn triangle_value(t: &Triangulation, tri: u32) -> (f64, bool) {
 pub fn triangle_values(t: &Triangulation) -> Vec<(f64, bool)> {
     let one = |tri: u32| triangle_value(t, tri);
     let n = t.triangles().len() as u32;
-    #[cfg(feature = "parallel")]
-    {
-        use rayon::prelude::*;
-        (0..n).into_par_iter().with_min_len(4096).map(one).collect()
-    }
-    #[cfg(not(feature = "parallel"))]
-    (0..n).map(one).collect()
+    crate::parallel::map_indices(n as usize, |tri| one(tri as u32))
 }
 
 /// The value of edge `e`: `(|ab|/2)²` for a Gabriel edge, else the (smaller) value of the
@@ -413,17 +401,7 @@ pub fn edge_value(t: &Triangulation, triangle_squared: &[f64], e: usize) -> f64 
 /// ```
 pub fn edge_values(t: &Triangulation, triangle_squared: &[f64]) -> Vec<f64> {
     let one = |e: usize| edge_value(t, triangle_squared, e);
-    #[cfg(feature = "parallel")]
-    {
-        use rayon::prelude::*;
-        (0..t.edges().len())
-            .into_par_iter()
-            .with_min_len(4096)
-            .map(one)
-            .collect()
-    }
-    #[cfg(not(feature = "parallel"))]
-    (0..t.edges().len()).map(one).collect()
+    crate::parallel::map_indices(t.edges().len(), one)
 }
 
 /// Per vertex: the smallest and largest value of its triangles (∞ when it has none), the

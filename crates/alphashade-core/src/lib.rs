@@ -37,6 +37,7 @@ pub mod io;
 pub mod measure;
 pub mod mesh;
 pub mod mesh_options;
+mod parallel;
 pub mod polygons;
 pub mod query;
 pub mod shape;

@@ -82,21 +82,7 @@ pub fn regions(t: &Triangulation, interior: &[bool]) -> (Vec<u32>, usize) {
         }
         across
     };
-    #[cfg(feature = "parallel")]
-    let across: Vec<Vec<[u32; 2]>> = {
-        use rayon::prelude::*;
-        parent
-            .par_chunks_mut(RANGE)
-            .enumerate()
-            .map(unite_range)
-            .collect()
-    };
-    #[cfg(not(feature = "parallel"))]
-    let across: Vec<Vec<[u32; 2]>> = parent
-        .chunks_mut(RANGE)
-        .enumerate()
-        .map(unite_range)
-        .collect();
+    let across = crate::parallel::map_chunks_mut(&mut parent, RANGE, unite_range);
     for &[a, b] in across.iter().flatten() {
         unite_smallest(&mut parent, 0, a, b);
     }
@@ -295,16 +281,11 @@ pub fn polygons_by_region(
         rings
     };
     const CHUNK: usize = 1 << 14;
-    #[cfg(feature = "parallel")]
-    let mut traced: Vec<(u32, Vec<u32>)> = {
-        use rayon::prelude::*;
-        boundary
-            .par_chunks(CHUNK)
-            .flat_map_iter(trace_chunk)
-            .collect()
-    };
-    #[cfg(not(feature = "parallel"))]
-    let mut traced: Vec<(u32, Vec<u32>)> = boundary.chunks(CHUNK).flat_map(trace_chunk).collect();
+    let mut traced: Vec<(u32, Vec<u32>)> =
+        crate::parallel::map_chunks(boundary, CHUNK, trace_chunk)
+            .into_iter()
+            .flatten()
+            .collect();
     traced.sort_unstable_by_key(|r| r.0);
     traced.dedup_by_key(|r| r.0);
     let mut rings_of: Vec<Vec<Vec<u32>>> = vec![Vec::new(); regions];
@@ -320,26 +301,25 @@ pub fn polygons_by_region(
         }
         v
     };
-    let mut out: Vec<(Polygon, u32)> = rings_of
-        .iter()
+    // Regions side by side; the rings of a large region too (one region may hold most of
+    // the holes).
+    let assemble = |(region, rings): &(usize, Vec<Vec<u32>>)| -> (Polygon, u32) {
+        let outer = exterior_ring(&he, rings);
+        let mut holes: Vec<Vec<u32>> = if rings.len() > 1024 {
+            crate::parallel::map_each(rings, |r| as_indices(r))
+        } else {
+            rings.iter().map(|r| as_indices(r)).collect()
+        };
+        let exterior = holes.swap_remove(outer);
+        holes.sort_unstable();
+        (Polygon { exterior, holes }, *region as u32)
+    };
+    let nonempty: Vec<(usize, Vec<Vec<u32>>)> = rings_of
+        .into_iter()
         .enumerate()
         .filter(|(_, rings)| !rings.is_empty())
-        .map(|(region, rings)| {
-            let outer = exterior_ring(&he, rings);
-            let mut holes: Vec<Vec<u32>> = rings
-                .iter()
-                .enumerate()
-                .filter(|&(i, _)| i != outer)
-                .map(|(_, r)| as_indices(r))
-                .collect();
-            holes.sort_unstable();
-            let polygon = Polygon {
-                exterior: as_indices(&rings[outer]),
-                holes,
-            };
-            (polygon, region as u32)
-        })
         .collect();
+    let mut out: Vec<(Polygon, u32)> = crate::parallel::map_each(&nonempty, assemble);
     out.sort_unstable();
     let mut polygon_of_region = vec![NONE; regions];
     for (k, (_, region)) in out.iter().enumerate() {

@@ -5,6 +5,7 @@
 use crate::alpha::Alpha;
 use crate::classification::{Class, Classification, Mode};
 use crate::measure::CompensatedSum;
+use crate::parallel::join;
 use crate::polygons::{self, Polygon};
 use crate::topology;
 use crate::triangulation::{Triangulation, NONE};
@@ -57,20 +58,7 @@ const CHUNK: usize = 1 << 16;
 fn chunked<R: Send>(len: usize, f: impl Fn(std::ops::Range<usize>) -> R + Sync) -> Vec<R> {
     let chunks = len.div_ceil(CHUNK);
     let range = |i: usize| i * CHUNK..((i + 1) * CHUNK).min(len);
-    #[cfg(feature = "parallel")]
-    {
-        use rayon::prelude::*;
-        (0..chunks).into_par_iter().map(|i| f(range(i))).collect()
-    }
-    #[cfg(not(feature = "parallel"))]
-    (0..chunks).map(|i| f(range(i))).collect()
-}
-
-fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
-    #[cfg(feature = "parallel")]
-    return rayon::join(a, b);
-    #[cfg(not(feature = "parallel"))]
-    (a(), b())
+    crate::parallel::map_items((0..chunks).collect(), |i| f(range(i)))
 }
 
 #[derive(Default)]

@@ -4,6 +4,7 @@
 use crate::alpha::{covering_radius, Alpha};
 use crate::classification::{Class, Classification, Mode};
 use crate::filtration::{Filtration, Simplex};
+use crate::parallel::join;
 use crate::triangulation::{Triangulation, NONE};
 use crate::union_find::{unite_smallest, DisjointSets};
 
@@ -269,13 +270,6 @@ fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<Per
     out
 }
 
-fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
-    #[cfg(feature = "parallel")]
-    return rayon::join(a, b);
-    #[cfg(not(feature = "parallel"))]
-    (a(), b())
-}
-
 /// The automatic α values of the REGULARIZED shape (squared radii; `None` when the shape
 /// never qualifies, e.g. with fewer than 3 non-collinear points).
 ///
@@ -381,10 +375,7 @@ pub fn persistence_and_optimal(
     f: &Filtration,
 ) -> (Vec<PersistencePair>, OptimalAlpha) {
     f.order(); // sort once, before the two sweeps read it
-    #[cfg(feature = "parallel")]
-    return rayon::join(|| persistence(t, f), || optimal_alpha(t, f));
-    #[cfg(not(feature = "parallel"))]
-    (persistence(t, f), optimal_alpha(t, f))
+    join(|| persistence(t, f), || optimal_alpha(t, f))
 }
 
 /// Both optimal α values.

@@ -7,6 +7,7 @@
 use spade::{HasPosition, Point2};
 
 use crate::error::{Error, Result};
+use crate::parallel::{self, join};
 
 mod strips;
 
@@ -104,11 +105,9 @@ impl Triangulation {
         if points < 200_000 {
             return 1;
         }
-        #[cfg(feature = "parallel")]
-        let threads = rayon::current_num_threads();
-        #[cfg(not(feature = "parallel"))]
-        let threads = 1;
-        (2 * threads).max(points.div_ceil(1_250_000)).clamp(4, 64)
+        (2 * parallel::threads())
+            .max(points.div_ceil(1_250_000))
+            .clamp(4, 64)
     }
 
     fn build(points: &[[f64; 2]], strips: Option<usize>) -> Result<Self> {
@@ -295,7 +294,7 @@ impl Triangulation {
                 .find(|o| o[0] == from)
                 .map_or(NONE, |o| o[1])
         };
-        let twins: Vec<u32> = parallel_map(3 * triangles.len(), twin);
+        let twins: Vec<u32> = parallel::map_indices(3 * triangles.len(), twin);
         drop(outgoing);
         drop(start);
 
@@ -359,17 +358,13 @@ impl Triangulation {
         };
         let candidates: Vec<u32> = {
             let one = |e: usize| cocircular(self, e as u32).map(|_| e as u32);
-            #[cfg(feature = "parallel")]
-            {
-                use rayon::prelude::*;
-                (0..self.edges.len())
-                    .into_par_iter()
-                    .with_min_len(4096)
+            let len = self.edges.len();
+            parallel::map_items((0..len.div_ceil(4096)).collect(), |c| {
+                (c * 4096..len.min((c + 1) * 4096))
                     .filter_map(one)
-                    .collect()
-            }
-            #[cfg(not(feature = "parallel"))]
-            (0..self.edges.len()).filter_map(one).collect::<Vec<u32>>()
+                    .collect::<Vec<u32>>()
+            })
+            .concat()
         };
         let mut stack = candidates;
         let mut flipped = false;
@@ -400,14 +395,14 @@ impl Triangulation {
         let triangles = &self.triangles;
         let (tri_old, tri_new) = order_by(
             n,
-            &parallel_map(triangles.len(), |t| {
+            &parallel::map_indices(triangles.len(), |t| {
                 let (tri, k) = (triangles[t], rotated(&triangles[t]));
                 [tri[k], tri[(k + 1) % 3]]
             }),
         );
         let (triangles, triangle_edges) = join(
             || {
-                parallel_map(tri_old.len(), |new| {
+                parallel::map_indices(tri_old.len(), |new| {
                     let mut t = self.triangles[tri_old[new] as usize];
                     let k = rotated(&t);
                     t.rotate_left(k);
@@ -415,7 +410,7 @@ impl Triangulation {
                 })
             },
             || {
-                parallel_map(tri_old.len(), |new| {
+                parallel::map_indices(tri_old.len(), |new| {
                     let old = tri_old[new] as usize;
                     let mut e = self.triangle_edges[old];
                     e.rotate_left(rotated(&self.triangles[old]));
@@ -442,15 +437,15 @@ impl Triangulation {
         let edges = &self.edges;
         let (edge_old, edge_new) = order_by(
             self.vertices.len(),
-            &parallel_map(edges.len(), |e| {
+            &parallel::map_indices(edges.len(), |e| {
                 let [a, b] = edges[e];
                 [a.min(b), a.max(b)]
             }),
         );
         let (edges, edge_triangles) = join(
-            || parallel_map(edge_old.len(), |new| self.edges[edge_old[new] as usize]),
+            || parallel::map_indices(edge_old.len(), |new| self.edges[edge_old[new] as usize]),
             || {
-                parallel_map(edge_old.len(), |new| {
+                parallel::map_indices(edge_old.len(), |new| {
                     self.edge_triangles[edge_old[new] as usize]
                 })
             },
@@ -719,7 +714,7 @@ impl Triangulation {
     /// ```
     pub fn input_triangles(&self) -> &[[u32; 3]] {
         self.input_triangles.get_or_init(|| {
-            parallel_map(self.triangles.len(), |t| {
+            parallel::map_indices(self.triangles.len(), |t| {
                 let [a, b, c] = self.triangles[t].map(|v| self.vertex_input[v as usize]);
                 if a < b && a < c {
                     [a, b, c]
@@ -742,7 +737,7 @@ impl Triangulation {
     /// ```
     pub fn triangle_areas(&self) -> &[f64] {
         self.triangle_areas.get_or_init(|| {
-            parallel_map(self.triangles.len(), |t| {
+            parallel::map_indices(self.triangles.len(), |t| {
                 let [a, b, c] = self.triangle_points(t as u32);
                 0.5 * crate::geometry::orientation(a, b, c)
             })
@@ -787,12 +782,12 @@ fn spatial_order(
     }
     let span = (hi[0] - lo[0]).max(hi[1] - lo[1]);
     let scale = if span > 0.0 { 65535.0 / span } else { 0.0 };
-    let mut keyed: Vec<u64> = parallel_map(n, |v| {
+    let mut keyed: Vec<u64> = parallel::map_indices(n, |v| {
         let p = vertices[v];
         let q = |k: usize| (((p[k] - lo[k]) * scale) as u32).min(65535);
         (hilbert_index(q(0), q(1)) << 32) | v as u64
     });
-    sort_keys(&mut keyed);
+    parallel::sort_by_key(&mut keyed, |&k| k);
     let mut begin = 0;
     while begin < keyed.len() {
         let cell = keyed[begin] >> 32;
@@ -816,10 +811,10 @@ fn spatial_order(
     for new in 0..n {
         vertex_new[old_vertex(new)] = new as u32;
     }
-    let new_vertices = parallel_map(n, |new| vertices[old_vertex(new)]);
-    let new_input = parallel_map(n, |new| vertex_input[old_vertex(new)]);
+    let new_vertices = parallel::map_indices(n, |new| vertices[old_vertex(new)]);
+    let new_input = parallel::map_indices(n, |new| vertex_input[old_vertex(new)]);
     drop(keyed);
-    let renamed = parallel_map(triangles.len(), |t| {
+    let renamed = parallel::map_indices(triangles.len(), |t| {
         let t = triangles[t].map(|v| vertex_new[v as usize]);
         let k = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
         [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
@@ -827,9 +822,9 @@ fn spatial_order(
     drop(triangles);
     let (tri_old, _) = order_by(
         n,
-        &parallel_map(renamed.len(), |t| [renamed[t][0], renamed[t][1]]),
+        &parallel::map_indices(renamed.len(), |t| [renamed[t][0], renamed[t][1]]),
     );
-    let sorted = parallel_map(tri_old.len(), |new| renamed[tri_old[new] as usize]);
+    let sorted = parallel::map_indices(tri_old.len(), |new| renamed[tri_old[new] as usize]);
     (new_vertices, new_input, sorted)
 }
 
@@ -852,27 +847,6 @@ fn hilbert_index(mut x: u32, mut y: u32) -> u64 {
         s /= 2;
     }
     d
-}
-
-/// `f` over `0..len` (in parallel with the `parallel` feature), results in order.
-fn parallel_map<U: Send>(len: usize, f: impl Fn(usize) -> U + Sync + Send) -> Vec<U> {
-    #[cfg(feature = "parallel")]
-    {
-        use rayon::prelude::*;
-        (0..len).into_par_iter().with_min_len(4096).map(f).collect()
-    }
-    #[cfg(not(feature = "parallel"))]
-    (0..len).map(f).collect()
-}
-
-/// `a` and `b`, side by side with the `parallel` feature.
-fn join<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
-    #[cfg(feature = "parallel")]
-    {
-        rayon::join(a, b)
-    }
-    #[cfg(not(feature = "parallel"))]
-    (a(), b())
 }
 
 /// The order of items by `keys` (vertex ids `[first, second]`, distinct pairs), as
@@ -903,16 +877,6 @@ fn order_by(vertices: usize, keys: &[[u32; 2]]) -> (Vec<u32>, Vec<u32>) {
         new_of[old as usize] = new as u32;
     }
     (old_of, new_of)
-}
-
-fn sort_keys(keys: &mut [u64]) {
-    #[cfg(feature = "parallel")]
-    {
-        use rayon::slice::ParallelSliceMut;
-        keys.par_sort_unstable();
-    }
-    #[cfg(not(feature = "parallel"))]
-    keys.sort_unstable();
 }
 
 struct Quad {

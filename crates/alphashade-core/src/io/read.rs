@@ -150,66 +150,147 @@ fn shown(s: &str) -> String {
     out
 }
 
+/// Text is read in blocks of whole lines, a few blocks per core parsed side by side and
+/// joined in order, so memory stays bounded (the reader streams) while the number parsing
+/// — most of the reading time — uses every core. Errors name the first bad line of the
+/// file, as a line-by-line reader would.
 fn read_text<R: BufRead>(mut reader: R, source_name: &str) -> Result<Vec<[f64; 2]>> {
+    const BLOCK: usize = 4 << 20;
+    let in_flight = 2 * crate::parallel::threads();
     let mut points = Vec::new();
-    let mut buf = Vec::with_capacity(256);
-    let mut line_no = 0usize;
-    let mut seen_data = false;
-    loop {
-        buf.clear();
-        let n = reader
-            .read_until(b'\n', &mut buf)
-            .map_err(|e| Error::io(source_name, e))?;
-        if n == 0 {
-            break;
+    let mut lines_before = 0usize;
+    let mut seen_data = false; // a non-comment line: no header after it
+    let mut carry: Vec<u8> = Vec::new(); // a line cut by the end of a block
+    let mut done = false;
+    while !done {
+        // Up to `in_flight` blocks, each ending at a line end.
+        let mut blocks: Vec<Vec<u8>> = Vec::with_capacity(in_flight);
+        while blocks.len() < in_flight && !done {
+            let mut block = std::mem::take(&mut carry);
+            block.reserve(BLOCK);
+            let before = block.len();
+            (&mut reader)
+                .take(BLOCK as u64)
+                .read_to_end(&mut block)
+                .map_err(|e| Error::io(source_name, e))?;
+            if block.len() == before {
+                done = true;
+            } else if let Some(end) = block.iter().rposition(|&b| b == b'\n') {
+                carry = block.split_off(end + 1);
+            } else {
+                carry = std::mem::take(&mut block); // one line longer than a block
+                continue;
+            }
+            if !block.is_empty() {
+                blocks.push(block);
+            }
         }
-        line_no += 1;
-        let line = std::str::from_utf8(&buf).map_err(|_| {
-            parse_error(
-                source_name,
-                line_no,
-                "not UTF-8 text (is this a binary file?)",
-            )
-        })?;
+        if done && !carry.is_empty() {
+            blocks.push(std::mem::take(&mut carry));
+        }
+        for parsed in crate::parallel::map_each(&blocks, |b| parse_text_block(b)) {
+            let at = |line: usize| lines_before + line;
+            if let Some((line, header)) = &parsed.first_non_number {
+                // Only the file's first non-comment line may be a header.
+                if seen_data || !is_header(header) {
+                    return Err(parse_error(
+                        source_name,
+                        at(*line),
+                        format!("'{}' is not a pair of numbers", shown(header)),
+                    ));
+                }
+            }
+            if let Some((line, message)) = parsed.error {
+                return Err(match message {
+                    BlockError::Parse(message) => parse_error(source_name, at(line), message),
+                    BlockError::Coordinate(e) => e.at(source_name, at(line)),
+                });
+            }
+            seen_data |= parsed.first_data_line.is_some() || parsed.first_non_number.is_some();
+            points.extend_from_slice(&parsed.points);
+            lines_before += parsed.lines;
+        }
+    }
+    Ok(points)
+}
+
+/// One block of text lines, parsed.
+struct TextBlock {
+    points: Vec<[f64; 2]>,
+    lines: usize,
+    /// The block's first line with data, 1-based within the block.
+    first_data_line: Option<usize>,
+    /// The first line with fields that are not numbers, if it is the block's first
+    /// non-comment line (a header, if it is also the file's): its line and text.
+    first_non_number: Option<(usize, String)>,
+    /// The first error: its line and what.
+    error: Option<(usize, BlockError)>,
+}
+
+enum BlockError {
+    Parse(String),
+    Coordinate(crate::triangulation::CoordinateError),
+}
+
+fn parse_text_block(block: &[u8]) -> TextBlock {
+    let mut out = TextBlock {
+        points: Vec::with_capacity(block.len() / 24),
+        lines: 0,
+        first_data_line: None,
+        first_non_number: None,
+        error: None,
+    };
+    let mut non_comment_lines = 0usize;
+    for raw in block.split_inclusive(|&b| b == b'\n') {
+        out.lines += 1;
+        let line_no = out.lines;
+        let fail = |out: &mut TextBlock, e: BlockError| out.error = Some((line_no, e));
+        let Ok(line) = std::str::from_utf8(raw) else {
+            fail(
+                &mut out,
+                BlockError::Parse("not UTF-8 text (is this a binary file?)".into()),
+            );
+            break;
+        };
         let line = line.trim();
         if line.is_empty() || line.starts_with('#') {
             continue;
         }
+        non_comment_lines += 1;
         let mut fields = line
             .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
             .filter(|f| !f.is_empty());
-        let (fx, fy) = (fields.next(), fields.next());
-        let parsed = match (fx, fy) {
-            (Some(a), Some(b)) => (a.parse::<f64>(), b.parse::<f64>()),
-            _ => {
-                return Err(parse_error(
-                    source_name,
-                    line_no,
-                    format!(
-                        "expected two coordinates 'x y' or 'x,y', got '{}'",
-                        shown(line)
-                    ),
-                ))
-            }
+        let (Some(a), Some(b)) = (fields.next(), fields.next()) else {
+            let message = format!(
+                "expected two coordinates 'x y' or 'x,y', got '{}'",
+                shown(line)
+            );
+            fail(&mut out, BlockError::Parse(message));
+            break;
         };
-        match parsed {
+        match (a.parse::<f64>(), b.parse::<f64>()) {
             (Ok(x), Ok(y)) => {
-                seen_data = true;
-                points.push(checked(source_name, line_no, x, y)?);
+                let coordinate = check_coordinate(x).and_then(|_| check_coordinate(y));
+                if let Err(e) = coordinate {
+                    fail(&mut out, BlockError::Coordinate(e));
+                    break;
+                }
+                out.first_data_line.get_or_insert(line_no);
+                // +0.0: -0.0 and 0.0 are one position.
+                out.points.push([x + 0.0, y + 0.0]);
             }
-            _ if !seen_data && points.is_empty() && is_header(line) => {
-                seen_data = true; // a header: only the first non-comment line may be one
+            _ if non_comment_lines == 1 => {
+                // Maybe the file's header: the caller decides, knowing what came before.
+                out.first_non_number = Some((line_no, line.to_string()));
             }
             _ => {
-                return Err(parse_error(
-                    source_name,
-                    line_no,
-                    format!("'{}' is not a pair of numbers", shown(line)),
-                ))
+                let message = format!("'{}' is not a pair of numbers", shown(line));
+                fail(&mut out, BlockError::Parse(message));
+                break;
             }
         }
     }
-    Ok(points)
+    out
 }
 
 /// A header names its columns: no field of it parses as a number.
@@ -471,6 +552,36 @@ mod tests {
         assert_eq!(text("x y z\n1 2 3\n").unwrap(), vec![[1.0, 2.0]]);
         assert_eq!(text("# c\n\n -0 0\n").unwrap(), vec![[0.0, 0.0]]);
         assert!(text("-0 0\n").unwrap()[0][0].is_sign_positive());
+    }
+
+    /// Files longer than a block: lines cut at block ends, errors and headers located in
+    /// the file, not the block.
+    #[test]
+    fn text_in_many_blocks() {
+        let lines = 700_000; // ~10 MB: three blocks
+        let mut body = String::from("# made by a test\nx,y\n");
+        for i in 0..lines {
+            body.push_str(&format!("{} {}\n", i, i as f64 * 0.5));
+        }
+        let all = text(&body).unwrap();
+        assert_eq!(all.len(), lines);
+        assert!(all.iter().enumerate().all(|(i, p)| *p == [i as f64, i as f64 * 0.5]));
+        // No final newline.
+        assert_eq!(text(body.trim_end()).unwrap().len(), lines);
+        // An error deep in a later block names its line in the file.
+        let bad = body.replacen("600000 300000\n", "600000 three\n", 1);
+        let e = text(&bad).unwrap_err().to_string();
+        assert_eq!(e, "t:600003: '600000 three' is not a pair of numbers", "{e}");
+        // A header is only a header first.
+        let late = body.replacen("500000 250000\n", "x,y\n", 1);
+        assert_eq!(text(&late).unwrap_err().to_string(), "t:500003: 'x,y' is not a pair of numbers");
+        // The first error in the file wins over a later one in another block.
+        let two = bad.replacen("10 5\n", "10 nan\n", 1);
+        let e = text(&two).unwrap_err().to_string();
+        assert!(e.starts_with("t:13:"), "{e}");
+        // A line longer than a block.
+        let long = format!("{}\n0 0\n", "9".repeat(5 << 20));
+        assert!(text(&long).unwrap_err().to_string().starts_with("t:1:"));
     }
 
     #[test]

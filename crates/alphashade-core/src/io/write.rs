@@ -333,13 +333,7 @@ impl<'w, W: Write + ?Sized> JsonObject<'w, W> {
             Ok(text)
         };
         for (k, group) in items.chunks(BLOCK * IN_FLIGHT).enumerate() {
-            #[cfg(feature = "parallel")]
-            let texts: Vec<std::io::Result<Vec<u8>>> = {
-                use rayon::prelude::*;
-                group.par_chunks(BLOCK).map(format).collect()
-            };
-            #[cfg(not(feature = "parallel"))]
-            let texts: Vec<std::io::Result<Vec<u8>>> = group.chunks(BLOCK).map(format).collect();
+            let texts = crate::parallel::map_chunks(group, BLOCK, format);
             for (i, text) in texts.into_iter().enumerate() {
                 if k > 0 || i > 0 {
                     self.out.write_all(b",")?;

@@ -218,7 +218,7 @@ pub(super) fn in_strips(input: Vec<InputVertex>, strips: usize) -> Result<Raw, S
         .collect();
     let jobs: Vec<(Vec<InputVertex>, (f64, f64))> = pieces.into_iter().zip(ranges).collect();
     let strips: Vec<Strip> =
-        map_in_parallel(jobs, |(points, range)| triangulate_strip(points, range))
+        crate::parallel::map_items(jobs, |(points, range)| triangulate_strip(points, range))
             .into_iter()
             .collect::<Result<_, String>>()
             .map_err(StitchFailure)?;
@@ -315,17 +315,6 @@ pub(super) fn in_strips(input: Vec<InputVertex>, strips: usize) -> Result<Raw, S
         vertex_input,
         triangles,
     })
-}
-
-/// `f` over `items`, in parallel with the `parallel` feature, results in order.
-fn map_in_parallel<T: Send, U: Send>(items: Vec<T>, f: impl Fn(T) -> U + Sync + Send) -> Vec<U> {
-    #[cfg(feature = "parallel")]
-    {
-        use rayon::prelude::*;
-        items.into_par_iter().map(f).collect()
-    }
-    #[cfg(not(feature = "parallel"))]
-    items.into_iter().map(f).collect()
 }
 
 #[cfg(test)]

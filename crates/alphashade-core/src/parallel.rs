@@ -1,0 +1,99 @@
+//! Both cores where a stage splits: thin wrappers over rayon with the `parallel` feature,
+//! plain sequential loops without it. Every result is in input order, so a stage gives the
+//! same answer whatever the number of threads.
+
+/// `a` and `b`, side by side.
+pub(crate) fn join<A: Send, B: Send>(
+    a: impl FnOnce() -> A + Send,
+    b: impl FnOnce() -> B + Send,
+) -> (A, B) {
+    #[cfg(feature = "parallel")]
+    return rayon::join(a, b);
+    #[cfg(not(feature = "parallel"))]
+    (a(), b())
+}
+
+/// The number of threads stages split over.
+pub(crate) fn threads() -> usize {
+    #[cfg(feature = "parallel")]
+    return rayon::current_num_threads();
+    #[cfg(not(feature = "parallel"))]
+    1
+}
+
+/// `f` over `0..len`, results in order (work handed out in runs of at least 4096).
+pub(crate) fn map_indices<U: Send>(len: usize, f: impl Fn(usize) -> U + Sync + Send) -> Vec<U> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        (0..len).into_par_iter().with_min_len(4096).map(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    (0..len).map(f).collect()
+}
+
+/// `f` over `items` (each a large piece of work), results in order.
+pub(crate) fn map_items<T: Send, U: Send>(
+    items: Vec<T>,
+    f: impl Fn(T) -> U + Sync + Send,
+) -> Vec<U> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        items.into_par_iter().map(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    items.into_iter().map(f).collect()
+}
+
+/// `f` over `&items[..]` (each a piece of work of its own size), results in order.
+pub(crate) fn map_each<T: Sync, U: Send>(items: &[T], f: impl Fn(&T) -> U + Sync + Send) -> Vec<U> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        items.par_iter().map(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    items.iter().map(f).collect()
+}
+
+/// `f` over consecutive chunks of `items` (the last may be shorter), results in order.
+pub(crate) fn map_chunks<T: Sync, U: Send>(
+    items: &[T],
+    chunk: usize,
+    f: impl Fn(&[T]) -> U + Sync + Send,
+) -> Vec<U> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        items.par_chunks(chunk).map(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    items.chunks(chunk).map(f).collect()
+}
+
+/// `f` over consecutive mutable chunks of `items` with their index, results in order.
+pub(crate) fn map_chunks_mut<T: Send, U: Send>(
+    items: &mut [T],
+    chunk: usize,
+    f: impl Fn((usize, &mut [T])) -> U + Sync + Send,
+) -> Vec<U> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        items.par_chunks_mut(chunk).enumerate().map(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    items.chunks_mut(chunk).enumerate().map(f).collect()
+}
+
+/// Sorts `items` by `key` (unstable).
+pub(crate) fn sort_by_key<T: Send, K: Ord>(items: &mut [T], key: impl Fn(&T) -> K + Sync + Send) {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::slice::ParallelSliceMut;
+        items.par_sort_unstable_by_key(key);
+    }
+    #[cfg(not(feature = "parallel"))]
+    items.sort_unstable_by_key(key);
+}
