@@ -103,32 +103,40 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
         });
     }
     let values = f.spectrum(args.mode);
-    let (pairs, optimal) = topology::persistence_and_optimal(t, f);
     let adapter = family.adapter();
-    let persistence: Vec<PairDocument> = pairs
-        .iter()
-        .map(|p| PairDocument {
-            dim: p.dimension,
-            birth: p.birth,
-            death: p.death,
-        })
-        .collect();
-    let optimal = OptimalDocument {
-        one_region: optimal.one_region.map(|a| a.radius_value()),
-        all_points: optimal.all_points.map(|a| a.radius_value()),
-    };
     // The CLI.md document, field by field: millions of values and pairs, formatted on
-    // every core, no intermediate JSON tree.
+    // every core, no intermediate JSON tree. The values go out while the persistence
+    // sweeps run (they leave a core idle part of the time).
     emit(&args.output, &args.input.input, |w| {
-        let mut json = JsonObject::new(&mut *w)?;
-        json.field("mode", args.mode.name())?;
-        json.field("backend", family.backend())?;
-        json.field("adapter", &adapter.as_deref())?;
-        json.array("values", &values)?;
-        json.array("persistence", &persistence)?;
-        json.field("optimal", &optimal)?;
-        json.end()?;
-        w.write_all(b"\n")
+        std::thread::scope(|scope| {
+            let sweeps = scope.spawn(|| topology::persistence_and_optimal(t, f));
+            let mut json = JsonObject::new(&mut *w)?;
+            json.field("mode", args.mode.name())?;
+            json.field("backend", family.backend())?;
+            json.field("adapter", &adapter.as_deref())?;
+            json.array("values", &values)?;
+            let (pairs, optimal) = sweeps
+                .join()
+                .map_err(|_| std::io::Error::other("the persistence sweep failed"))?;
+            let persistence: Vec<PairDocument> = pairs
+                .iter()
+                .map(|p| PairDocument {
+                    dim: p.dimension,
+                    birth: p.birth,
+                    death: p.death,
+                })
+                .collect();
+            json.array("persistence", &persistence)?;
+            json.field(
+                "optimal",
+                &OptimalDocument {
+                    one_region: optimal.one_region.map(|a| a.radius_value()),
+                    all_points: optimal.all_points.map(|a| a.radius_value()),
+                },
+            )?;
+            json.end()?;
+            w.write_all(b"\n")
+        })
     })
 }
 

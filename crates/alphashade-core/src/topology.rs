@@ -213,16 +213,21 @@ pub fn persistence(t: &Triangulation, f: &Filtration) -> Vec<PersistencePair> {
 fn components(t: &Triangulation, order: &[(f64, Simplex)]) -> Vec<PersistencePair> {
     let mut out = Vec::with_capacity(t.unique_points());
     let mut vertices = DisjointSets::new(t.unique_points());
-    for &(value, s) in order {
-        if let Simplex::Edge(e) = s {
-            let [a, b] = t.edges()[e as usize];
-            if vertices.union(a, b).is_some() && value > 0.0 {
-                out.push(PersistencePair {
-                    dimension: 0,
-                    birth: 0.0,
-                    death: Some(covering_radius(value)),
-                });
-            }
+    // The edges' ends gathered first (see `holes`).
+    let ends: Vec<(f64, [u32; 2])> = order
+        .iter()
+        .filter_map(|&(value, s)| match s {
+            Simplex::Edge(e) => Some((value, t.edges()[e as usize])),
+            Simplex::Triangle(_) => None,
+        })
+        .collect();
+    for (value, [a, b]) in ends {
+        if vertices.union(a, b).is_some() && value > 0.0 {
+            out.push(PersistencePair {
+                dimension: 0,
+                birth: 0.0,
+                death: Some(covering_radius(value)),
+            });
         }
     }
     let components = (0..t.unique_points() as u32)
@@ -238,27 +243,41 @@ fn components(t: &Triangulation, order: &[(f64, Simplex)]) -> Vec<PersistencePai
 
 /// The H1 pairs: the backward sweep over the edges, on the dual (see [`persistence`]).
 fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<PersistencePair> {
-    // Dual union-find: nodes are the triangles plus the outer face (index T). The root of a
-    // dual set is its oldest member in reverse time (largest value; the outer face oldest).
+    // Dual union-find: nodes are the triangles plus the outer face (index T). Each dual set
+    // knows its eldest member in reverse time (largest value, then id; the outer face is the
+    // eldest of all); sets are linked by size, so the trees stay shallow.
     let mut out = Vec::new();
     let outer = t.triangles().len() as u32;
     let mut dual = DisjointSets::new(t.triangles().len() + 1);
     let mut top = f.triangle_squared().to_vec();
     top.push(f64::INFINITY);
-    for &(value, s) in order.iter().rev() {
-        let Simplex::Edge(e) = s else { continue };
-        let [a, b] = t.edge_triangles()[e as usize].map(|x| if x == NONE { outer } else { x });
+    let mut eldest: Vec<u32> = (0..=outer).collect(); // by root
+    // The edges' sides gathered first, in sweep order: independent loads the processor
+    // overlaps, where the union-find's own loads wait on each other.
+    let sides: Vec<(f64, [u32; 2])> = order
+        .iter()
+        .rev()
+        .filter_map(|&(value, s)| match s {
+            Simplex::Edge(e) => Some((value, t.edge_triangles()[e as usize])),
+            Simplex::Triangle(_) => None,
+        })
+        .collect();
+    for (value, sides) in sides {
+        let [a, b] = sides.map(|x| if x == NONE { outer } else { x });
         let (ra, rb) = (dual.find(a), dual.find(b));
         if ra == rb {
             continue; // an edge of the minimum spanning tree: it merged vertex components
         }
-        let (elder, younger) = if (top[ra as usize], ra) >= (top[rb as usize], rb) {
-            (ra, rb)
+        let (ea, eb) = (eldest[ra as usize], eldest[rb as usize]);
+        let (elder, younger) = if (top[ea as usize], ea) >= (top[eb as usize], eb) {
+            (ea, eb)
         } else {
-            (rb, ra)
+            (eb, ea)
         };
         let death = top[younger as usize];
-        dual.attach(elder, younger);
+        if let Some(root) = dual.union(ra, rb) {
+            eldest[root as usize] = elder;
+        }
         if death > value && death.is_finite() {
             out.push(PersistencePair {
                 dimension: 1,
