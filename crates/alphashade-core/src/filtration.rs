@@ -205,9 +205,21 @@ impl Filtration {
                     .enumerate()
                     .map(|(t, &v)| (v, Simplex::Triangle(t as u32))),
             );
-            // Values are non-negative: their bit patterns sort like the numbers.
-            let key = |&(v, s): &(f64, Simplex)| (v.to_bits(), s);
-            crate::parallel::sort_by_key(&mut order, key);
+            // Values are non-negative: their bit patterns sort like the numbers. Sorted by
+            // value alone (one integer compare), then the rare runs of equal values by
+            // simplex.
+            crate::parallel::sort_by_key(&mut order, |&(v, _)| v.to_bits());
+            let mut begin = 0;
+            while begin < order.len() {
+                let mut end = begin + 1;
+                while end < order.len() && order[end].0 == order[begin].0 {
+                    end += 1;
+                }
+                if end - begin > 1 {
+                    order[begin..end].sort_unstable_by_key(|&(_, s)| s);
+                }
+                begin = end;
+            }
             order
         })
     }
