@@ -251,7 +251,8 @@ fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<Per
     let mut dual = DisjointSets::new(t.triangles().len() + 1);
     let mut top = f.triangle_squared().to_vec();
     top.push(f64::INFINITY);
-    let mut eldest: Vec<u32> = (0..=outer).collect(); // by root
+    // The eldest member of each set, by root.
+    let mut eldest: Vec<u32> = (0..=outer).collect();
     // The edges' sides gathered first, in sweep order: independent loads the processor
     // overlaps, where the union-find's own loads wait on each other.
     let sides: Vec<(f64, [u32; 2])> = order

@@ -565,16 +565,25 @@ mod tests {
         }
         let all = text(&body).unwrap();
         assert_eq!(all.len(), lines);
-        assert!(all.iter().enumerate().all(|(i, p)| *p == [i as f64, i as f64 * 0.5]));
+        assert!(all
+            .iter()
+            .enumerate()
+            .all(|(i, p)| *p == [i as f64, i as f64 * 0.5]));
         // No final newline.
         assert_eq!(text(body.trim_end()).unwrap().len(), lines);
         // An error deep in a later block names its line in the file.
         let bad = body.replacen("600000 300000\n", "600000 three\n", 1);
         let e = text(&bad).unwrap_err().to_string();
-        assert_eq!(e, "t:600003: '600000 three' is not a pair of numbers", "{e}");
+        assert_eq!(
+            e, "t:600003: '600000 three' is not a pair of numbers",
+            "{e}"
+        );
         // A header is only a header first.
         let late = body.replacen("500000 250000\n", "x,y\n", 1);
-        assert_eq!(text(&late).unwrap_err().to_string(), "t:500003: 'x,y' is not a pair of numbers");
+        assert_eq!(
+            text(&late).unwrap_err().to_string(),
+            "t:500003: 'x,y' is not a pair of numbers"
+        );
         // The first error in the file wins over a later one in another block.
         let two = bad.replacen("10 5\n", "10 nan\n", 1);
         let e = text(&two).unwrap_err().to_string();
