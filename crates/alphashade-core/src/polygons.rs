@@ -311,7 +311,7 @@ pub fn polygons_by_region(
             rings.iter().map(|r| as_indices(r)).collect()
         };
         let exterior = holes.swap_remove(outer);
-        holes.sort_unstable();
+        sort_by_ring(&mut holes, |h| h);
         (Polygon { exterior, holes }, *region as u32)
     };
     let nonempty: Vec<(usize, Vec<Vec<u32>>)> = rings_of
@@ -320,12 +320,37 @@ pub fn polygons_by_region(
         .filter(|(_, rings)| !rings.is_empty())
         .collect();
     let mut out: Vec<(Polygon, u32)> = crate::parallel::map_each(&nonempty, assemble);
-    out.sort_unstable();
+    sort_by_ring(&mut out, |(p, _)| &p.exterior);
     let mut polygon_of_region = vec![NONE; regions];
     for (k, (_, region)) in out.iter().enumerate() {
         polygon_of_region[*region as usize] = k as u32;
     }
     (out.into_iter().map(|(p, _)| p).collect(), polygon_of_region)
+}
+
+/// Sorts `items` in their `Ord` order, which starts with the ring `ring` gives: by the
+/// ring's first two indices (kept beside the items, so most comparisons read no ring), and
+/// by the whole items only where those tie. Tens of thousands of holes in one region made
+/// the plain sort — a pointer chase per comparison — a large part of a new α.
+fn sort_by_ring<T: Ord>(items: &mut Vec<T>, ring: impl Fn(&T) -> &Vec<u32>) {
+    let start = |r: &Vec<u32>| {
+        (u64::from(r.first().copied().unwrap_or(0)) << 32)
+            | u64::from(r.get(1).copied().unwrap_or(0))
+    };
+    let mut keyed: Vec<(u64, u32)> = items
+        .iter()
+        .enumerate()
+        .map(|(i, item)| (start(ring(item)), i as u32))
+        .collect();
+    keyed.sort_unstable_by(|a, b| {
+        a.0.cmp(&b.0)
+            .then_with(|| items[a.1 as usize].cmp(&items[b.1 as usize]))
+    });
+    let mut slots: Vec<Option<T>> = std::mem::take(items).into_iter().map(Some).collect();
+    *items = keyed
+        .iter()
+        .filter_map(|&(_, i)| slots[i as usize].take())
+        .collect();
 }
 
 /// Which of a region's rings is its exterior: the one leaving the region's lexicographically

@@ -236,9 +236,9 @@ pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> st
     json.field("input_points", &doc.points.len())?;
     json.field("unique_points", &doc.unique_points)?;
     json.array("duplicates", doc.duplicates)?;
-    json.array("triangles", &s.triangles)?;
-    json.array("regular_edges", &s.regular_edges)?;
-    json.array("singular_edges", &s.singular_edges)?;
+    json.index_array("triangles", &s.triangles)?;
+    json.index_array("regular_edges", &s.regular_edges)?;
+    json.index_array("singular_edges", &s.singular_edges)?;
     json.array("singular_vertices", &s.singular_vertices)?;
     json.array("polygons", &s.polygons)?;
     json.field("area", &s.area)?;
@@ -316,24 +316,65 @@ impl<'w, W: Write + ?Sized> JsonObject<'w, W> {
     /// assert_eq!(a, b);
     /// ```
     pub fn array<T: Serialize + Sync>(&mut self, name: &str, items: &[T]) -> std::io::Result<()> {
+        self.blocks(name, items, |text, item| {
+            serde_json::to_writer(text, item).map_err(std::io::Error::from)
+        })
+    }
+
+    /// [`JsonObject::array`] for lists of index tuples (triangles, edges), the longest lists
+    /// of a shape, written digit by digit rather than through serde: the same bytes.
+    ///
+    /// ```
+    /// let triangles: Vec<[u32; 3]> = (0..50_000).map(|i| [i, i + 1, 4_000_000_000]).collect();
+    /// let (mut a, mut b) = (Vec::new(), Vec::new());
+    /// alphashade_core::io::write::JsonObject::new(&mut a).unwrap().index_array("t", &triangles).unwrap();
+    /// alphashade_core::io::write::JsonObject::new(&mut b).unwrap().field("t", &triangles).unwrap();
+    /// assert_eq!(a, b);
+    /// ```
+    pub fn index_array<const N: usize>(
+        &mut self,
+        name: &str,
+        items: &[[u32; N]],
+    ) -> std::io::Result<()> {
+        self.blocks(name, items, |text, item| {
+            let mut digits = itoa::Buffer::new();
+            text.push(b'[');
+            for (k, &i) in item.iter().enumerate() {
+                if k > 0 {
+                    text.push(b',');
+                }
+                text.extend_from_slice(digits.format(i).as_bytes());
+            }
+            text.push(b']');
+            Ok(())
+        })
+    }
+
+    /// A list field, its items formatted by `format` in blocks side by side (with the
+    /// `parallel` feature) and written in order. A few blocks per core are in flight, so
+    /// memory stays bounded whatever the list's length.
+    fn blocks<T: Sync>(
+        &mut self,
+        name: &str,
+        items: &[T],
+        format: impl Fn(&mut Vec<u8>, &T) -> std::io::Result<()> + Sync + Send,
+    ) -> std::io::Result<()> {
         self.key(name)?;
         self.out.write_all(b"[")?;
-        // Blocks of items formatted at once; a few blocks per core in flight, so memory
-        // stays bounded whatever the list's length.
         const BLOCK: usize = 1 << 13;
         const IN_FLIGHT: usize = 16;
-        let format = |block: &[T]| -> std::io::Result<Vec<u8>> {
-            let mut text = Vec::with_capacity(block.len() * 16);
+        let block_text = |block: &[T]| -> std::io::Result<Vec<u8>> {
+            let mut text = Vec::with_capacity(block.len() * 32);
             for (i, item) in block.iter().enumerate() {
                 if i > 0 {
                     text.push(b',');
                 }
-                serde_json::to_writer(&mut text, item)?;
+                format(&mut text, item)?;
             }
             Ok(text)
         };
         for (k, group) in items.chunks(BLOCK * IN_FLIGHT).enumerate() {
-            let texts = crate::parallel::map_chunks(group, BLOCK, format);
+            let texts = crate::parallel::map_chunks(group, BLOCK, block_text);
             for (i, text) in texts.into_iter().enumerate() {
                 if k > 0 || i > 0 {
                     self.out.write_all(b",")?;
@@ -664,7 +705,7 @@ pub fn write_file_atomically(
     let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
     let result = (|| -> std::io::Result<()> {
         let file = std::fs::File::create(&tmp)?;
-        let mut w = std::io::BufWriter::with_capacity(1 << 20, file);
+        let mut w = std::io::BufWriter::with_capacity(1 << 16, file);
         write(&mut w)?;
         let file = w.into_inner().map_err(|e| e.into_error())?;
         file.sync_all()?;
