@@ -106,6 +106,21 @@ fn degenerate_strips() {
         .map(|i| [(i % 5) as f64 * 10.0, ((i * 7919) % 3000) as f64 * 0.01])
         .collect();
     assert_strips_agree("five vertical lines", &lines, &[2, 5, 12]);
+    // Strips that are one vertical line with repeated points (found by a random search:
+    // the line's copies reached the seam twice), and a grid of repeated points whose
+    // strips are single columns.
+    let repeated_lines: Vec<[f64; 2]> = (0..1855)
+        .map(|i| [(i % 7) as f64 * 3.0, ((i * 7919) % 400) as f64 * 0.01])
+        .collect();
+    assert_strips_agree(
+        "vertical lines with repeats",
+        &repeated_lines,
+        &[2, 5, 9, 17],
+    );
+    let repeated_grid: Vec<[f64; 2]> = (0..2000)
+        .map(|i| [((i * 13) % 20) as f64, ((i * 7) % 20) as f64])
+        .collect();
+    assert_strips_agree("grid with repeats", &repeated_grid, &[2, 9, 17, 40]);
     // Duplicates on both sides of where the cuts fall, and -0.0 beside 0.0.
     let mut copies = generate::uniform(4000, 8);
     copies.extend_from_within(..2000);

@@ -96,7 +96,18 @@ struct Strip {
 
 fn triangulate_strip(points: Vec<InputVertex>, x_range: (f64, f64)) -> Result<Strip, String> {
     if points.len() < 3 || all_collinear(&points) {
-        // No triangles (and spade's bulk load is slow on a line): all of it is seam.
+        // No triangles (and spade's bulk load is slow on a line): all of it is seam, one
+        // vertex per position as a bulk load would keep (which input index stays does not
+        // matter: duplicates get their group's smallest afterwards).
+        let mut points = points;
+        let key = |v: &InputVertex| {
+            (
+                (v.position.x + 0.0).to_bits(),
+                (v.position.y + 0.0).to_bits(),
+            )
+        };
+        points.sort_unstable_by_key(key);
+        points.dedup_by_key(|v| key(v));
         return Ok(Strip {
             in_seam: vec![true; points.len()],
             vertices: points,
