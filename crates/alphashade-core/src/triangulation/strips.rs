@@ -26,10 +26,7 @@
 //! moves work to the seam.
 
 use spade::handles::FixedVertexHandle;
-use spade::{
-    ConstrainedDelaunayTriangulation, DelaunayTriangulation, HasPosition, Point2,
-    Triangulation as _,
-};
+use spade::{ConstrainedDelaunayTriangulation, DelaunayTriangulation, Point2, Triangulation as _};
 
 use super::{InputVertex, NONE};
 
@@ -194,20 +191,6 @@ fn all_collinear(points: &[InputVertex]) -> bool {
         .all(|v| robust::orient2d(c(p0), c(p1), c(v.position)) == 0.0)
 }
 
-/// A seam vertex: its position and its id in the whole triangulation.
-#[derive(Clone, Copy)]
-struct SeamVertex {
-    position: Point2<f64>,
-    global: u32,
-}
-
-impl HasPosition for SeamVertex {
-    type Scalar = f64;
-    fn position(&self) -> Point2<f64> {
-        self.position
-    }
-}
-
 /// Triangulates `input` in `strips` strips and stitches them.
 pub(super) fn in_strips(input: Vec<InputVertex>, strips: usize) -> Result<Raw, StitchFailure> {
     let cuts = cuts(&input, strips);
@@ -251,9 +234,10 @@ pub(super) fn in_strips(input: Vec<InputVertex>, strips: usize) -> Result<Raw, S
             vertices.push([v.position.x, v.position.y]);
             vertex_input.push(v.input);
             if s.in_seam[local] {
-                seam.push(SeamVertex {
+                // A seam vertex carries its id in the whole triangulation.
+                seam.push(InputVertex {
                     position: v.position,
-                    global: offset + local as u32,
+                    input: offset + local as u32,
                 });
             }
         }
@@ -265,7 +249,7 @@ pub(super) fn in_strips(input: Vec<InputVertex>, strips: usize) -> Result<Raw, S
     // Seam-local ids of the border's ends.
     let mut seam_id = vec![NONE; total as usize];
     for (i, v) in seam.iter().enumerate() {
-        seam_id[v.global as usize] = i as u32;
+        seam_id[v.input as usize] = i as u32;
     }
     let constraints: Vec<[usize; 2]> = border
         .iter()
@@ -273,7 +257,7 @@ pub(super) fn in_strips(input: Vec<InputVertex>, strips: usize) -> Result<Raw, S
         .collect();
     let seam_len = seam.len();
     let mut conflicts = 0usize;
-    let cdt: ConstrainedDelaunayTriangulation<SeamVertex> =
+    let cdt: ConstrainedDelaunayTriangulation<InputVertex> =
         ConstrainedDelaunayTriangulation::try_bulk_load_cdt(seam, constraints, |_| conflicts += 1)
             .map_err(|e| StitchFailure(format!("seam: {e:?}")))?;
     if conflicts > 0 || cdt.num_vertices() != seam_len {
@@ -318,7 +302,7 @@ pub(super) fn in_strips(input: Vec<InputVertex>, strips: usize) -> Result<Raw, S
     }
     for f in cdt.inner_faces() {
         if taken[f.fix().index()] {
-            triangles.push(f.vertices().map(|v| v.data().global));
+            triangles.push(f.vertices().map(|v| v.data().input));
         }
     }
     Ok(Raw {
