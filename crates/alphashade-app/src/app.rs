@@ -1,22 +1,38 @@
-//! The window: a canvas with the shape, a side panel with α, the mode, the measures and
-//! the Betti curves, and the commands (open, examples, automatic α, export).
+//! The window: a canvas with the shape, a side panel with α, the mode, the measures, the
+//! Betti curves and the persistence diagram, and the commands (open, examples, automatic α,
+//! export).
 //!
-//! This first version classifies on the CPU and draws with egui's painter; drawing straight
-//! from the GPU buffers through a wgpu paint callback is the next step (see the app issue).
+//! With eframe's wgpu device the canvas is drawn straight from the GPU buffers (see
+//! [`crate::gpu_canvas`]): moving the slider records one classification pass and a draw.
+//! Without one (or if the upload failed) the CPU classifies and egui's painter draws; the
+//! panel says which.
 
 use std::path::PathBuf;
-use std::sync::mpsc::Receiver;
+use std::sync::mpsc::{channel, Receiver, TryRecvError};
+use std::sync::Arc;
 
+use alphashade::gpu::GpuContext;
 use alphashade::io::write::{write_file_atomically, write_shape, OutputFormat, ShapeDocument};
 use alphashade::{Alpha, Mode, Shape};
-use eframe::egui::{self, Color32, Pos2, Sense, Stroke};
+use eframe::egui::{self, Color32, Sense, Stroke};
 
 use crate::dataset::{step, Dataset, Example, Source};
+use crate::gpu_canvas::{Layers, Renderer, Scene};
+use crate::script::{Script, Step};
 use crate::view::View;
+
+/// eframe's device as the app uses it: the compute context and the draw pipelines.
+#[derive(Clone)]
+pub struct Gpu {
+    /// alphashade-gpu over eframe's device and queue.
+    pub ctx: GpuContext,
+    /// The draw pipelines for eframe's target format.
+    pub renderer: Arc<Renderer>,
+}
 
 /// What the user sees and chose.
 pub struct AlphaShapeApp {
-    data: Option<Dataset>,
+    data: Option<Arc<Dataset>>,
     loading: Option<(Source, Receiver<Result<Dataset, String>>)>,
     /// The last error (a bad file): shown until the next action; the data stays as it was.
     message: Option<String>,
@@ -27,9 +43,17 @@ pub struct AlphaShapeApp {
     show_triangulation: bool,
     show_boundary: bool,
     view: Option<View>,
+    /// The latest shape the CPU finished (for the measures and the painter), and the one it
+    /// is working on: the CPU shape never holds up a frame.
     shape: Option<Shape>,
+    shape_job: Option<ShapeJob>,
     open_path: String,
     adapter: String,
+    gpu: Option<Gpu>,
+    /// The data set's buffers bound for drawing (with `gpu` and data on it).
+    scene: Option<Arc<Scene>>,
+    /// What `--screenshot` / `--bench-frames` asked for.
+    script: Script,
 }
 
 impl AlphaShapeApp {
@@ -40,6 +64,8 @@ impl AlphaShapeApp {
         radius: Option<f64>,
         mode: Mode,
         adapter: String,
+        gpu: Option<Gpu>,
+        script: Script,
     ) -> Self {
         let mut app = AlphaShapeApp {
             data: None,
@@ -53,8 +79,12 @@ impl AlphaShapeApp {
             show_boundary: true,
             view: None,
             shape: None,
+            shape_job: None,
             open_path: String::new(),
             adapter,
+            gpu,
+            scene: None,
+            script,
         };
         app.load(ctx, source);
         app
@@ -62,7 +92,8 @@ impl AlphaShapeApp {
 
     fn load(&mut self, ctx: &egui::Context, source: Source) {
         let wake = ctx.clone();
-        let rx = Dataset::load_in_background(source.clone(), move || wake.request_repaint());
+        let gpu = self.gpu.as_ref().map(|g| g.ctx.clone());
+        let rx = Dataset::load_in_background(source.clone(), gpu, move || wake.request_repaint());
         self.loading = Some((source, rx));
     }
 
@@ -80,26 +111,77 @@ impl AlphaShapeApp {
                         .map(|a| a.radius_value())
                         .unwrap_or_else(|| data.radius_range().1);
                 }
-                self.data = Some(data);
+                let scene = match (&self.gpu, &data.gpu) {
+                    (Some(gpu), Some(shape)) => Some(Scene::new(&gpu.ctx, Arc::clone(shape))),
+                    _ => None,
+                };
+                let gpu_error = match &scene {
+                    Some(Err(e)) => Some(e.clone()),
+                    _ => data.gpu_error.clone(),
+                };
+                self.scene = scene.and_then(Result::ok).map(Arc::new);
+                self.message = gpu_error
+                    .map(|e| format!("the GPU cannot draw this ({e}): drawing on the CPU"));
+                self.data = Some(Arc::new(data));
                 self.view = None;
                 self.shape = None;
-                self.message = None;
+                self.shape_job = None;
             }
             Err(e) => self.message = Some(e),
         }
     }
 
-    /// The shape at the current α and mode (recomputed when either changes).
-    fn current_shape(&mut self) -> Option<&Shape> {
-        cached_shape(&mut self.shape, self.data.as_ref()?, self.radius, self.mode)
+    /// Keeps `shape` following α and the mode: takes a finished CPU shape, and starts the
+    /// next one on a worker thread when the current one is out of date (one at a time; the
+    /// newest α wins).
+    fn update_shape(&mut self, ctx: &egui::Context) {
+        let (Some(data), Ok(alpha)) = (&self.data, Alpha::radius(self.radius)) else {
+            return;
+        };
+        if let Some(job) = &self.shape_job {
+            match job.result.try_recv() {
+                Ok(shape) => {
+                    self.shape = Some(shape);
+                    self.shape_job = None;
+                }
+                Err(TryRecvError::Empty) => return,
+                Err(TryRecvError::Disconnected) => {
+                    self.shape_job = None;
+                    self.message = Some("internal error computing the shape".into());
+                    return;
+                }
+            }
+        }
+        if !self.shape_is_current() {
+            let (send, result) = channel();
+            let (data, mode, wake) = (Arc::clone(data), self.mode, ctx.clone());
+            std::thread::spawn(move || {
+                let _ = send.send(data.family.at(alpha, mode));
+                wake.request_repaint();
+            });
+            self.shape_job = Some(ShapeJob { result });
+        }
+    }
+
+    /// Whether `shape` is the shape at the current α and mode.
+    fn shape_is_current(&self) -> bool {
+        let alpha = Alpha::radius(self.radius).ok();
+        self.shape
+            .as_ref()
+            .is_some_and(|s| Some(s.alpha) == alpha && s.mode == self.mode)
     }
 
     fn export(&mut self, format: OutputFormat, ext: &str) {
-        let (Some(data), Some(shape)) = (self.data.as_ref(), self.shape.as_ref()) else {
+        let (Some(data), Ok(alpha)) = (self.data.clone(), Alpha::radius(self.radius)) else {
             return;
         };
+        // Exactly the α on screen, even while the panel's shape is catching up.
+        let shape = match self.shape.take() {
+            Some(s) if s.alpha == alpha && s.mode == self.mode => s,
+            _ => data.family.at(alpha, self.mode),
+        };
         let path = PathBuf::from(format!("{}_r{}.{ext}", data.source.name(), self.radius));
-        let doc = ShapeDocument::cpu(shape, &data.points, data.family.triangulation());
+        let doc = ShapeDocument::cpu(&shape, &data.points, data.family.triangulation());
         let inputs: Vec<PathBuf> = match &data.source {
             Source::File(p) => vec![p.clone()],
             Source::Example(_) => Vec::new(),
@@ -110,6 +192,7 @@ impl AlphaShapeApp {
                 Err(e) => e.to_string(),
             },
         );
+        self.shape = Some(shape);
     }
 
     fn side_panel(&mut self, ui: &mut egui::Ui) {
@@ -212,19 +295,33 @@ impl AlphaShapeApp {
         );
         let name = data.source.name();
         let adapter = self.adapter.clone();
-        if let Some(shape) = cached_shape(&mut self.shape, data, self.radius, self.mode) {
+        let drawing = if self.scene.is_some() {
+            "GPU (drawn from its buffers)"
+        } else {
+            "CPU (egui painter)"
+        };
+        let current = self.shape_is_current();
+        if let Some(shape) = &self.shape {
             ui.separator();
             egui::Grid::new("stats").num_columns(2).show(ui, |ui| {
                 let rows = [
                     ("data", name),
+                    (
+                        "measures at",
+                        if current {
+                            format!("r = {:.6e}", shape.alpha.radius_value())
+                        } else {
+                            "(updating …)".into()
+                        },
+                    ),
                     ("points (unique)", format!("{points} ({unique})")),
                     ("area", format!("{:.6}", shape.area)),
                     ("perimeter", format!("{:.6}", shape.perimeter)),
                     ("regions", shape.regions.to_string()),
                     ("holes", shape.holes().to_string()),
                     ("b0, b1", format!("{}, {}", shape.betti[0], shape.betti[1])),
-                    ("classification", "CPU".to_string()),
-                    ("renderer", adapter),
+                    ("classification", drawing.to_string()),
+                    ("adapter", adapter),
                 ];
                 for (k, v) in rows {
                     ui.label(k);
@@ -234,8 +331,10 @@ impl AlphaShapeApp {
             });
         }
         ui.separator();
-        ui.label("Betti curves (general): b0 blue, b1 orange");
-        betti_plot(ui, &data.betti_curve, r);
+        ui.label("Betti curves (general)");
+        betti_plot(ui, data, r);
+        ui.label("persistence diagram (general)");
+        persistence_plot(ui, data, r);
         ui.separator();
         ui.horizontal(|ui| {
             ui.label("export:");
@@ -255,7 +354,6 @@ impl AlphaShapeApp {
         let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
         let rect = response.rect;
         painter.rect_filled(rect, 0.0, Color32::WHITE);
-        self.current_shape();
         let Some(data) = &self.data else {
             painter.text(
                 rect.center(),
@@ -285,6 +383,21 @@ impl AlphaShapeApp {
         }
         let view = *view;
         let pointer = response.hover_pos().map(|p| view.to_data(rect, p));
+        if let Some(pointer) = pointer {
+            pointer_label(&painter, rect, pointer);
+        }
+        if let (Some(scene), Some(gpu), Ok(alpha)) =
+            (&self.scene, &self.gpu, Alpha::radius(self.radius))
+        {
+            let layers = Layers {
+                triangulation: self.show_triangulation,
+                boundary: self.show_boundary,
+                points: self.show_points,
+            };
+            let ppp = ui.ctx().pixels_per_point();
+            painter.add(scene.callback(&gpu.renderer, rect, ppp, view, alpha, self.mode, layers));
+            return;
+        }
         let t = data.family.triangulation();
         let at = |v: u32| view.to_screen(rect, t.vertex(v));
         let at_input = |i: u32| view.to_screen(rect, data.points[i as usize]);
@@ -331,79 +444,97 @@ impl AlphaShapeApp {
         for &v in &shape.singular_vertices {
             painter.circle_filled(at_input(v), 3.0, Color32::from_rgb(0xd9, 0x53, 0x4f));
         }
-        if let Some([x, y]) = pointer {
-            painter.text(
-                rect.left_bottom() + egui::vec2(8.0, -8.0),
-                egui::Align2::LEFT_BOTTOM,
-                format!("({x:.6}, {y:.6})"),
-                egui::FontId::monospace(12.0),
-                Color32::DARK_GRAY,
-            );
-        }
     }
 }
 
-/// The shape of `data` at `radius` and `mode`, from `cache` unless either changed (a free
-/// function over the fields, so the panel can hold the data and the cache at once).
-fn cached_shape<'a>(
-    cache: &'a mut Option<Shape>,
-    data: &Dataset,
-    radius: f64,
-    mode: Mode,
-) -> Option<&'a Shape> {
-    let alpha = Alpha::radius(radius).ok()?;
-    if cache
-        .as_ref()
-        .is_none_or(|s| s.alpha != alpha || s.mode != mode)
-    {
-        *cache = Some(data.family.at(alpha, mode));
-    }
-    cache.as_ref()
-}
-
-/// b0 and b1 over log radius, with the current radius marked.
-fn betti_plot(ui: &mut egui::Ui, curve: &[(f64, usize, usize)], radius: f64) {
-    let (response, painter) =
-        ui.allocate_painter(egui::vec2(ui.available_width(), 120.0), Sense::hover());
-    let rect = response.rect;
-    painter.rect_stroke(
-        rect,
-        2.0,
-        Stroke::new(1.0, Color32::GRAY),
-        egui::StrokeKind::Inside,
+/// The pointer's data coordinates in the canvas' corner.
+fn pointer_label(painter: &egui::Painter, rect: egui::Rect, [x, y]: [f64; 2]) {
+    painter.text(
+        rect.left_bottom() + egui::vec2(8.0, -8.0),
+        egui::Align2::LEFT_BOTTOM,
+        format!("({x:.6}, {y:.6})"),
+        egui::FontId::monospace(12.0),
+        Color32::DARK_GRAY,
     );
-    let positive: Vec<&(f64, usize, usize)> = curve.iter().filter(|c| c.0 > 0.0).collect();
-    let (Some(first), Some(last)) = (positive.first(), positive.last()) else {
-        return;
-    };
-    let (lo, hi) = (first.0.ln(), last.0.ln().max(first.0.ln() + 1e-9));
-    let top = curve.iter().map(|c| c.1.max(c.2)).max().unwrap_or(1).max(1) as f32;
-    let x = |r: f64| rect.left() + ((r.ln() - lo) / (hi - lo)) as f32 * rect.width();
-    let y = |b: usize| rect.bottom() - (b as f32 / top) * rect.height();
-    for (pick, color) in [
-        (1usize, Color32::from_rgb(0x4a, 0x90, 0xd9)),
-        (2, Color32::from_rgb(0xe6, 0x7e, 0x22)),
-    ] {
-        let mut line = Vec::with_capacity(2 * positive.len());
-        for w in positive.windows(2) {
-            let b = if pick == 1 { w[0].1 } else { w[0].2 };
-            line.push(Pos2::new(x(w[0].0), y(b)));
-            line.push(Pos2::new(x(w[1].0), y(b)));
-        }
-        painter.add(egui::Shape::line(line, Stroke::new(1.0, color)));
-    }
-    if radius > 0.0 {
-        let cx = x(radius).clamp(rect.left(), rect.right());
-        painter.line_segment(
-            [Pos2::new(cx, rect.top()), Pos2::new(cx, rect.bottom())],
-            Stroke::new(1.0, Color32::RED),
-        );
-    }
+}
+
+/// A CPU shape being computed off the UI thread.
+struct ShapeJob {
+    result: Receiver<Shape>,
+}
+
+const B0: Color32 = Color32::from_rgb(0x4a, 0x90, 0xd9);
+const B1: Color32 = Color32::from_rgb(0xe6, 0x7e, 0x22);
+
+/// b0 and b1 as step functions of log₁₀ radius (from [`Dataset::betti_plot`]), with the
+/// current radius marked.
+fn betti_plot(ui: &mut egui::Ui, data: &Dataset, radius: f64) {
+    let [b0, b1] = data.betti_plot.clone();
+    egui_plot::Plot::new("betti")
+        .height(130.0)
+        .legend(egui_plot::Legend::default())
+        .x_axis_label("log₁₀ radius")
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            plot.line(egui_plot::Line::new("b0", b0).color(B0));
+            plot.line(egui_plot::Line::new("b1", b1).color(B1));
+            if radius > 0.0 {
+                plot.vline(egui_plot::VLine::new("α", radius.log10()).color(Color32::RED));
+            }
+        });
+}
+
+/// Birth against death (radii) of the most persistent finite pairs (from
+/// [`Dataset::diagram`]); the current radius as a vertical and a horizontal line (a class
+/// alive at α lies left of the first and above the second).
+fn persistence_plot(ui: &mut egui::Ui, data: &Dataset, radius: f64) {
+    let [h0, h1] = data.diagram.clone();
+    let top = h0.iter().chain(&h1).map(|p| p[1]).fold(0.0, f64::max);
+    egui_plot::Plot::new("persistence")
+        .height(160.0)
+        .data_aspect(1.0)
+        .legend(egui_plot::Legend::default())
+        .x_axis_label("birth radius")
+        .allow_scroll(false)
+        .show(ui, |plot| {
+            plot.line(
+                egui_plot::Line::new("birth = death", vec![[0.0, 0.0], [top, top]])
+                    .color(Color32::GRAY),
+            );
+            plot.points(egui_plot::Points::new("H0", h0).color(B0).radius(2.0));
+            plot.points(egui_plot::Points::new("H1", h1).color(B1).radius(2.0));
+            if radius > 0.0 {
+                plot.vline(egui_plot::VLine::new("α", radius).color(Color32::RED));
+                plot.hline(egui_plot::HLine::new("α ", radius).color(Color32::RED));
+            }
+        });
 }
 
 impl eframe::App for AlphaShapeApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.poll_loading();
+        self.update_shape(ui.ctx());
+        if self.script.active() {
+            let loaded = match (&self.data, &self.loading, &self.message) {
+                (Some(_), None, _) => {
+                    Ok(self.shape_is_current() || self.script.bench_frames.is_some())
+                }
+                (None, None, Some(e)) => Err(e.as_str()),
+                _ => Ok(false),
+            };
+            let range = self.data.as_ref().map_or((1e-3, 1.0), |d| d.radius_range());
+            let label = self.data.as_ref().map_or(String::new(), |d| {
+                let path = if self.scene.is_some() { "GPU" } else { "CPU" };
+                format!(
+                    "{} points, drawn on the {path}, {}",
+                    d.points.len(),
+                    self.adapter
+                )
+            });
+            if let Step::Radius(r) = self.script.frame(ui.ctx(), loaded, range, &label) {
+                self.radius = r;
+            }
+        }
         // A file dropped on the window is opened.
         let dropped = ui.input(|i| {
             i.raw

@@ -3,9 +3,11 @@
 
 use std::path::PathBuf;
 use std::sync::mpsc::{channel, Receiver};
+use std::sync::Arc;
 
+use alphashade::gpu::{GpuAlphaShape, GpuContext};
 use alphashade::io::read::read_points_file;
-use alphashade::{AlphaShape, Mode, OptimalAlpha};
+use alphashade::{AlphaShape, Mode, OptimalAlpha, PersistencePair};
 
 /// Where points come from.
 #[derive(Debug, Clone, PartialEq)]
@@ -82,22 +84,46 @@ pub struct Dataset {
     pub optimal: OptimalAlpha,
     /// Betti curve of the general filtration: (radius, b0, b1) at every critical radius.
     pub betti_curve: Vec<(f64, usize, usize)>,
+    /// The Betti curves as plot lines `[log₁₀ radius, b]` for b0 and b1, at most
+    /// [`PLOT_STEPS`] steps each (a plot a few hundred pixels wide shows no more).
+    pub betti_plot: [Vec<[f64; 2]>; 2],
+    /// The persistence diagram's points `[birth, death]` (radii) for H0 and H1: the
+    /// [`DIAGRAM_POINTS`] most persistent finite pairs.
+    pub diagram: [Vec<[f64; 2]>; 2],
+    /// The same filtration resident on the GPU (eframe's device), for drawing; `None`
+    /// without a device.
+    pub gpu: Option<Arc<GpuAlphaShape>>,
+    /// Why the GPU is not drawing, when it was asked to and failed.
+    pub gpu_error: Option<String>,
 }
 
 impl Dataset {
-    /// Reads (or generates) and builds everything, on the calling thread.
-    pub fn load(source: Source) -> Result<Dataset, String> {
+    /// Reads (or generates) and builds everything on the calling thread, and uploads it to
+    /// `gpu` when given (a GPU failure is reported in `gpu_error`; the CPU still draws).
+    pub fn load(source: Source, gpu: Option<&GpuContext>) -> Result<Dataset, String> {
         let points = match &source {
             Source::File(path) => read_points_file(path, None).map_err(|e| e.to_string())?,
             Source::Example(e) => e.points(),
         };
         let family = AlphaShape::new(&points).map_err(|e| e.to_string())?;
+        let (resident, gpu_error) = match gpu {
+            None => (None, None),
+            Some(ctx) => match GpuAlphaShape::new(ctx, family.triangulation().clone()) {
+                Ok(g) => (Some(Arc::new(g)), None),
+                Err(e) => (None, Some(e.to_string())),
+            },
+        };
         let (t, f) = (family.triangulation(), family.filtration());
+        let betti_curve = alphashade::topology::betti_curve(t, f);
         Ok(Dataset {
             spectrum_general: family.spectrum(Mode::General),
             spectrum_regularized: family.spectrum(Mode::Regularized),
-            betti_curve: alphashade::topology::betti_curve(t, f),
+            betti_plot: betti_lines(&betti_curve),
+            diagram: diagram(&family.persistence()),
+            betti_curve,
             optimal: family.optimal_alpha(),
+            gpu: resident,
+            gpu_error,
             family,
             points,
             source,
@@ -107,12 +133,15 @@ impl Dataset {
     /// Loads on a worker thread; the receiver gets the result once.
     pub fn load_in_background(
         source: Source,
+        gpu: Option<GpuContext>,
         wake: impl Fn() + Send + 'static,
     ) -> Receiver<Result<Dataset, String>> {
         let (send, receive) = channel();
         std::thread::spawn(move || {
             // A panic in the worker is a bug; report it instead of losing the answer.
-            let result = std::panic::catch_unwind(|| Dataset::load(source)).unwrap_or_else(|_| {
+            // (Nothing outlives a failed load: the unwind leaves no state half-changed.)
+            let load = std::panic::AssertUnwindSafe(|| Dataset::load(source, gpu.as_ref()));
+            let result = std::panic::catch_unwind(load).unwrap_or_else(|_| {
                 Err("internal error while loading (a bug, please report it)".into())
             });
             let _ = send.send(result);
@@ -140,6 +169,49 @@ impl Dataset {
     }
 }
 
+/// Steps per Betti plot line at most.
+pub const PLOT_STEPS: usize = 2000;
+/// Points in the persistence diagram at most: markers are tessellated every frame.
+pub const DIAGRAM_POINTS: usize = 2000;
+
+/// b0 and b1 as step lines over log₁₀ radius, sampled at no more than [`PLOT_STEPS`]
+/// critical radii (evenly spaced in the list, the last one always kept).
+fn betti_lines(curve: &[(f64, usize, usize)]) -> [Vec<[f64; 2]>; 2] {
+    let positive: Vec<&(f64, usize, usize)> = curve.iter().filter(|c| c.0 > 0.0).collect();
+    let every = positive.len().div_ceil(PLOT_STEPS).max(1);
+    let mut kept: Vec<&(f64, usize, usize)> = positive.iter().step_by(every).copied().collect();
+    if let Some(&last) = positive.last() {
+        if kept.last() != Some(&last) {
+            kept.push(last);
+        }
+    }
+    let line = |pick: fn(&(f64, usize, usize)) -> usize| -> Vec<[f64; 2]> {
+        let mut line = Vec::with_capacity(2 * kept.len());
+        for w in kept.windows(2) {
+            let b = pick(w[0]) as f64;
+            line.push([w[0].0.log10(), b]);
+            line.push([w[1].0.log10(), b]);
+        }
+        line
+    };
+    [line(|c| c.1), line(|c| c.2)]
+}
+
+/// The most persistent finite pairs, `[birth, death]`, split by dimension.
+fn diagram(pairs: &[PersistencePair]) -> [Vec<[f64; 2]>; 2] {
+    let mut finite: Vec<(usize, [f64; 2])> = pairs
+        .iter()
+        .filter_map(|p| p.death.map(|d| (p.dimension, [p.birth, d])))
+        .collect();
+    if finite.len() > DIAGRAM_POINTS {
+        let life = |p: &(usize, [f64; 2])| p.1[1] - p.1[0];
+        finite.select_nth_unstable_by(DIAGRAM_POINTS, |a, b| life(b).total_cmp(&life(a)));
+        finite.truncate(DIAGRAM_POINTS);
+    }
+    let of = |dim: usize| finite.iter().filter(|p| p.0 == dim).map(|p| p.1).collect();
+    [of(0), of(1)]
+}
+
 /// The critical radius just below or above `radius` in `spectrum` (keyboard steps).
 pub fn step(spectrum: &[f64], radius: f64, up: bool) -> Option<f64> {
     if up {
@@ -155,7 +227,7 @@ mod tests {
 
     #[test]
     fn examples_load_and_steps_walk_the_spectrum() {
-        let d = Dataset::load(Source::Example(Example::Annulus)).unwrap();
+        let d = Dataset::load(Source::Example(Example::Annulus), None).unwrap();
         assert_eq!(d.points.len(), 4000);
         let s = d.spectrum(Mode::Regularized);
         assert!(s.len() > 100);
@@ -166,6 +238,18 @@ mod tests {
         assert_eq!(step(s, mid, false), Some(s[s.len() / 2 - 1]));
         assert_eq!(step(s, f64::INFINITY, true), None);
         assert!(d.optimal.one_region.is_some());
+        // The plots: bounded, and the diagram keeps the longest-lived pairs.
+        assert!(d.betti_plot.iter().all(|l| l.len() <= 2 * PLOT_STEPS));
+        let (h0, h1) = (&d.diagram[0], &d.diagram[1]);
+        assert!(h0.len() + h1.len() <= DIAGRAM_POINTS);
+        assert!(!h1.is_empty(), "the annulus' hole is a persistent H1 class");
+        let longest = d
+            .family
+            .persistence()
+            .iter()
+            .filter_map(|p| p.death.map(|x| x - p.birth))
+            .fold(0.0, f64::max);
+        assert!(h0.iter().chain(h1).any(|p| p[1] - p[0] == longest));
     }
 
     #[test]
@@ -174,9 +258,9 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let bad = dir.join("bad.txt");
         std::fs::write(&bad, "0 0\n1 nope\n").unwrap();
-        let err = Dataset::load(Source::File(bad)).err().unwrap();
+        let err = Dataset::load(Source::File(bad), None).err().unwrap();
         assert!(err.contains("bad.txt:2"), "{err}");
-        let rx = Dataset::load_in_background(Source::File(dir.join("missing.txt")), || {});
+        let rx = Dataset::load_in_background(Source::File(dir.join("missing.txt")), None, || {});
         assert!(rx.recv().unwrap().is_err());
         let _ = std::fs::remove_dir_all(&dir);
     }

@@ -1,34 +1,47 @@
 //! `alphashade-app`: α-shapes under an α slider.
 //!
 //! ```text
-//! alphashade-app [INPUT] [--alpha R] [--mode regularized|general]
+//! alphashade-app [INPUT | --input INPUT] [--alpha R] [--mode regularized|general]
+//!                [--screenshot PATH] [--bench-frames N]
 //! ```
 //! With no INPUT it opens a built-in example (the Examples menu has more). Open a file by
 //! path in the side panel or drop it on the window; loading runs off the UI thread and a bad
 //! file shows its error without touching the data on screen.
-
-mod app;
-mod dataset;
-mod view;
+//!
+//! `--screenshot PATH` renders the data (at `--alpha`) and writes the window as a PNG;
+//! `--bench-frames N` sweeps α over N frames and prints the frame times; both then exit
+//! (0 done, 2 with the error on stderr).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
 
+use alphashade::gpu::GpuContext;
 use alphashade::Mode;
-
-use crate::dataset::{Example, Source};
+use alphashade_app::app::{AlphaShapeApp, Gpu};
+use alphashade_app::dataset::{Example, Source};
+use alphashade_app::gpu_canvas::Renderer;
+use alphashade_app::script::Script;
+use eframe::egui_wgpu::{self, wgpu};
 
 struct Args {
     source: Source,
     alpha: Option<f64>,
     mode: Mode,
+    screenshot: Option<PathBuf>,
+    bench_frames: Option<usize>,
 }
+
+const USAGE: &str = "usage: alphashade-app [INPUT | --input INPUT] [--alpha R] \
+[--mode regularized|general] [--screenshot PATH] [--bench-frames N]";
 
 fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
     let mut parsed = Args {
         source: Source::Example(Example::LetterA),
         alpha: None,
         mode: Mode::Regularized,
+        screenshot: None,
+        bench_frames: None,
     };
     let mut args = args.peekable();
     while let Some(a) = args.next() {
@@ -45,6 +58,23 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
                 let v = args.next().ok_or("--mode needs regularized or general")?;
                 parsed.mode = v.parse().map_err(|e: String| format!("--mode {v}: {e}"))?;
             }
+            "--input" => {
+                let v = args.next().ok_or("--input needs a file")?;
+                parsed.source = Source::File(PathBuf::from(v));
+            }
+            "--screenshot" => {
+                let v = args.next().ok_or("--screenshot needs a PNG path")?;
+                parsed.screenshot = Some(PathBuf::from(v));
+            }
+            "--bench-frames" => {
+                let v = args.next().ok_or("--bench-frames needs a frame count")?;
+                let n: usize = v
+                    .parse()
+                    .ok()
+                    .filter(|&n| n > 0)
+                    .ok_or_else(|| format!("--bench-frames {v}: not a positive count"))?;
+                parsed.bench_frames = Some(n);
+            }
             "-h" | "--help" => return Err(String::new()),
             flag if flag.starts_with("--") => return Err(format!("unknown option {flag}")),
             path => parsed.source = Source::File(PathBuf::from(path)),
@@ -60,44 +90,87 @@ fn main() -> ExitCode {
             if !m.is_empty() {
                 eprintln!("alphashade-app: {m}");
             }
-            eprintln!("usage: alphashade-app [INPUT] [--alpha R] [--mode regularized|general]");
+            eprintln!("{USAGE}");
             return ExitCode::from(2);
         }
     };
-    let options = eframe::NativeOptions {
+    let script = Script::new(args.screenshot, args.bench_frames);
+    let outcome = Arc::clone(&script.outcome);
+    let mut options = eframe::NativeOptions {
         viewport: eframe::egui::ViewportBuilder::default()
             .with_inner_size([1280.0, 800.0])
             .with_drag_and_drop(true),
         ..Default::default()
     };
+    options.wgpu_options.wgpu_setup = wgpu_setup();
+    if args.bench_frames.is_some() {
+        // A benchmark measures frames, not the display's refresh.
+        options.wgpu_options.surface.present_mode = wgpu::PresentMode::AutoNoVsync;
+    }
     let result = eframe::run_native(
         "alphashade",
         options,
         Box::new(move |cc| {
-            let adapter = cc
-                .wgpu_render_state
-                .as_ref()
-                .map(|s| {
+            let (adapter, gpu) = match cc.wgpu_render_state.as_ref() {
+                Some(s) => {
                     let info = s.adapter.get_info();
-                    format!("{} / {:?}", info.name, info.backend)
-                })
-                .unwrap_or_else(|| "no wgpu adapter".into());
-            Ok(Box::new(app::AlphaShapeApp::new(
+                    let name = format!("{} / {:?}", info.name, info.backend);
+                    let gpu = match Renderer::new(&s.device, s.target_format) {
+                        Ok(renderer) => Some(Gpu {
+                            ctx: GpuContext::from_device(&s.device, &s.queue, info),
+                            renderer: Arc::new(renderer),
+                        }),
+                        Err(e) => {
+                            eprintln!(
+                                "alphashade-app: the GPU cannot draw ({e}): drawing on the CPU"
+                            );
+                            None
+                        }
+                    };
+                    (name, gpu)
+                }
+                None => ("no wgpu adapter".into(), None),
+            };
+            Ok(Box::new(AlphaShapeApp::new(
                 &cc.egui_ctx,
                 args.source,
                 args.alpha,
                 args.mode,
                 adapter,
+                gpu,
+                script,
             )))
         }),
     );
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("alphashade-app: cannot open a window: {e}");
-            ExitCode::from(3)
-        }
+    if let Err(e) = result {
+        eprintln!("alphashade-app: cannot open a window: {e}");
+        return ExitCode::from(3);
     }
+    match outcome.lock().ok().and_then(|mut o| o.take()) {
+        Some(Ok(report)) => {
+            println!("{report}");
+            ExitCode::SUCCESS
+        }
+        Some(Err(e)) => {
+            eprintln!("alphashade-app: {e}");
+            ExitCode::from(2)
+        }
+        None => ExitCode::SUCCESS,
+    }
+}
+
+/// eframe's device with the adapter's full limits (the triangulation's buffers are large)
+/// and f64 shaders where the adapter has them (the thresholds are then computed in f64, as on
+/// the CPU).
+fn wgpu_setup() -> egui_wgpu::WgpuSetup {
+    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    setup.device_descriptor = Arc::new(|adapter: &wgpu::Adapter| wgpu::DeviceDescriptor {
+        label: Some("alphashade-app device"),
+        required_features: adapter.features() & wgpu::Features::SHADER_F64,
+        required_limits: adapter.limits(),
+        ..Default::default()
+    });
+    egui_wgpu::WgpuSetup::CreateNew(setup)
 }
 
 #[cfg(test)]
@@ -117,6 +190,25 @@ mod tests {
         assert!(parse_args(["--alpha", "-1"].map(String::from).into_iter()).is_err());
         assert!(parse_args(["--alpha"].map(String::from).into_iter()).is_err());
         assert!(parse_args(["--bogus"].map(String::from).into_iter()).is_err());
+        let s = parse_args(
+            [
+                "--input",
+                "a.txt",
+                "--screenshot",
+                "a.png",
+                "--bench-frames",
+                "7",
+            ]
+            .map(String::from)
+            .into_iter(),
+        )
+        .unwrap();
+        assert_eq!(s.source, Source::File(PathBuf::from("a.txt")));
+        assert_eq!(s.screenshot, Some(PathBuf::from("a.png")));
+        assert_eq!(s.bench_frames, Some(7));
+        for bad in [["--bench-frames", "0"], ["--bench-frames", "x"]] {
+            assert!(parse_args(bad.map(String::from).into_iter()).is_err());
+        }
         let d = parse_args(std::iter::empty()).unwrap();
         assert_eq!(d.source, Source::Example(Example::LetterA));
     }

@@ -234,6 +234,39 @@ impl GpuAlphaShape {
         })
     }
 
+    /// [`Self::classify_on_gpu`] recorded into the host's `encoder` (egui's, in a paint
+    /// callback's `prepare`): the classes are ready for whatever the host records after it.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
+    /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    /// let alpha = Alpha::radius(0.06).unwrap();
+    /// let mut encoder = ctx.device().create_command_encoder(&Default::default());
+    /// gpu.record_classification(alpha, Mode::General, &mut encoder);
+    /// ctx.queue().submit([encoder.finish()]);
+    /// let n = gpu.triangulation().triangles().len() as u32;
+    /// let inside = Compact::new(&ctx).run(&ctx, &gpu.resident().triangle_class, n, Class::Interior as u32).unwrap();
+    /// assert_eq!(inside.len(), AlphaShape::new(&points).unwrap().at(alpha, Mode::General).triangles.len());
+    /// ```
+    pub fn record_classification(
+        &self,
+        alpha: Alpha,
+        mode: Mode,
+        encoder: &mut wgpu::CommandEncoder,
+    ) {
+        self.classify.record(
+            &self.ctx,
+            &self.resident,
+            self.counts(),
+            alpha,
+            mode,
+            encoder,
+        );
+    }
+
     /// Waits until the GPU has finished the submitted work (timing, or before a host reads the
     /// resident buffers from another queue).
     ///

@@ -104,6 +104,40 @@ impl Classify {
         alpha: Alpha,
         mode: Mode,
     ) -> Result<(), GpuError> {
+        let mut encoder = ctx.device().create_command_encoder(&Default::default());
+        self.record(ctx, r, counts, alpha, mode, &mut encoder);
+        ctx.queue().submit([encoder.finish()]);
+        Ok(())
+    }
+
+    /// [`Classify::run`] recorded into the caller's `encoder` instead of submitted: a host
+    /// that draws from the class buffers (the app's paint callback) classifies and draws in
+    /// one submission, with no wait and no read-back.
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
+    /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
+    /// # let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
+    /// # let t = Triangulation::new(&points).unwrap();
+    /// # let r = Resident::upload(&ctx, &t).unwrap();
+    /// # thresholds::run(&ctx, &t, &r).unwrap();
+    /// let nt = t.triangles().len() as u32;
+    /// let mut encoder = ctx.device().create_command_encoder(&Default::default());
+    /// Classify::new(&ctx).record(&ctx, &r, [nt, 0, 0], Alpha::radius(1.0).unwrap(), Mode::Regularized, &mut encoder);
+    /// ctx.queue().submit([encoder.finish()]); // the host's own submission
+    /// let inside = Compact::new(&ctx).run(&ctx, &r.triangle_class, nt, Class::Interior as u32).unwrap();
+    /// assert_eq!(inside.len(), 4);
+    /// ```
+    pub fn record(
+        &self,
+        ctx: &GpuContext,
+        r: &Resident,
+        counts: [u32; 3],
+        alpha: Alpha,
+        mode: Mode,
+        encoder: &mut wgpu::CommandEncoder,
+    ) {
         let r2 = alpha.squared_radius() * r.scale * r.scale;
         let general = u32::from(mode == Mode::General);
         let params = |count: u32, grid_width: u32| -> Vec<u8> {
@@ -159,11 +193,12 @@ impl Classify {
             let bg = kernel::bind(ctx, pipeline, &entries);
             prepared.push((*pipeline, bg, grid, p));
         }
-        kernel::submit(ctx, |pass| {
-            for (pipeline, bg, grid, _) in &prepared {
-                kernel::dispatch(pass, pipeline, bg, *grid);
-            }
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("classify"),
+            timestamp_writes: None,
         });
-        Ok(())
+        for (pipeline, bg, grid, _) in &prepared {
+            kernel::dispatch(&mut pass, pipeline, bg, *grid);
+        }
     }
 }

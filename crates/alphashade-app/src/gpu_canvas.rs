@@ -1,0 +1,549 @@
+//! The shape drawn straight from the GPU buffers, through an egui wgpu paint callback.
+//!
+//! The triangulation and its filtration are uploaded once per data set (in
+//! [`alphashade::gpu::GpuAlphaShape`], on eframe's own device); a change of α records one
+//! classification pass into egui's encoder in [`CallbackTrait::prepare`](egui_wgpu::CallbackTrait::prepare),
+//! then the coverage pass (`shaders/cover.wgsl`: interior triangles and points marked per
+//! pixel, one thread per simplex), and [`paint`](egui_wgpu::CallbackTrait::paint) composites
+//! the coverage and draws the edges from the same class buffers (`shaders/draw.wgsl`): no
+//! read-back, no re-upload, no CPU tessellation (egui's painter needs ~85 ms for 9k segments
+//! on lavapipe).
+
+use std::sync::{Arc, Mutex};
+
+use alphashade::gpu::{GpuAlphaShape, GpuContext};
+use alphashade::{Alpha, Mode};
+use eframe::egui;
+use eframe::egui_wgpu::{self, wgpu};
+use wgpu::util::DeviceExt;
+
+use crate::view::View;
+
+/// The render shader.
+pub const SOURCE: &str = include_str!("../../../shaders/draw.wgsl");
+/// The coverage kernel.
+pub const COVER_SOURCE: &str = include_str!("../../../shaders/cover.wgsl");
+/// Threads per workgroup of the coverage kernel.
+const WORKGROUP: u32 = 256;
+
+/// Which layers to draw besides the shape (bits of `View::layers` in the shader).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Layers {
+    /// Every edge of the triangulation, in grey under the shape.
+    pub triangulation: bool,
+    /// The regular edges.
+    pub boundary: bool,
+    /// Every point.
+    pub points: bool,
+}
+
+impl Layers {
+    fn bits(self) -> u32 {
+        u32::from(self.triangulation) | u32::from(self.boundary) << 1 | u32::from(self.points) << 2
+    }
+}
+
+/// The pipelines, compiled once for eframe's device and target format.
+pub struct Renderer {
+    layout: wgpu::BindGroupLayout,
+    composite: wgpu::RenderPipeline,
+    edges: wgpu::RenderPipeline,
+    cover_layout: wgpu::BindGroupLayout,
+    cover_triangles: wgpu::ComputePipeline,
+    cover_points: wgpu::ComputePipeline,
+}
+
+/// A bind group layout entry for a buffer.
+fn buffer_entry(
+    binding: u32,
+    visibility: wgpu::ShaderStages,
+    ty: wgpu::BufferBindingType,
+) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Buffer {
+            ty,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+/// `work` inside a validation error scope: a wgpu error is an `Err`, not a panic of
+/// eframe's error handler.
+fn scoped<T>(device: &wgpu::Device, work: impl FnOnce() -> T) -> Result<T, String> {
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let result = work();
+    match pollster::block_on(scope.pop()) {
+        Some(e) => Err(e.to_string()),
+        None => Ok(result),
+    }
+}
+
+impl Renderer {
+    /// Compiles the draw shader for `format` (eframe's `target_format`).
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Self, String> {
+        scoped(device, || Self::build(device, format))
+    }
+
+    fn build(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
+        use wgpu::BufferBindingType::{Storage, Uniform};
+        use wgpu::ShaderStages as S;
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("draw"),
+            source: wgpu::ShaderSource::Wgsl(SOURCE.into()),
+        });
+        let read = Storage { read_only: true };
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("draw"),
+            entries: &[
+                buffer_entry(0, S::VERTEX | S::FRAGMENT, Uniform),
+                buffer_entry(1, S::VERTEX, read),
+                buffer_entry(2, S::VERTEX, read),
+                buffer_entry(3, S::VERTEX, read),
+                buffer_entry(4, S::FRAGMENT, read),
+            ],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("draw"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = |vertex: &str, fragment: &str, topology: wgpu::PrimitiveTopology| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(vertex),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some(vertex),
+                    compilation_options: Default::default(),
+                    buffers: &[],
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology,
+                    ..Default::default()
+                },
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some(fragment),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let cover_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("cover"),
+            source: wgpu::ShaderSource::Wgsl(COVER_SOURCE.into()),
+        });
+        let cover_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("cover"),
+            entries: &[
+                buffer_entry(0, S::COMPUTE, Uniform),
+                buffer_entry(1, S::COMPUTE, read),
+                buffer_entry(2, S::COMPUTE, read),
+                buffer_entry(3, S::COMPUTE, read),
+                buffer_entry(4, S::COMPUTE, read),
+                buffer_entry(5, S::COMPUTE, Storage { read_only: false }),
+                buffer_entry(6, S::COMPUTE, Uniform),
+            ],
+        });
+        let cover_pipeline_layout =
+            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("cover"),
+                bind_group_layouts: &[Some(&cover_layout)],
+                immediate_size: 0,
+            });
+        let compute = |entry: &str| {
+            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(entry),
+                layout: Some(&cover_pipeline_layout),
+                module: &cover_module,
+                entry_point: Some(entry),
+                compilation_options: Default::default(),
+                cache: None,
+            })
+        };
+        Renderer {
+            composite: pipeline(
+                "composite_vertex",
+                "composite_fragment",
+                wgpu::PrimitiveTopology::TriangleList,
+            ),
+            edges: pipeline("edge_vertex", "fragment", wgpu::PrimitiveTopology::LineList),
+            layout,
+            cover_triangles: compute("cover_triangles"),
+            cover_points: compute("cover_points"),
+            cover_layout,
+        }
+    }
+}
+
+/// One data set on the GPU: its resident buffers and f32 positions for drawing.
+pub struct Scene {
+    shape: Arc<GpuAlphaShape>,
+    /// Positions are uploaded relative to this point (f32 keeps ~7 digits around it).
+    origin: [f64; 2],
+    positions: wgpu::Buffer,
+    view: wgpu::Buffer,
+    counts: wgpu::Buffer,
+    simplices: [u32; 3],
+    /// The coverage buffer and the bind groups over it, for the canvas' size in pixels.
+    target: Mutex<Option<Target>>,
+    /// The (α, mode) the class buffers hold, so an unchanged frame records no classification.
+    classified: Mutex<Option<(Alpha, Mode)>>,
+}
+
+/// What depends on the canvas' size.
+struct Target {
+    size: [u32; 2],
+    coverage: wgpu::Buffer,
+    draw: wgpu::BindGroup,
+    cover: wgpu::BindGroup,
+}
+
+/// `View` in the shaders: 32 bytes.
+#[repr(C)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+struct ViewUniform {
+    scale: [f32; 2],
+    offset: [f32; 2],
+    size: [u32; 2],
+    layers: u32,
+    pad: u32,
+}
+
+impl Scene {
+    /// Uploads `shape`'s positions once (the rest is its resident buffers; the bind groups
+    /// are made per canvas size, see `Target`).
+    pub fn new(ctx: &GpuContext, shape: Arc<GpuAlphaShape>) -> Result<Self, String> {
+        scoped(ctx.device(), || Self::build(ctx, shape))
+    }
+
+    fn build(ctx: &GpuContext, shape: Arc<GpuAlphaShape>) -> Self {
+        let device = ctx.device();
+        let t = shape.triangulation();
+        let vertices = t.vertices();
+        let origin = centre(vertices);
+        let mut positions: Vec<[f32; 2]> = vertices
+            .iter()
+            .map(|p| [(p[0] - origin[0]) as f32, (p[1] - origin[1]) as f32])
+            .collect();
+        // An empty binding is not allowed: one dummy point for an empty set.
+        if positions.is_empty() {
+            positions.push([0.0; 2]);
+        }
+        let positions = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("draw positions"),
+            contents: bytemuck::cast_slice(&positions),
+            usage: wgpu::BufferUsages::STORAGE,
+        });
+        let uniform = |label: &str, size: usize| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: size as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        };
+        let simplices = [
+            t.triangles().len() as u32,
+            t.edges().len() as u32,
+            t.unique_points() as u32,
+        ];
+        Scene {
+            view: uniform("draw view", std::mem::size_of::<ViewUniform>()),
+            counts: uniform("cover counts", 16),
+            shape,
+            origin,
+            positions,
+            simplices,
+            target: Mutex::new(None),
+            classified: Mutex::new(None),
+        }
+    }
+
+    /// The coverage buffer and bind groups for `size`, made when the size changes.
+    fn target(&self, device: &wgpu::Device, renderer: &Renderer, size: [u32; 2]) -> Target {
+        let coverage = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("coverage"),
+            size: 4 * u64::from(size[0]) * u64::from(size[1]),
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let r = self.shape.resident();
+        let group = |layout: &wgpu::BindGroupLayout, buffers: &[&wgpu::Buffer]| {
+            let entries: Vec<wgpu::BindGroupEntry> = buffers
+                .iter()
+                .enumerate()
+                .map(|(binding, b)| wgpu::BindGroupEntry {
+                    binding: binding as u32,
+                    resource: b.as_entire_binding(),
+                })
+                .collect();
+            device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: None,
+                layout,
+                entries: &entries,
+            })
+        };
+        let draw = group(
+            &renderer.layout,
+            &[
+                &self.view,
+                &self.positions,
+                &r.edges,
+                &r.edge_class,
+                &coverage,
+            ],
+        );
+        let cover = group(
+            &renderer.cover_layout,
+            &[
+                &self.view,
+                &self.positions,
+                &r.triangles,
+                &r.triangle_class,
+                &r.vertex_class,
+                &coverage,
+                &self.counts,
+            ],
+        );
+        Target {
+            size,
+            coverage,
+            draw,
+            cover,
+        }
+    }
+
+    /// The paint callback that classifies at `alpha` (if the buffers hold another α) and
+    /// draws the shape into `rect` (`pixels_per_point` as egui has it) as `view` shows it.
+    #[allow(clippy::too_many_arguments)]
+    pub fn callback(
+        self: &Arc<Self>,
+        renderer: &Arc<Renderer>,
+        rect: egui::Rect,
+        pixels_per_point: f32,
+        view: View,
+        alpha: Alpha,
+        mode: Mode,
+        layers: Layers,
+    ) -> egui::PaintCallback {
+        // clip = (p − view centre) · scale · 2 / size, y up: affine in the uploaded p.
+        let (w, h) = (rect.width().max(1.0) as f64, rect.height().max(1.0) as f64);
+        let pixels = |points: f32| ((points * pixels_per_point).round() as u32).clamp(1, 16384);
+        let uniform = ViewUniform {
+            scale: [(2.0 * view.scale / w) as f32, (2.0 * view.scale / h) as f32],
+            offset: [
+                ((self.origin[0] - view.centre[0]) * 2.0 * view.scale / w) as f32,
+                ((self.origin[1] - view.centre[1]) * 2.0 * view.scale / h) as f32,
+            ],
+            size: [pixels(rect.width()), pixels(rect.height())],
+            layers: layers.bits(),
+            pad: 0,
+        };
+        egui_wgpu::Callback::new_paint_callback(
+            rect,
+            Draw {
+                scene: Arc::clone(self),
+                renderer: Arc::clone(renderer),
+                uniform,
+                alpha,
+                mode,
+            },
+        )
+    }
+}
+
+/// The middle of the bounding box.
+fn centre(points: &[[f64; 2]]) -> [f64; 2] {
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in points {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    if points.is_empty() {
+        return [0.0; 2];
+    }
+    [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])]
+}
+
+/// A 2-D grid of workgroups covering `count` threads (at most 65 535 per dimension).
+fn grid(count: u32) -> (u32, u32) {
+    let groups = count.div_ceil(WORKGROUP).max(1);
+    let width = groups.min(65_535);
+    (width, groups.div_ceil(width))
+}
+
+/// One frame's draw.
+struct Draw {
+    scene: Arc<Scene>,
+    renderer: Arc<Renderer>,
+    uniform: ViewUniform,
+    alpha: Alpha,
+    mode: Mode,
+}
+
+impl egui_wgpu::CallbackTrait for Draw {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        encoder: &mut wgpu::CommandEncoder,
+        _resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        let scene = &self.scene;
+        queue.write_buffer(&scene.view, 0, bytemuck::bytes_of(&self.uniform));
+        let mut classified = scene.classified.lock().unwrap_or_else(|e| e.into_inner());
+        if *classified != Some((self.alpha, self.mode)) {
+            scene
+                .shape
+                .record_classification(self.alpha, self.mode, encoder);
+            *classified = Some((self.alpha, self.mode));
+        }
+        let mut target = scene.target.lock().unwrap_or_else(|e| e.into_inner());
+        if target.as_ref().is_none_or(|t| t.size != self.uniform.size) {
+            *target = Some(scene.target(device, &self.renderer, self.uniform.size));
+        }
+        let Some(target) = target.as_ref() else {
+            return Vec::new();
+        };
+        let [nt, _, nv] = scene.simplices;
+        // One grid width serves both dispatches: the wider one's.
+        let width = grid(nt).0.max(grid(nv).0);
+        let counts = [nt, nv, width, 0];
+        queue.write_buffer(&scene.counts, 0, bytemuck::cast_slice(&counts));
+        encoder.clear_buffer(&target.coverage, 0, None);
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("cover"),
+            timestamp_writes: None,
+        });
+        pass.set_bind_group(0, &target.cover, &[]);
+        for (pipeline, count) in [
+            (&self.renderer.cover_triangles, nt),
+            (&self.renderer.cover_points, nv),
+        ] {
+            if count > 0 {
+                let groups = count.div_ceil(WORKGROUP);
+                pass.set_pipeline(pipeline);
+                pass.dispatch_workgroups(width, groups.div_ceil(width), 1);
+            }
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        _resources: &egui_wgpu::CallbackResources,
+    ) {
+        let target = self.scene.target.lock().unwrap_or_else(|e| e.into_inner());
+        let Some(target) = target.as_ref() else {
+            return;
+        };
+        let [_, ne, _] = self.scene.simplices;
+        let r = &self.renderer;
+        pass.set_bind_group(0, &target.draw, &[]);
+        if ne > 0 && self.uniform.layers & 1 != 0 {
+            pass.set_pipeline(&r.edges);
+            pass.draw(0..2 * ne, 0..1); // the triangulation, under the fill
+        }
+        pass.set_pipeline(&r.composite);
+        pass.draw(0..3, 0..1); // the fill and the points
+        if ne > 0 {
+            pass.set_pipeline(&r.edges);
+            pass.draw(0..2 * ne, 1..2); // boundary and singular edges
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The draw and coverage shaders parse and validate (naga, as wgpu will), with every
+    /// entry point the pipelines name.
+    #[test]
+    fn the_shaders_validate() {
+        for (name, source, entries) in [
+            (
+                "draw.wgsl",
+                SOURCE,
+                &[
+                    "composite_vertex",
+                    "composite_fragment",
+                    "edge_vertex",
+                    "fragment",
+                ][..],
+            ),
+            (
+                "cover.wgsl",
+                COVER_SOURCE,
+                &["cover_triangles", "cover_points"][..],
+            ),
+        ] {
+            let module = naga::front::wgsl::parse_str(source)
+                .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+            naga::valid::Validator::new(
+                naga::valid::ValidationFlags::all(),
+                naga::valid::Capabilities::empty(),
+            )
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+            for entry in entries {
+                assert!(
+                    module.entry_points.iter().any(|e| e.name == *entry),
+                    "{name}: {entry}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn grids_cover_every_thread_within_the_dispatch_limit() {
+        for count in [
+            0,
+            1,
+            255,
+            256,
+            257,
+            65_535 * 256,
+            65_535 * 256 + 1,
+            40_000_000,
+        ] {
+            let (w, h) = grid(count);
+            assert!(w <= 65_535 && h <= 65_535);
+            assert!(u64::from(w) * u64::from(h) * 256 >= u64::from(count));
+        }
+    }
+
+    #[test]
+    fn layer_bits_match_the_shader() {
+        let all = Layers {
+            triangulation: true,
+            boundary: true,
+            points: true,
+        };
+        assert_eq!(all.bits(), 7);
+        let boundary = Layers {
+            triangulation: false,
+            boundary: true,
+            points: false,
+        };
+        assert_eq!(boundary.bits(), 2);
+    }
+}

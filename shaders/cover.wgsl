@@ -1,0 +1,95 @@
+// cover: the compute half of the app's drawing — interior triangles and points marked in a
+// per-pixel coverage buffer, one thread per simplex, instead of rasterized one primitive at
+// a time. At a few pixels per triangle a rasterizer's per-triangle setup dominates (lavapipe:
+// ~0.6 µs per triangle, 230 ms for the 400k triangles of 200k points); a thread testing the
+// pixel centres of its triangle's bounding box is a handful of multiply-adds. The rule is
+// the rasterizer's: a pixel belongs to a triangle when its centre does (edges inclusive, so
+// neighbours leave no cracks). draw.wgsl's `composite` paints the marked pixels.
+// Class codes as in classify.wgsl: 1 SINGULAR, 3 INTERIOR.
+
+const SINGULAR = 1u;
+const INTERIOR = 3u;
+const FILL_BIT = 1u;
+const POINT_BIT = 2u;
+const SINGULAR_BIT = 4u;
+const WORKGROUP = 256u;
+
+struct View {
+    scale: vec2<f32>,
+    offset: vec2<f32>,
+    size: vec2<u32>, // the coverage buffer's pixels
+    layers: u32,     // bit 2: every point
+    _pad: u32,
+}
+
+struct Counts {
+    triangles: u32,
+    vertices: u32,
+    grid_width: u32, // workgroups per row of a 2-D dispatch
+    _pad: u32,
+}
+
+@group(0) @binding(0) var<uniform> view: View;
+@group(0) @binding(1) var<storage, read> positions: array<vec2<f32>>;
+@group(0) @binding(2) var<storage, read> triangles: array<u32>;
+@group(0) @binding(3) var<storage, read> triangle_class: array<u32>;
+@group(0) @binding(4) var<storage, read> vertex_class: array<u32>;
+@group(0) @binding(5) var<storage, read_write> coverage: array<atomic<u32>>;
+@group(0) @binding(6) var<uniform> counts: Counts;
+
+// A vertex in pixels of the coverage buffer (y down, like the screen).
+fn pixel(v: u32) -> vec2<f32> {
+    let clip = positions[v] * view.scale + view.offset;
+    return vec2<f32>((clip.x * 0.5 + 0.5) * f32(view.size.x), (0.5 - clip.y * 0.5) * f32(view.size.y));
+}
+
+fn cross2(u: vec2<f32>, v: vec2<f32>) -> f32 {
+    return u.x * v.y - u.y * v.x;
+}
+
+@compute @workgroup_size(256)
+fn cover_triangles(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_index) lid: u32) {
+    let t = (wid.x + wid.y * counts.grid_width) * WORKGROUP + lid;
+    if (t >= counts.triangles || triangle_class[t] != INTERIOR) {
+        return;
+    }
+    let a = pixel(triangles[3u * t]);
+    let b = pixel(triangles[3u * t + 1u]);
+    let c = pixel(triangles[3u * t + 2u]);
+    // Pixel centres x + 0.5 inside the bounding box, clipped to the buffer.
+    let lo = max(ceil(min(a, min(b, c)) - 0.5), vec2<f32>(0.0));
+    let hi = min(floor(max(a, max(b, c)) - 0.5), vec2<f32>(view.size) - 1.0);
+    if (lo.x > hi.x || lo.y > hi.y) {
+        return;
+    }
+    let area = cross2(b - a, c - a);
+    if (area == 0.0) {
+        return;
+    }
+    let s = sign(area);
+    for (var y = i32(lo.y); y <= i32(hi.y); y++) {
+        for (var x = i32(lo.x); x <= i32(hi.x); x++) {
+            let p = vec2<f32>(f32(x) + 0.5, f32(y) + 0.5);
+            if (s * cross2(b - a, p - a) >= 0.0 && s * cross2(c - b, p - b) >= 0.0 && s * cross2(a - c, p - c) >= 0.0) {
+                atomicOr(&coverage[u32(y) * view.size.x + u32(x)], FILL_BIT);
+            }
+        }
+    }
+}
+
+@compute @workgroup_size(256)
+fn cover_points(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_index) lid: u32) {
+    let v = (wid.x + wid.y * counts.grid_width) * WORKGROUP + lid;
+    if (v >= counts.vertices) {
+        return;
+    }
+    let singular = vertex_class[v] == SINGULAR;
+    if (!singular && (view.layers & 4u) == 0u) {
+        return;
+    }
+    let p = floor(pixel(v));
+    if (p.x < 0.0 || p.y < 0.0 || p.x >= f32(view.size.x) || p.y >= f32(view.size.y)) {
+        return;
+    }
+    atomicOr(&coverage[u32(p.y) * view.size.x + u32(p.x)], select(POINT_BIT, SINGULAR_BIT, singular));
+}
