@@ -28,6 +28,23 @@ pub struct Gpu {
     pub ctx: GpuContext,
     /// The draw pipelines for eframe's target format.
     pub renderer: Arc<Renderer>,
+    /// The adapter's name and backend, for the panel.
+    pub adapter: String,
+}
+
+impl Gpu {
+    /// The app's GPU over eframe's (or a test harness') render state; `Err` when the draw
+    /// pipelines cannot be made there.
+    pub fn from_render_state(state: &eframe::egui_wgpu::RenderState) -> Result<Self, String> {
+        let info = state.adapter.get_info();
+        let adapter = format!("{} / {:?}", info.name, info.backend);
+        let renderer = Renderer::new(&state.device, state.target_format)?;
+        Ok(Gpu {
+            ctx: GpuContext::from_device(&state.device, &state.queue, info),
+            renderer: Arc::new(renderer),
+            adapter,
+        })
+    }
 }
 
 /// What the user sees and chose.
@@ -129,6 +146,31 @@ impl AlphaShapeApp {
             }
             Err(e) => self.message = Some(e),
         }
+    }
+
+    /// The loaded data set, once it has arrived.
+    pub fn data(&self) -> Option<&Dataset> {
+        self.data.as_deref()
+    }
+
+    /// The shape the measures show, if it is the one at the current α and mode.
+    pub fn current_shape(&self) -> Option<&Shape> {
+        self.shape.as_ref().filter(|_| self.shape_is_current())
+    }
+
+    /// The α radius on screen.
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// The canvas' pan and zoom (after its first frame).
+    pub fn view(&self) -> Option<View> {
+        self.view
+    }
+
+    /// Whether the canvas is drawn from the GPU buffers.
+    pub fn draws_on_gpu(&self) -> bool {
+        self.scene.is_some()
     }
 
     /// Keeps `shape` following α and the mode: takes a finished CPU shape, and starts the

@@ -16,11 +16,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
 
-use alphashade::gpu::GpuContext;
 use alphashade::Mode;
 use alphashade_app::app::{AlphaShapeApp, Gpu};
 use alphashade_app::dataset::{Example, Source};
-use alphashade_app::gpu_canvas::Renderer;
 use alphashade_app::script::Script;
 use eframe::egui_wgpu::{self, wgpu};
 
@@ -111,23 +109,11 @@ fn main() -> ExitCode {
         "alphashade",
         options,
         Box::new(move |cc| {
-            let (adapter, gpu) = match cc.wgpu_render_state.as_ref() {
-                Some(s) => {
-                    let info = s.adapter.get_info();
-                    let name = format!("{} / {:?}", info.name, info.backend);
-                    let gpu = match Renderer::new(&s.device, s.target_format) {
-                        Ok(renderer) => Some(Gpu {
-                            ctx: GpuContext::from_device(&s.device, &s.queue, info),
-                            renderer: Arc::new(renderer),
-                        }),
-                        Err(e) => {
-                            eprintln!(
-                                "alphashade-app: the GPU cannot draw ({e}): drawing on the CPU"
-                            );
-                            None
-                        }
-                    };
-                    (name, gpu)
+            let (adapter, gpu) = match cc.wgpu_render_state.as_ref().map(Gpu::from_render_state) {
+                Some(Ok(gpu)) => (gpu.adapter.clone(), Some(gpu)),
+                Some(Err(e)) => {
+                    eprintln!("alphashade-app: the GPU cannot draw ({e}): drawing on the CPU");
+                    ("wgpu adapter without drawing".into(), None)
                 }
                 None => ("no wgpu adapter".into(), None),
             };

@@ -1,0 +1,161 @@
+//! The whole app, headless, on the wgpu renderer (lavapipe in CI): egui_kittest drives it
+//! through its accessibility tree, as a person would, and reads back what it drew.
+
+use std::time::{Duration, Instant};
+
+use alphashade::Mode;
+use alphashade_app::app::{AlphaShapeApp, Gpu};
+use alphashade_app::dataset::{Example, Source};
+use alphashade_app::script::Script;
+use eframe::egui;
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+
+/// The app on the harness' wgpu device (its GPU drawing on, as in the real window).
+fn harness(source: Source, radius: Option<f64>) -> Harness<'static, AlphaShapeApp> {
+    Harness::builder()
+        .with_size(egui::vec2(1000.0, 700.0))
+        .wgpu()
+        .build_eframe(move |cc| {
+            let gpu = cc
+                .wgpu_render_state
+                .as_ref()
+                .map(|s| Gpu::from_render_state(s).expect("the draw pipelines build"));
+            let adapter = gpu.as_ref().map_or("none".into(), |g| g.adapter.clone());
+            AlphaShapeApp::new(
+                &cc.egui_ctx,
+                source,
+                radius,
+                Mode::Regularized,
+                adapter,
+                gpu,
+                Script::default(),
+            )
+        })
+}
+
+/// Runs frames until `done` holds (background loads and shapes report by repainting).
+fn run_until(
+    h: &mut Harness<'static, AlphaShapeApp>,
+    what: &str,
+    done: impl Fn(&AlphaShapeApp) -> bool,
+) {
+    let start = Instant::now();
+    while !done(h.state()) {
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "timed out waiting for {what}"
+        );
+        h.step();
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    h.run_steps(2); // and paint it
+}
+
+fn area(app: &AlphaShapeApp) -> f64 {
+    app.current_shape().expect("a current shape").area
+}
+
+#[test]
+fn the_slider_moves_alpha_and_the_measures_follow() {
+    let mut h = harness(Source::Example(Example::LetterA), Some(0.01));
+    run_until(&mut h, "the letter A", |a| a.current_shape().is_some());
+    assert!(
+        h.state().draws_on_gpu(),
+        "the canvas is drawn from the GPU buffers"
+    );
+    h.get_by_label("GPU (drawn from its buffers)");
+    let (small_area, small_triangles) = {
+        let s = h.state().current_shape().unwrap();
+        (s.area, s.triangles.len())
+    };
+
+    // A larger α: the shape can only grow (the filtration is nested).
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, "α radius")
+        .set_value_accesskit(0.05);
+    run_until(&mut h, "the shape at 0.05", |a| {
+        (a.radius() - 0.05).abs() < 1e-12 && a.current_shape().is_some()
+    });
+    let larger = h.state().current_shape().unwrap();
+    assert!(larger.area > small_area, "{} ≤ {small_area}", larger.area);
+    assert!(larger.triangles.len() > small_triangles);
+    assert_eq!(larger.regions, 1, "the letter A is one piece at r = 0.05");
+    let shown = format!("{:.6}", larger.area);
+    h.get_by_label(&shown); // the panel shows the new area
+
+    // The next critical radius is the next spectrum value.
+    let r = h.state().radius();
+    h.get_by_label("next critical >").click();
+    run_until(&mut h, "a step to the next critical radius", |a| {
+        a.radius() > r
+    });
+    let spectrum = h
+        .state()
+        .data()
+        .unwrap()
+        .spectrum(Mode::Regularized)
+        .to_vec();
+    let next = spectrum.iter().copied().find(|&v| v > r).unwrap();
+    assert_eq!(h.state().radius(), next);
+}
+
+/// What the GPU drew covers as many pixels as the CPU shape's area, seen through the view.
+#[test]
+fn the_gpu_fill_covers_the_shape_area() {
+    let mut h = harness(Source::Example(Example::Annulus), Some(0.06));
+    run_until(&mut h, "the annulus", |a| {
+        a.current_shape().is_some() && a.view().is_some()
+    });
+    assert!(h.state().draws_on_gpu());
+    let image = h.render().expect("the frame renders");
+    // The fill (premultiplied 0.55 of #4a90d9 over the white canvas) and the points and
+    // edges drawn over it: every bluish pixel of the canvas.
+    let bluish = image
+        .pixels()
+        .filter(|p| {
+            let [r, g, b, _] = p.0;
+            b > 200 && r < 190 && r > 120 && g > 170 && g < 220
+        })
+        .count() as f64;
+    let app = h.state();
+    let scale = app.view().unwrap().scale; // points (= pixels here) per data unit
+    let expected = area(app) * scale * scale;
+    let ratio = bluish / expected;
+    eprintln!("fill pixels / area pixels = {ratio:.4}");
+    // Boundary lines and points replace some fill pixels; pixel-centre sampling adds a
+    // little noise at the edges. A missing or double-scaled fill would be far off.
+    assert!(
+        (0.9..=1.02).contains(&ratio),
+        "{bluish} fill pixels against {expected:.0} expected from the area"
+    );
+}
+
+#[test]
+fn a_bad_file_shows_its_error_and_keeps_the_data() {
+    let dir = std::env::temp_dir().join(format!("alphashade-kittest-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.txt");
+    std::fs::write(&bad, "0 0\n1 1\n2 oops\n").unwrap();
+    let mut h = harness(Source::Example(Example::LetterA), None);
+    run_until(&mut h, "the letter A", |a| a.current_shape().is_some());
+    let points = h.state().data().unwrap().points.len();
+
+    let field = h.get_by_role(egui::accesskit::Role::TextInput);
+    field.focus();
+    field.type_text(bad.to_str().unwrap());
+    h.run_steps(2);
+    h.get_by_label("Open").click();
+    let start = Instant::now();
+    while h.query_by_label_contains("bad.txt:3").is_none() {
+        assert!(start.elapsed() < Duration::from_secs(60), "no error shown");
+        h.step();
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    assert_eq!(
+        h.state().data().unwrap().points.len(),
+        points,
+        "the data stays"
+    );
+    assert!(h.state().current_shape().is_some());
+    let _ = std::fs::remove_dir_all(&dir);
+}
