@@ -154,3 +154,56 @@ fn the_default_at_a_size_that_uses_strips() {
     assert!(t.triangles() == one.triangles() && t.edges() == one.edges());
     assert!(t.edge_triangles() == one.edge_triangles() && t.vertices() == one.vertices());
 }
+
+/// Arbitrary point sets of the kinds that stress the seams — integer grids with repeats
+/// (cocircular squares, equal x across every cut), points on a few vertical lines, circles,
+/// uniform doubles far from the origin — built in 2 to 17 strips: always the single bulk load.
+mod arbitrary {
+    use super::assert_strips_agree;
+    use proptest::collection::vec;
+    use proptest::prelude::*;
+    use proptest::test_runner::{Config, RngAlgorithm, RngSeed};
+
+    fn points() -> BoxedStrategy<Vec<[f64; 2]>> {
+        let grid = vec((0..20i32, 0..20i32), 3..600).prop_map(|v| {
+            v.into_iter()
+                .map(|(x, y)| [f64::from(x), f64::from(y)])
+                .collect()
+        });
+        let lines = vec((0..5i32, 0..1000i32), 3..600).prop_map(|v| {
+            v.into_iter()
+                .map(|(x, y)| [f64::from(x) * 3.0, f64::from(y) * 0.01])
+                .collect()
+        });
+        let circles = vec((0..3i32, 0..1000i32), 3..600).prop_map(|v| {
+            v.into_iter()
+                .map(|(ring, a)| {
+                    let (r, t) = (1.0 + f64::from(ring), f64::from(a) * 0.00628);
+                    [r * t.cos(), r * t.sin()]
+                })
+                .collect()
+        });
+        let offset = vec((0.0..1.0f64, 0.0..1.0f64), 3..600).prop_map(|v| {
+            v.into_iter()
+                .map(|(x, y)| [1e7 + x * 0.1, -3e6 + y * 0.1])
+                .collect()
+        });
+        prop_oneof![grid, lines, circles, offset].boxed()
+    }
+
+    proptest! {
+        #![proptest_config(Config {
+            cases: 256,
+            failure_persistence: None,
+            rng_algorithm: RngAlgorithm::ChaCha,
+            rng_seed: RngSeed::Fixed(0x5712_1b5),
+            max_shrink_iters: 2048,
+            ..Config::default()
+        })]
+
+        #[test]
+        fn strips_equal_one_bulk_load(points in points(), k in 2usize..18) {
+            assert_strips_agree("arbitrary", &points, &[k]);
+        }
+    }
+}

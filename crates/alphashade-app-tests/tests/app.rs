@@ -13,25 +13,40 @@ use egui_kittest::Harness;
 
 /// The app on the harness' wgpu device (its GPU drawing on, as in the real window).
 fn harness(source: Source, radius: Option<f64>) -> Harness<'static, AlphaShapeApp> {
-    Harness::builder()
-        .with_size(egui::vec2(1000.0, 700.0))
-        .wgpu()
-        .build_eframe(move |cc| {
-            let gpu = cc
-                .wgpu_render_state
-                .as_ref()
-                .map(|s| Gpu::from_render_state(s).expect("the draw pipelines build"));
-            let adapter = gpu.as_ref().map_or("none".into(), |g| g.adapter.clone());
-            AlphaShapeApp::new(
-                &cc.egui_ctx,
-                source,
-                radius,
-                Mode::Regularized,
-                adapter,
-                gpu,
-                Script::default(),
-            )
-        })
+    harness_on(source, radius, true)
+}
+
+/// The app with or without a wgpu device (without: the CPU classifies, egui paints).
+fn harness_on(source: Source, radius: Option<f64>, wgpu: bool) -> Harness<'static, AlphaShapeApp> {
+    let builder = Harness::builder().with_size(egui::vec2(1000.0, 700.0));
+    let builder = if wgpu { builder.wgpu() } else { builder };
+    builder.build_eframe(move |cc| {
+        let gpu = cc
+            .wgpu_render_state
+            .as_ref()
+            .map(|s| Gpu::from_render_state(s).expect("the draw pipelines build"));
+        let adapter = gpu.as_ref().map_or("none".into(), |g| g.adapter.clone());
+        AlphaShapeApp::new(
+            &cc.egui_ctx,
+            source,
+            radius,
+            Mode::Regularized,
+            adapter,
+            gpu,
+            Script::default(),
+        )
+    })
+}
+
+/// Without a GPU the app still works, and says how it draws.
+#[test]
+fn without_a_gpu_the_cpu_draws_and_the_panel_says_so() {
+    let mut h = harness_on(Source::Example(Example::Annulus), Some(0.06), false);
+    run_until(&mut h, "the annulus", |a| a.current_shape().is_some());
+    assert!(!h.state().draws_on_gpu());
+    h.get_by_label("CPU (egui painter)");
+    let shape = h.state().current_shape().unwrap();
+    assert_eq!(shape.betti, [1, 1], "one ring around the annulus' hole");
 }
 
 /// Runs frames until `done` holds (background loads and shapes report by repainting).
