@@ -196,7 +196,7 @@ mod arbitrary {
             cases: 256,
             failure_persistence: None,
             rng_algorithm: RngAlgorithm::ChaCha,
-            rng_seed: RngSeed::Fixed(0x5712_1b5),
+            rng_seed: RngSeed::Fixed(0x0571_21b5),
             max_shrink_iters: 2048,
             ..Config::default()
         })]

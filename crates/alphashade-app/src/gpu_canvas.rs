@@ -341,7 +341,9 @@ impl Scene {
     ) -> egui::PaintCallback {
         // clip = (p − view centre) · scale · 2 / size, y up: affine in the uploaded p.
         let (w, h) = (rect.width().max(1.0) as f64, rect.height().max(1.0) as f64);
-        let pixels = |points: f32| ((points * pixels_per_point).round() as u32).clamp(1, 16384);
+        // The coverage buffer has a pixel per screen pixel, up to 4096 a side (64 MiB, inside
+        // every adapter's binding limit); a larger canvas gets it stretched.
+        let pixels = |points: f32| ((points * pixels_per_point).round() as u32).clamp(1, 4096);
         let uniform = ViewUniform {
             scale: [(2.0 * view.scale / w) as f32, (2.0 * view.scale / h) as f32],
             offset: [
