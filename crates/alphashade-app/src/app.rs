@@ -196,9 +196,12 @@ impl AlphaShapeApp {
         }
         if !self.shape_is_current() {
             let (send, result) = channel();
-            let (data, mode, wake) = (Arc::clone(data), self.mode, ctx.clone());
+            // The worker holds the CPU filtration only: if it is the last owner when the app
+            // closes, it drops no GPU resource from its thread while the process exits (a
+            // crash in the Vulkan driver's teardown seen in CI).
+            let (family, mode, wake) = (Arc::clone(&data.family), self.mode, ctx.clone());
             std::thread::spawn(move || {
-                let _ = send.send(data.family.at(alpha, mode));
+                let _ = send.send(family.at(alpha, mode));
                 wake.request_repaint();
             });
             self.shape_job = Some(ShapeJob { result });

@@ -74,8 +74,9 @@ pub struct Dataset {
     pub source: Source,
     /// The input points, by input index.
     pub points: Vec<[f64; 2]>,
-    /// The triangulation and filtration.
-    pub family: AlphaShape,
+    /// The triangulation and filtration (shared with the workers that compute shapes, which
+    /// so never hold — and never drop — the GPU resources).
+    pub family: Arc<AlphaShape>,
     /// Critical radii of each mode, ascending.
     pub spectrum_general: Vec<f64>,
     /// See `spectrum_general`.
@@ -124,7 +125,7 @@ impl Dataset {
             optimal: family.optimal_alpha(),
             gpu: resident,
             gpu_error,
-            family,
+            family: Arc::new(family),
             points,
             source,
         })
