@@ -243,16 +243,12 @@ fn components(t: &Triangulation, order: &[(f64, Simplex)]) -> Vec<PersistencePai
 
 /// The H1 pairs: the backward sweep over the edges, on the dual (see [`persistence`]).
 fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<PersistencePair> {
-    // Dual union-find: nodes are the triangles plus the outer face (index T). Each dual set
-    // knows its eldest member in reverse time (largest value, then id; the outer face is the
-    // eldest of all); sets are linked by size, so the trees stay shallow.
+    // Dual sets: nodes are the triangles plus the outer face (index T). Each set knows its
+    // eldest member in reverse time (largest value, then id; the outer face is the eldest of
+    // all); sets are linked by size, so the trees stay shallow.
     let mut out = Vec::new();
     let outer = t.triangles().len() as u32;
-    let mut dual = DisjointSets::new(t.triangles().len() + 1);
-    let mut top = f.triangle_squared().to_vec();
-    top.push(f64::INFINITY);
-    // The eldest member of each set, by root.
-    let mut eldest: Vec<u32> = (0..=outer).collect();
+    let mut dual = DualSets::new(f.triangle_squared());
     // The edges' sides gathered first, in sweep order: independent loads the processor
     // overlaps, where the union-find's own loads wait on each other.
     let sides: Vec<(f64, [u32; 2])> = order
@@ -265,20 +261,9 @@ fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<Per
         .collect();
     for (value, sides) in sides {
         let [a, b] = sides.map(|x| if x == NONE { outer } else { x });
-        let (ra, rb) = (dual.find(a), dual.find(b));
-        if ra == rb {
+        let Some(death) = dual.union(a, b) else {
             continue; // an edge of the minimum spanning tree: it merged vertex components
-        }
-        let (ea, eb) = (eldest[ra as usize], eldest[rb as usize]);
-        let (elder, younger) = if (top[ea as usize], ea) >= (top[eb as usize], eb) {
-            (ea, eb)
-        } else {
-            (eb, ea)
         };
-        let death = top[younger as usize];
-        if let Some(root) = dual.union(ra, rb) {
-            eldest[root as usize] = elder;
-        }
         if death > value && death.is_finite() {
             out.push(PersistencePair {
                 dimension: 1,
@@ -288,6 +273,73 @@ fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<Per
         }
     }
     out
+}
+
+/// The dual union-find of [`holes`]: a set's parent, size and eldest member (with its
+/// value) side by side in one node, so a union touches one cache line per root — the sweep
+/// visits triangles in value order, which is random in memory, and separate arrays cost
+/// four misses where one will do.
+struct DualSets {
+    nodes: Vec<DualNode>,
+}
+
+#[derive(Clone, Copy)]
+struct DualNode {
+    parent: u32,
+    size: u32,
+    /// The eldest member of the set (valid at a root) and its value.
+    eldest: u32,
+    eldest_top: f64,
+}
+
+impl DualSets {
+    /// One set per triangle (valued `top`) and one for the outer face (+∞).
+    fn new(top: &[f64]) -> Self {
+        let node = |i: usize, value: f64| DualNode {
+            parent: i as u32,
+            size: 1,
+            eldest: i as u32,
+            eldest_top: value,
+        };
+        let mut nodes: Vec<DualNode> = top.iter().enumerate().map(|(i, &v)| node(i, v)).collect();
+        nodes.push(node(top.len(), f64::INFINITY));
+        DualSets { nodes }
+    }
+
+    fn find(&mut self, mut x: u32) -> u32 {
+        while self.nodes[x as usize].parent != x {
+            let grand = self.nodes[self.nodes[x as usize].parent as usize].parent;
+            self.nodes[x as usize].parent = grand;
+            x = grand;
+        }
+        x
+    }
+
+    /// Joins the sets of `a` and `b`; the value of the younger eldest (the class that dies
+    /// here), or `None` when they were one set already.
+    fn union(&mut self, a: u32, b: u32) -> Option<f64> {
+        let (ra, rb) = (self.find(a), self.find(b));
+        if ra == rb {
+            return None;
+        }
+        let (na, nb) = (self.nodes[ra as usize], self.nodes[rb as usize]);
+        let (elder, younger) = if (na.eldest_top, na.eldest) >= (nb.eldest_top, nb.eldest) {
+            (na, nb)
+        } else {
+            (nb, na)
+        };
+        let (root, child) = if na.size >= nb.size {
+            (ra, rb)
+        } else {
+            (rb, ra)
+        };
+        self.nodes[child as usize].parent = root;
+        let r = &mut self.nodes[root as usize];
+        r.size = na.size + nb.size;
+        r.eldest = elder.eldest;
+        r.eldest_top = elder.eldest_top;
+        Some(younger.eldest_top)
+    }
 }
 
 /// The automatic α values of the REGULARIZED shape (squared radii; `None` when the shape
