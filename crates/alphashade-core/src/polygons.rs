@@ -248,84 +248,109 @@ pub fn polygons_by_region(
             c = he.twin(HalfEdges::prev(c));
         }
     };
-    let edge_of = |h: u32| t.triangle_edges()[(h / 3) as usize][(h % 3) as usize];
 
-    // Rings traced side by side from chunks of the boundary. A chunk skips the half-edges
-    // already on a ring it (or, as it happens, another chunk) traced; two chunks may still
-    // trace one ring at the same time, so each ring is keyed by its smallest half-edge and
-    // kept once. Which chunk traces a ring changes nothing: rings are put in their
-    // canonical form below.
-    use std::sync::atomic::{AtomicBool, Ordering::Relaxed};
-    let visited: Vec<AtomicBool> = (0..t.edges().len())
-        .map(|_| AtomicBool::new(false))
+    // Rings traced side by side from chunks of the boundary, each straight into its input
+    // indices with the corner that decides the exterior. A chunk skips the half-edges
+    // already on a ring it (or, as it happens, another chunk) traced — one bit a half-edge;
+    // two chunks may still trace one ring at the same time, so each ring is keyed by its
+    // smallest half-edge and kept once. Which chunk traces a ring changes nothing: rings
+    // come out in their canonical form.
+    use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
+    let visited: Vec<AtomicU64> = (0..(3 * t.triangles().len()).div_ceil(64))
+        .map(|_| AtomicU64::new(0))
         .collect();
-    let trace_chunk = |chunk: &[u32]| -> Vec<(u32, Vec<u32>)> {
+    let seen = |h: u32| (visited[(h / 64) as usize].load(Relaxed) >> (h % 64)) & 1 == 1;
+    let mark = |h: u32| {
+        visited[(h / 64) as usize].fetch_or(1 << (h % 64), Relaxed);
+    };
+    let reps = t.vertex_input();
+    let lex_less = |a: u32, b: u32| {
+        let (p, q) = (t.vertex(a), t.vertex(b));
+        (p[0], p[1]) < (q[0], q[1])
+    };
+    // Whether `candidate` leaves `origin` clockwise of `head` (exact).
+    let clockwise_of = |origin: u32, candidate: u32, head: u32| {
+        orientation(t.vertex(origin), t.vertex(candidate), t.vertex(head)) > 0.0
+    };
+    let trace_chunk = |chunk: &[u32]| -> Vec<Ring> {
         let mut rings = Vec::new();
+        let mut tails: Vec<u32> = Vec::new();
         for &h0 in chunk {
-            if visited[edge_of(h0) as usize].load(Relaxed) {
+            if seen(h0) {
                 continue;
             }
-            let mut ring = Vec::new();
+            tails.clear();
+            let (mut key, mut corner) = (h0, [he.tail(h0), he.head(h0)]);
             let mut h = h0;
             loop {
-                visited[edge_of(h) as usize].store(true, Relaxed);
-                ring.push(h);
+                mark(h);
+                let v = he.tail(h);
+                tails.push(reps[v as usize]);
+                key = key.min(h);
+                if lex_less(v, corner[0]) {
+                    corner = [v, he.head(h)];
+                } else if v == corner[0] && clockwise_of(v, he.head(h), corner[1]) {
+                    corner[1] = he.head(h); // a ring through one vertex twice
+                }
                 h = next_boundary(h);
                 if h == h0 {
                     break;
                 }
             }
-            let smallest = ring.iter().copied().min().unwrap_or(h0);
-            rings.push((smallest, ring));
+            // Start at the smallest index: one exact allocation, already rotated.
+            let start = (0..tails.len()).min_by_key(|&i| tails[i]).unwrap_or(0);
+            let mut indices = Vec::with_capacity(tails.len());
+            indices.extend_from_slice(&tails[start..]);
+            indices.extend_from_slice(&tails[..start]);
+            rings.push(Ring {
+                key,
+                region: region[HalfEdges::triangle(h0) as usize],
+                corner,
+                indices,
+            });
         }
         rings
     };
     const CHUNK: usize = 1 << 14;
-    let mut traced: Vec<(u32, Vec<u32>)> =
-        crate::parallel::map_chunks(boundary, CHUNK, trace_chunk)
-            .into_iter()
-            .flatten()
-            .collect();
-    traced.sort_unstable_by_key(|r| r.0);
-    traced.dedup_by_key(|r| r.0);
-    let mut rings_of: Vec<Vec<Vec<u32>>> = vec![Vec::new(); regions];
-    for (_, ring) in traced {
-        rings_of[region[HalfEdges::triangle(ring[0]) as usize] as usize].push(ring);
+    let mut traced: Vec<Ring> = crate::parallel::map_chunks(boundary, CHUNK, trace_chunk)
+        .into_iter()
+        .flatten()
+        .collect();
+    traced.sort_unstable_by_key(|r| r.key);
+    traced.dedup_by_key(|r| r.key);
+    let mut rings_of: Vec<Vec<Ring>> = (0..regions).map(|_| Vec::new()).collect();
+    for ring in traced {
+        rings_of[ring.region as usize].push(ring);
     }
 
-    let reps = t.vertex_input();
-    let as_indices = |ring: &[u32]| -> Vec<u32> {
-        let mut v: Vec<u32> = ring.iter().map(|&h| reps[he.tail(h) as usize]).collect();
-        if let Some(start) = (0..v.len()).min_by_key(|&i| v[i]) {
-            v.rotate_left(start);
-        }
-        v
-    };
-    // Regions side by side; the rings of a large region too (one region may hold most of
-    // the holes).
-    let assemble = |(region, rings): &(usize, Vec<Vec<u32>>)| -> (Polygon, u32) {
-        let outer = exterior_ring(&he, rings);
-        let mut holes: Vec<Vec<u32>> = if rings.len() > 1024 {
-            crate::parallel::map_each(rings, |r| as_indices(r))
-        } else {
-            rings.iter().map(|r| as_indices(r)).collect()
-        };
+    let assemble = |(region, rings): (usize, Vec<Ring>)| -> (Polygon, u32) {
+        let outer = exterior_ring(t, &rings);
+        let mut holes: Vec<Vec<u32>> = rings.into_iter().map(|r| r.indices).collect();
         let exterior = holes.swap_remove(outer);
         sort_by_ring(&mut holes, |h| h);
-        (Polygon { exterior, holes }, *region as u32)
+        (Polygon { exterior, holes }, region as u32)
     };
-    let nonempty: Vec<(usize, Vec<Vec<u32>>)> = rings_of
+    let nonempty: Vec<(usize, Vec<Ring>)> = rings_of
         .into_iter()
         .enumerate()
         .filter(|(_, rings)| !rings.is_empty())
         .collect();
-    let mut out: Vec<(Polygon, u32)> = crate::parallel::map_each(&nonempty, assemble);
+    let mut out: Vec<(Polygon, u32)> = crate::parallel::map_items(nonempty, assemble);
     sort_by_ring(&mut out, |(p, _)| &p.exterior);
     let mut polygon_of_region = vec![NONE; regions];
     for (k, (_, region)) in out.iter().enumerate() {
         polygon_of_region[*region as usize] = k as u32;
     }
     (out.into_iter().map(|(p, _)| p).collect(), polygon_of_region)
+}
+
+/// One traced ring: its smallest half-edge (its key), its region, where it leaves its
+/// lexicographically smallest vertex (`[vertex, next vertex]`), and its input indices.
+struct Ring {
+    key: u32,
+    region: u32,
+    corner: [u32; 2],
+    indices: Vec<u32>,
 }
 
 /// Sorts `items` in their `Ord` order, which starts with the ring `ring` gives: by the
@@ -354,40 +379,31 @@ fn sort_by_ring<T: Ord>(items: &mut Vec<T>, ring: impl Fn(&T) -> &Vec<u32>) {
 }
 
 /// Which of a region's rings is its exterior: the one leaving the region's lexicographically
-/// smallest vertex in the most clockwise direction.
-fn exterior_ring(he: &HalfEdges<'_>, rings: &[Vec<u32>]) -> usize {
-    if rings.len() == 1 {
-        return 0;
-    }
-    let t = he.t;
+/// smallest vertex in the most clockwise direction (several rings leave it at a pinch).
+fn exterior_ring(t: &Triangulation, rings: &[Ring]) -> usize {
     let lex = |v: u32| {
         let p = t.vertex(v);
         (p[0], p[1])
     };
-    let mut lowest = he.tail(rings[0][0]);
+    let mut lowest = rings[0].corner[0];
     for ring in rings {
-        for &h in ring {
-            let v = he.tail(h);
-            if lex(v).partial_cmp(&lex(lowest)) == Some(std::cmp::Ordering::Less) {
-                lowest = v;
-            }
+        if lex(ring.corner[0]) < lex(lowest) {
+            lowest = ring.corner[0];
         }
     }
     let origin = t.vertex(lowest);
     let mut best: Option<(usize, u32)> = None;
     for (i, ring) in rings.iter().enumerate() {
-        for &h in ring {
-            if he.tail(h) != lowest {
-                continue;
-            }
-            let candidate = t.vertex(he.head(h));
-            best = match best {
-                // All directions from the lowest vertex lie in a half-plane, where
-                // "clockwise of" is a strict order decided by an exact orientation.
-                Some((_, b)) if orientation(origin, candidate, t.vertex(b)) <= 0.0 => best,
-                _ => Some((i, he.head(h))),
-            };
+        let [tail, head] = ring.corner;
+        if tail != lowest {
+            continue;
         }
+        best = match best {
+            // All directions from the lowest vertex lie in a half-plane, where "clockwise
+            // of" is a strict order decided by an exact orientation.
+            Some((_, b)) if orientation(origin, t.vertex(head), t.vertex(b)) <= 0.0 => best,
+            _ => Some((i, head)),
+        };
     }
     best.map_or(0, |(i, _)| i)
 }
