@@ -138,7 +138,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     let dir = std::env::temp_dir().join(format!("alphashade-bench-{}", std::process::id()));
     std::fs::create_dir_all(&dir).map_err(|e| Failure::User(format!("{}: {e}", dir.display())))?;
     println!(
-        "{:>9} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9} {:>8} {:>9} {:>9} {:>9}",
+        "{:>9} {:>8} {:>8} {:>9} {:>9} {:>9} {:>9} {:>8} {:>9} {:>8} {:>9} {:>9} {:>9}",
         "points",
         "read",
         "triang",
@@ -148,6 +148,8 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         "write",
         "total",
         "new-α",
+        "forest",
+        "new-α-f",
         "MiB-heap",
         "MiB-peak"
     );
@@ -206,30 +208,43 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
             }
             let write = ms(t);
             let total = ms(t_all);
-            // A new α on the built filtration: classification + shape, median of runs.
-            let queries: Vec<f64> = (0..args.queries.max(1))
-                .map(|i| {
-                    let a =
-                        Alpha::radius(args.alpha_factor * (1.0 + 0.01 * (i + 1) as f64) * spacing)
-                            .unwrap_or(alpha);
-                    let t = Instant::now();
-                    let s = family.at(a, args.mode);
-                    std::hint::black_box(&s);
-                    ms(t)
-                })
-                .collect();
-            let new_alpha = median(queries);
+            // A new α on the built filtration: classification + shape, median of runs; first
+            // with the regions labelled (fewer queries than build a forest by themselves),
+            // then with the region forest, built in between.
+            let queries = args
+                .queries
+                .clamp(1, alphashade::alpha_shape::FOREST_AFTER_QUERIES);
+            let sweep = || -> f64 {
+                median(
+                    (0..queries)
+                        .map(|i| {
+                            let radius =
+                                args.alpha_factor * (1.0 + 0.01 * (i + 1) as f64) * spacing;
+                            let a = Alpha::radius(radius).unwrap_or(alpha);
+                            let t = Instant::now();
+                            let s = family.at(a, args.mode);
+                            std::hint::black_box(&s);
+                            ms(t)
+                        })
+                        .collect(),
+                )
+            };
+            let new_alpha = sweep();
+            let t = Instant::now();
+            family.region_forest();
+            let forest = ms(t);
+            let new_alpha_forest = sweep();
             let heap = family.heap_bytes() as f64 / (1024.0 * 1024.0);
             let peak = peak_rss_mib().unwrap_or(f64::NAN);
             println!(
-                "{n:>9} {read:>8.1} {triang:>8.1} {filtr:>9.1} {classify:>9.1} {shape_ms:>9.1} {write:>9.1} {total:>8.1} {new_alpha:>9.1} {heap:>9.1} {peak:>9.1}"
+                "{n:>9} {read:>8.1} {triang:>8.1} {filtr:>9.1} {classify:>9.1} {shape_ms:>9.1} {write:>9.1} {total:>8.1} {new_alpha:>9.1} {forest:>8.1} {new_alpha_forest:>9.1} {heap:>9.1} {peak:>9.1}"
             );
             if args.json {
                 println!(
                     "{}",
                     serde_json::json!({"points": n, "read_ms": read, "triangulate_ms": triang, "filtration_ms": filtr,
                         "classify_ms": classify, "shape_ms": shape_ms, "write_ms": write, "total_ms": total,
-                        "new_alpha_ms": new_alpha, "heap_mib": heap, "peak_rss_mib": peak,
+                        "new_alpha_ms": new_alpha, "forest_ms": forest, "new_alpha_forest_ms": new_alpha_forest, "heap_mib": heap, "peak_rss_mib": peak,
                         "triangles": shape.triangles.len(), "regions": shape.regions})
                 );
             }
@@ -251,7 +266,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         print_gpu_table(&sizes, &gpu_stages);
     }
     let _ = std::fs::remove_dir_all(&dir);
-    println!("(milliseconds; shape = lists + regions + polygons + Betti; new-α = classify + shape at another α, median; MiB-peak = process peak RSS so far)");
+    println!("(milliseconds; shape = lists + regions + polygons + Betti; new-α = classify + shape at another α, median, regions labelled; forest = building the region forest; new-α-f = new-α with it; MiB-peak = process peak RSS so far)");
     result
 }
 

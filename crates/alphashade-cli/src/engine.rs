@@ -150,6 +150,10 @@ impl Family<'_> {
         filter: &AreaFilter,
         mesh: &MeshOptions,
     ) -> Result<Shape, Failure> {
+        if let Family::Cpu(f) = self {
+            // The CPU family keeps a region forest once many α have been asked.
+            return Ok(f.at_with(alpha, mode, filter, mesh)?);
+        }
         let mut c = self.classify(alpha, mode)?;
         c.filter_areas(self.triangulation(), mode, filter)?;
         c.apply_mesh_options(self.triangulation(), self.filtration(), mode, mesh)?;

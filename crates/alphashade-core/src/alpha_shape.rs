@@ -10,9 +10,12 @@ use crate::error::Result;
 use crate::filtration::Filtration;
 use crate::mesh::Mesh;
 use crate::mesh_options::MeshOptions;
+use crate::region_forest::RegionForest;
 use crate::shape::Shape;
 use crate::topology::{self, OptimalAlpha, PersistencePair};
 use crate::triangulation::Triangulation;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::OnceLock;
 
 /// The α-filtration of a point set: build once, then ask for the shape at any α.
 ///
@@ -32,7 +35,17 @@ use crate::triangulation::Triangulation;
 pub struct AlphaShape {
     triangulation: Triangulation,
     filtration: Filtration,
+    /// Built on demand or by the [`FOREST_AFTER_QUERIES`]th query (see [`Self::at`]).
+    forest: OnceLock<RegionForest>,
+    queries: AtomicUsize,
 }
+
+/// The number of queries answered without a [`RegionForest`] before [`AlphaShape::at`]
+/// builds one. Building it costs about as much as ten queries save by using it (at 1M
+/// points: ≈ 350 ms, against ≈ 35 ms saved a query), so this is the ski-rental rule: rent
+/// until the rent has paid the price, then buy — never more than twice the cost of the
+/// better choice made in hindsight, and nothing spent when a few α are all that is asked.
+pub const FOREST_AFTER_QUERIES: usize = 10;
 
 impl AlphaShape {
     /// Triangulates `points` (input order; duplicates merged) and computes the filtration.
@@ -65,6 +78,8 @@ impl AlphaShape {
         AlphaShape {
             triangulation,
             filtration,
+            forest: OnceLock::new(),
+            queries: AtomicUsize::new(0),
         }
     }
 
@@ -127,9 +142,41 @@ impl AlphaShape {
     /// // No triangle, so nothing at all in the regularized shape.
     /// assert!(family.at(alpha, Mode::Regularized).singular_edges.is_empty());
     /// ```
+    ///
+    /// Regions come from the [`RegionForest`] once there is one — built by
+    /// [`Self::region_forest`], or here by the query after the first
+    /// [`FOREST_AFTER_QUERIES`] — looking up only the triangles on the boundary; before
+    /// that, every interior triangle is labelled. The shape is the same either way.
     pub fn at(&self, alpha: Alpha, mode: Mode) -> Shape {
         let c = self.classify(alpha, mode);
-        Shape::from_classification(&self.triangulation, &c, alpha, mode)
+        let forest = if self.queries.fetch_add(1, Ordering::Relaxed) >= FOREST_AFTER_QUERIES {
+            Some(self.region_forest())
+        } else {
+            self.forest.get()
+        };
+        match forest {
+            Some(forest) => {
+                Shape::from_classification_and_forest(&self.triangulation, &c, forest, alpha, mode)
+            }
+            None => Shape::from_classification(&self.triangulation, &c, alpha, mode),
+        }
+    }
+
+    /// The merge forest of the triangles (built on first use): what makes a query at a
+    /// new α look up regions only along the boundary. Call it ahead of time when many α
+    /// will be asked (a slider, a sweep; on a loader thread, say).
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let family = AlphaShape::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
+    /// let before = family.heap_bytes();
+    /// family.region_forest();
+    /// assert_eq!(family.heap_bytes(), before + 12 * family.triangulation().triangles().len());
+    /// ```
+    pub fn region_forest(&self) -> &RegionForest {
+        self.forest.get_or_init(|| {
+            RegionForest::new(&self.triangulation, self.filtration.triangle_squared())
+        })
     }
 
     /// The regularized α-shape at `alpha` with small holes filled and small regions dropped
@@ -172,6 +219,9 @@ impl AlphaShape {
         filter: &AreaFilter,
         mesh: &MeshOptions,
     ) -> Result<Shape> {
+        if filter.is_identity() && mesh.is_identity() {
+            return Ok(self.at(alpha, mode));
+        }
         let mut c = self.classify(alpha, mode);
         c.filter_areas(&self.triangulation, mode, filter)?;
         c.apply_mesh_options(&self.triangulation, &self.filtration, mode, mesh)?;
@@ -295,10 +345,12 @@ impl AlphaShape {
     /// let family = AlphaShape::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
     /// let (t, f) = (family.triangulation(), family.filtration());
     /// assert!(family.heap_bytes() > 0);
-    /// assert_eq!(family.heap_bytes(), t.heap_bytes() + f.heap_bytes());
+    /// assert_eq!(family.heap_bytes(), t.heap_bytes() + f.heap_bytes()); // no forest yet
     /// assert!(family.heap_bytes() >= 16 * 1000); // at least the coordinates
     /// ```
     pub fn heap_bytes(&self) -> usize {
-        self.triangulation.heap_bytes() + self.filtration.heap_bytes()
+        self.triangulation.heap_bytes()
+            + self.filtration.heap_bytes()
+            + self.forest.get().map_or(0, RegionForest::heap_bytes)
     }
 }

@@ -3,10 +3,11 @@
 //! is shared, so both paths give the same `Shape`).
 
 use crate::alpha::Alpha;
-use crate::classification::{Class, Classification, Mode};
+use crate::classification::{finite_squared_radius, Class, Classification, Mode};
 use crate::measure::CompensatedSum;
 use crate::parallel::join;
 use crate::polygons::{self, Polygon};
+use crate::region_forest::RegionForest;
 use crate::topology;
 use crate::triangulation::{Triangulation, NONE};
 
@@ -67,6 +68,31 @@ struct EdgeLists {
     boundary: Vec<u32>,
     singular: Vec<[u32; 2]>,
     perimeter: CompensatedSum,
+    /// With a region forest: the representative of each boundary half-edge's region.
+    representatives: Vec<u32>,
+}
+
+/// The region labels [`polygons::polygons`] and the Betti numbers need, from the
+/// representative of each boundary half-edge's region: every triangle with a boundary edge
+/// gets its region's id (numbered in boundary order), and so may the representative itself
+/// (it is in that region); other triangles stay [`NONE`]. Every region has a boundary, so
+/// each is numbered; the ring tracing only ever asks for the region of a triangle it
+/// entered across a boundary edge.
+fn regions_from_representatives(
+    t: &Triangulation,
+    boundary: &[u32],
+    representatives: &[u32],
+) -> (Vec<u32>, usize) {
+    let mut region = vec![NONE; t.triangles().len()];
+    let mut count = 0u32;
+    for (&h, &root) in boundary.iter().zip(representatives) {
+        if region[root as usize] == NONE {
+            region[root as usize] = count;
+            count += 1;
+        }
+        region[(h / 3) as usize] = region[root as usize];
+    }
+    (region, count as usize)
 }
 
 impl Shape {
@@ -86,9 +112,45 @@ impl Shape {
         alpha: Alpha,
         mode: Mode,
     ) -> Shape {
+        Self::assemble(t, c, alpha, mode, None)
+    }
+
+    /// [`Self::from_classification`] for the classification of the filtration at `alpha`
+    /// itself (not an area-filtered one), with the regions found through `forest` — built
+    /// from the same filtration — instead of by labelling every interior triangle: only the
+    /// triangles on the boundary are looked up. The same shape.
+    ///
+    /// ```
+    /// use alphashade_core::{region_forest::RegionForest, Alpha, AlphaShape, Mode, Shape};
+    /// let family = AlphaShape::new(&alphashade_core::generate::annulus(3000, 0.4, 1.0, 1)).unwrap();
+    /// let (t, f) = (family.triangulation(), family.filtration());
+    /// let forest = RegionForest::new(t, f.triangle_squared());
+    /// let (alpha, mode) = (Alpha::radius(0.05).unwrap(), Mode::General);
+    /// let c = family.classify(alpha, mode);
+    /// let shape = Shape::from_classification_and_forest(t, &c, &forest, alpha, mode);
+    /// assert_eq!(shape, Shape::from_classification(t, &c, alpha, mode));
+    /// ```
+    pub fn from_classification_and_forest(
+        t: &Triangulation,
+        c: &Classification,
+        forest: &RegionForest,
+        alpha: Alpha,
+        mode: Mode,
+    ) -> Shape {
+        Self::assemble(t, c, alpha, mode, Some(forest))
+    }
+
+    fn assemble(
+        t: &Triangulation,
+        c: &Classification,
+        alpha: Alpha,
+        mode: Mode,
+        forest: Option<&RegionForest>,
+    ) -> Shape {
+        let r2 = finite_squared_radius(alpha);
         let reps = t.vertex_input();
         let rep = |v: u32| reps[v as usize];
-        let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
+        let interior = |tri: usize| c.triangles[tri] == Class::Interior;
 
         // Interior triangles (input indices, rotated to start at the smallest) and their area.
         let (inputs, areas) = (t.input_triangles(), t.triangle_areas());
@@ -97,7 +159,7 @@ impl Shape {
                 let mut list = Vec::with_capacity(range.len());
                 let mut area = CompensatedSum::default();
                 for tri in range {
-                    if interior[tri] {
+                    if interior(tri) {
                         area.add(areas[tri]);
                         list.push(inputs[tri]);
                     }
@@ -118,13 +180,17 @@ impl Shape {
                             );
                             // Side 0 is the triangle left of a→b.
                             let [left, right] = t.edge_triangles()[e];
-                            if left != NONE && interior[left as usize] {
+                            let inside = if left != NONE && interior(left as usize) {
                                 out.regular.push([rep(a), rep(b)]);
-                                out.boundary.push(polygons::half_edge_of(t, left, e as u32));
+                                left
                             } else {
                                 out.regular.push([rep(b), rep(a)]);
-                                out.boundary
-                                    .push(polygons::half_edge_of(t, right, e as u32));
+                                right
+                            };
+                            out.boundary
+                                .push(polygons::half_edge_of(t, inside, e as u32));
+                            if let Some(forest) = forest {
+                                out.representatives.push(forest.find(inside, r2));
                             }
                         }
                         Class::Singular => {
@@ -138,9 +204,16 @@ impl Shape {
             })
         };
 
-        // Regions (which need only the triangles' classes) run beside the lists; the rings
-        // and the Betti numbers, which need both regions and boundary, come after.
-        let regions_of = || polygons::regions(t, &interior);
+        // Without a forest the regions (which need only the triangles' classes) are
+        // labelled beside the lists; the rings and the Betti numbers, which need both
+        // regions and boundary, come after.
+        let regions_of = || match forest {
+            None => {
+                let interior: Vec<bool> = (0..c.triangles.len()).map(interior).collect();
+                Some(polygons::regions(t, &interior))
+            }
+            Some(_) => None,
+        };
         let singular_vertices = || {
             let mut singular: Vec<u32> = c
                 .vertices
@@ -153,7 +226,7 @@ impl Shape {
             singular
         };
 
-        let (((triangle_chunks, edge_chunks), (region, regions)), singular_vertices) = join(
+        let (((triangle_chunks, edge_chunks), labelled), singular_vertices) = join(
             || join(|| join(triangle_chunks, edge_chunks), regions_of),
             singular_vertices,
         );
@@ -169,12 +242,28 @@ impl Shape {
             edges.regular.extend_from_slice(&chunk.regular);
             edges.boundary.extend_from_slice(&chunk.boundary);
             edges.singular.extend_from_slice(&chunk.singular);
+            edges
+                .representatives
+                .extend_from_slice(&chunk.representatives);
             edges.perimeter.add(chunk.perimeter.value());
         }
+        let (region, regions) = match labelled {
+            Some(labelled) => labelled,
+            None => regions_from_representatives(t, &edges.boundary, &edges.representatives),
+        };
 
         let (polygons, betti) = join(
             || polygons::polygons(t, &region, regions, &edges.boundary),
-            || topology::betti_from_regions(t, c, mode, &region, regions, &edges.boundary),
+            || {
+                topology::betti_from_regions(
+                    t,
+                    c,
+                    mode,
+                    (&region, regions),
+                    triangles.len(),
+                    &edges.boundary,
+                )
+            },
         );
 
         Shape {
@@ -212,7 +301,8 @@ mod tests {
 
     /// The Betti numbers from regions and boundary equal the union-find over every edge
     /// (`topology::betti`), across the spectrum, in both modes, on sets with pinches,
-    /// holes, singular edges and isolated points.
+    /// holes, singular edges and isolated points; and the shape found through the region
+    /// forest is the shape found by labelling the regions.
     #[test]
     fn betti_from_regions_equals_the_union_find_over_all_edges() {
         let mut sets = vec![
@@ -230,6 +320,7 @@ mod tests {
         sets.push(grid);
         for points in sets {
             let family = AlphaShape::new(&points).unwrap();
+            let forest = family.region_forest();
             for mode in [Mode::General, Mode::Regularized] {
                 let spectrum = family.spectrum(mode);
                 for k in (0..spectrum.len()).step_by(spectrum.len().div_ceil(40).max(1)) {
@@ -240,6 +331,10 @@ mod tests {
                             Shape::from_classification(family.triangulation(), &c, alpha, mode);
                         let reference = topology::betti(family.triangulation(), &c, mode);
                         assert_eq!(shape.betti, reference, "{mode:?} at radius {radius}");
+                        let t = family.triangulation();
+                        let through_forest =
+                            Shape::from_classification_and_forest(t, &c, forest, alpha, mode);
+                        assert_eq!(through_forest, shape, "{mode:?} at radius {radius}");
                     }
                 }
             }

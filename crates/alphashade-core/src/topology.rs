@@ -55,8 +55,9 @@ pub fn betti(t: &Triangulation, c: &Classification, mode: Mode) -> [usize; 2] {
     [b0, b1]
 }
 
-/// [`betti`] from what the shape has already found — the region of each triangle and one
-/// boundary half-edge per regular edge (`3·t + k`, interior triangle `t` on its left) —
+/// [`betti`] from what the shape has already found — the region of each triangle on the
+/// boundary, the number of regions and of interior triangles, and one boundary half-edge
+/// per regular edge (`3·t + k`, interior triangle `t` on its left) —
 /// instead of a union-find over every edge: the complex's components are the regions
 /// joined where they share a vertex, plus (GENERAL mode) the singular edges and vertices.
 /// So the cost follows the boundary, not the triangulation.
@@ -64,8 +65,8 @@ pub(crate) fn betti_from_regions(
     t: &Triangulation,
     c: &Classification,
     mode: Mode,
-    region: &[u32],
-    regions: usize,
+    (region, regions): (&[u32], usize),
+    triangles: usize,
     boundary: &[u32],
 ) -> [usize; 2] {
     let counted = |k: Class| mode == Mode::General || k != Class::Exterior;
@@ -78,7 +79,6 @@ pub(crate) fn betti_from_regions(
             Mode::Regularized => k == Class::Regular || k == Class::Interior,
         })
         .count();
-    let triangles = region.iter().filter(|&&r| r != NONE).count();
     // Nodes: the vertices, then one per region.
     let n = t.unique_points() as u32;
     let mut sets = DisjointSets::new(n as usize + regions);

@@ -1,0 +1,177 @@
+//! The regions of every α at once: a merge forest of the triangles, built once in
+//! filtration order, so a new α finds the region of a triangle by climbing a few links
+//! instead of labelling every interior triangle again.
+//!
+//! Triangles enter in ascending value (ties by id). When a triangle enters it is united
+//! with each neighbour (across an edge) that entered before it: two triangles are in one
+//! region at α exactly when a chain of such unions, each at a value ≤ α², joins them. The
+//! unions link roots by size (no path compression), and each link keeps the value at which
+//! it was made. Values only grow while the forest is built, so they never decrease up a
+//! path to the root: the region of an interior triangle at α is the first node on its path
+//! whose link is above α² (or the root). Paths are at most log₂(triangles) links long.
+
+use crate::triangulation::{Triangulation, NONE};
+
+/// The merge forest of the triangles over the whole filtration (12 bytes a triangle).
+///
+/// ```
+/// use alphashade_core::{region_forest::RegionForest, AlphaShape};
+/// // A unit square with its centre: four triangles of squared circumradius 0.25.
+/// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+/// let family = AlphaShape::new(&points).unwrap();
+/// let forest = RegionForest::new(family.triangulation(), family.filtration().triangle_squared());
+/// // At r² = 0.25 all four are one region: one representative.
+/// let roots: Vec<u32> = (0..4).map(|tri| forest.find(tri, 0.25)).collect();
+/// assert!(roots.iter().all(|&r| r == roots[0]));
+/// ```
+#[derive(Debug, Clone)]
+pub struct RegionForest {
+    parent: Vec<u32>,
+    /// The squared radius at which a triangle's set was linked under its parent
+    /// (`+∞` for a root of the whole filtration).
+    link_squared: Vec<f64>,
+}
+
+impl RegionForest {
+    /// Builds the forest of `t`'s triangles with their values `triangle_squared`.
+    ///
+    /// ```
+    /// use alphashade_core::{region_forest::RegionForest, AlphaShape};
+    /// let family = AlphaShape::new(&alphashade_core::generate::uniform(2000, 1)).unwrap();
+    /// let forest = RegionForest::new(family.triangulation(), family.filtration().triangle_squared());
+    /// assert_eq!(forest.heap_bytes(), 12 * family.triangulation().triangles().len());
+    /// ```
+    pub fn new(t: &Triangulation, triangle_squared: &[f64]) -> Self {
+        let n = t.triangles().len();
+        // Non-negative values order like their bits; the id breaks ties, so "entered
+        // before" is a strict total order.
+        let key = |tri: u32| (triangle_squared[tri as usize].to_bits(), tri);
+        let mut order: Vec<(u64, u32)> = (0..n as u32).map(key).collect();
+        crate::parallel::sort_by_key(&mut order, |&k| k);
+
+        let twins = t.half_edge_twins();
+        let mut parent: Vec<u32> = (0..n as u32).collect();
+        let mut link_squared = vec![f64::INFINITY; n];
+        // The sets being merged — `[parent, size]` side by side (the visits are in value
+        // order, all over memory: one cache line a visit), path halving — whose roots are
+        // the forest's.
+        let mut sets: Vec<[u32; 2]> = (0..n as u32).map(|tri| [tri, 1]).collect();
+        let find = |sets: &mut [[u32; 2]], mut x: u32| {
+            while sets[x as usize][0] != x {
+                let grand = sets[sets[x as usize][0] as usize][0];
+                sets[x as usize][0] = grand;
+                x = grand;
+            }
+            x
+        };
+        for &(bits, tri) in &order {
+            let entered = (bits, tri);
+            for &h in &twins[3 * tri as usize..3 * tri as usize + 3] {
+                if h == NONE || key(h / 3) > entered {
+                    continue;
+                }
+                let (mut a, mut b) = (find(&mut sets, tri), find(&mut sets, h / 3));
+                if a == b {
+                    continue;
+                }
+                if sets[a as usize][1] < sets[b as usize][1] {
+                    std::mem::swap(&mut a, &mut b);
+                }
+                // `b`'s set goes under `a` at the value of the triangle entering now.
+                sets[b as usize][0] = a;
+                sets[a as usize][1] += sets[b as usize][1];
+                parent[b as usize] = a;
+                link_squared[b as usize] = f64::from_bits(bits);
+            }
+        }
+        RegionForest {
+            parent,
+            link_squared,
+        }
+    }
+
+    /// The representative of the region of triangle `tri` at squared radius `r2`; `tri`
+    /// must be interior at `r2` (its value ≤ `r2`). Two interior triangles are in one
+    /// region at `r2` exactly when their representatives are equal.
+    ///
+    /// ```
+    /// use alphashade_core::{region_forest::RegionForest, AlphaShape};
+    /// // Two far triangles: never one region, however large α.
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [100.0, 0.0], [101.0, 0.0], [100.0, 1.0]];
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let (t, f) = (family.triangulation(), family.filtration());
+    /// let forest = RegionForest::new(t, f.triangle_squared());
+    /// let small: Vec<u32> = (0..t.triangles().len() as u32)
+    ///     .filter(|&tri| f.triangle_squared()[tri as usize] < 1.0)
+    ///     .collect();
+    /// assert_eq!(small.len(), 2);
+    /// assert_ne!(forest.find(small[0], 1.0), forest.find(small[1], 1.0));
+    /// ```
+    #[inline]
+    pub fn find(&self, mut tri: u32, r2: f64) -> u32 {
+        let r2 = r2.min(f64::MAX); // roots link at +∞: never climbed past
+        while self.link_squared[tri as usize] <= r2 {
+            tri = self.parent[tri as usize];
+        }
+        tri
+    }
+
+    /// Heap memory held, in bytes.
+    ///
+    /// ```
+    /// use alphashade_core::{region_forest::RegionForest, Triangulation};
+    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(RegionForest::new(&t, &[0.5]).heap_bytes(), 12);
+    /// ```
+    pub fn heap_bytes(&self) -> usize {
+        self.parent.capacity() * 4 + self.link_squared.capacity() * 8
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{generate, polygons, Alpha, AlphaShape, Class, Mode};
+
+    /// At every α tried, two interior triangles share a representative exactly when the
+    /// direct labelling puts them in one region.
+    #[test]
+    fn representatives_match_the_direct_labelling() {
+        let mut grid: Vec<[f64; 2]> = (0..400)
+            .map(|i| [(i % 20) as f64, (i / 20) as f64])
+            .collect();
+        grid.extend([[50.0, 50.0], [50.0, 51.0], [51.0, 50.0]]);
+        for points in [
+            generate::uniform(3000, 5),
+            generate::clusters(2000, 5, 0.03, 6),
+            generate::annulus(1500, 0.3, 1.0, 7),
+            grid,
+        ] {
+            let family = AlphaShape::new(&points).unwrap();
+            let (t, f) = (family.triangulation(), family.filtration());
+            let forest = RegionForest::new(t, f.triangle_squared());
+            let spectrum = family.spectrum(Mode::Regularized);
+            for k in (0..spectrum.len()).step_by(spectrum.len().div_ceil(30).max(1)) {
+                for radius in [spectrum[k], spectrum[k] * (1.0 - 1e-9)] {
+                    let alpha = Alpha::radius(radius).unwrap();
+                    let c = family.classify(alpha, Mode::Regularized);
+                    let interior: Vec<bool> =
+                        c.triangles.iter().map(|&k| k == Class::Interior).collect();
+                    let (region, count) = polygons::regions(t, &interior);
+                    // Region id → representative must be a bijection.
+                    let mut representative = vec![NONE; count];
+                    let mut owner = std::collections::HashMap::new();
+                    for tri in (0..interior.len()).filter(|&tri| interior[tri]) {
+                        let root = forest.find(tri as u32, alpha.squared_radius());
+                        let r = region[tri] as usize;
+                        if representative[r] == NONE {
+                            representative[r] = root;
+                        }
+                        assert_eq!(representative[r], root, "radius {radius}");
+                        assert_eq!(*owner.entry(root).or_insert(r), r, "radius {radius}");
+                    }
+                }
+            }
+        }
+    }
+}
