@@ -83,8 +83,6 @@ pub struct Dataset {
     pub spectrum_regularized: Vec<f64>,
     /// The automatic α values.
     pub optimal: OptimalAlpha,
-    /// Betti curve of the general filtration: (radius, b0, b1) at every critical radius.
-    pub betti_curve: Vec<(f64, usize, usize)>,
     /// The Betti curves as plot lines `[log₁₀ radius, b]` for b0 and b1, at most
     /// [`PLOT_STEPS`] steps each (a plot a few hundred pixels wide shows no more).
     pub betti_plot: [Vec<[f64; 2]>; 2],
@@ -116,12 +114,13 @@ impl Dataset {
         };
         let (t, f) = (family.triangulation(), family.filtration());
         let betti_curve = alphashade::topology::betti_curve(t, f);
+        // The slider asks for many α: the region forest makes each one cheaper.
+        family.region_forest();
         Ok(Dataset {
             spectrum_general: family.spectrum(Mode::General),
             spectrum_regularized: family.spectrum(Mode::Regularized),
             betti_plot: betti_lines(&betti_curve),
             diagram: diagram(&family.persistence()),
-            betti_curve,
             optimal: family.optimal_alpha(),
             gpu: resident,
             gpu_error,
