@@ -14,19 +14,12 @@ pub struct View {
 impl View {
     /// The view that shows all of `points` in `canvas` with a margin.
     pub fn fit(points: &[[f64; 2]], canvas: Rect) -> View {
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for p in points {
-            for k in 0..2 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
-        }
-        if points.is_empty() {
+        let Some((lo, hi)) = alphashade::geometry::bounding_box(points) else {
             return View {
                 centre: [0.0, 0.0],
                 scale: 1.0,
             };
-        }
+        };
         let span = [(hi[0] - lo[0]).max(1e-300), (hi[1] - lo[1]).max(1e-300)];
         let scale = 0.9 * (canvas.width() as f64 / span[0]).min(canvas.height() as f64 / span[1]);
         View {

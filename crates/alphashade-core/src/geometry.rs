@@ -127,6 +127,24 @@ pub fn squared_circumradius_with(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: f64) 
     (ab * bc / two_d) * (ca / two_d)
 }
 
+/// The smallest axis-aligned box holding `points`: `(lower-left, upper-right)` corners,
+/// `None` for no points.
+///
+/// ```
+/// use alphashade_core::geometry::bounding_box;
+/// assert_eq!(bounding_box(&[[1.0, 5.0], [-2.0, 3.0]]), Some(([-2.0, 3.0], [1.0, 5.0])));
+/// assert_eq!(bounding_box(&[]), None);
+/// ```
+pub fn bounding_box(points: &[[f64; 2]]) -> Option<([f64; 2], [f64; 2])> {
+    let first = *points.first()?;
+    Some(points.iter().fold((first, first), |(lo, hi), p| {
+        (
+            [lo[0].min(p[0]), lo[1].min(p[1])],
+            [hi[0].max(p[0]), hi[1].max(p[1])],
+        )
+    }))
+}
+
 /// `|pq|²`.
 ///
 /// ```

@@ -72,16 +72,7 @@ impl View {
     /// assert_eq!((view.width, view.height), (100.0, 50.0));
     /// ```
     pub fn fit(points: &[[f64; 2]], size: f64, margin: f64) -> View {
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for p in points {
-            for k in 0..2 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
-        }
-        if points.is_empty() {
-            (lo, hi) = ([0.0; 2], [1.0; 2]);
-        }
+        let (lo, hi) = crate::geometry::bounding_box(points).unwrap_or(([0.0; 2], [1.0; 2]));
         let span = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(f64::MIN_POSITIVE);
         let scale = size / span;
         View {
