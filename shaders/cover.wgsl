@@ -5,22 +5,9 @@
 // pixel centres of its triangle's bounding box is a handful of multiply-adds. The rule is
 // the rasterizer's: a pixel belongs to a triangle when its centre does (edges inclusive, so
 // neighbours leave no cracks). draw.wgsl's `composite` paints the marked pixels.
-// Class codes as in classify.wgsl: 1 SINGULAR, 3 INTERIOR.
+// The view, the class codes and the coverage bits are canvas.wgsl's (put in front).
 
-const SINGULAR = 1u;
-const INTERIOR = 3u;
-const FILL_BIT = 1u;
-const POINT_BIT = 2u;
-const SINGULAR_BIT = 4u;
 const WORKGROUP = 256u;
-
-struct View {
-    scale: vec2<f32>,
-    offset: vec2<f32>,
-    size: vec2<u32>, // the coverage buffer's pixels
-    layers: u32,     // bit 2: every point
-    _pad: u32,
-}
 
 struct Counts {
     triangles: u32,

@@ -4,24 +4,7 @@
 // reads its edge, the edge's class (left by the classify kernel in the same submission) and
 // its end's position. An edge that is not drawn collapses onto one point outside the clip
 // volume, so it costs no fragments.
-// Class codes as in classify.wgsl: 0 EXTERIOR, 1 SINGULAR, 2 REGULAR, 3 INTERIOR.
-
-const SINGULAR = 1u;
-const REGULAR = 2u;
-const FILL_BIT = 1u;
-const POINT_BIT = 2u;
-const SINGULAR_BIT = 4u;
-
-struct View {
-    // clip = position · scale + offset (positions are f32, relative to the data's centre).
-    scale: vec2<f32>,
-    offset: vec2<f32>,
-    // The coverage buffer's pixels.
-    size: vec2<u32>,
-    // Bit 0: the whole triangulation, bit 1: the boundary, bit 2: the points.
-    layers: u32,
-    _pad: u32,
-}
+// The view, the class codes and the coverage bits are canvas.wgsl's (put in front).
 
 @group(0) @binding(0) var<uniform> view: View;
 @group(0) @binding(1) var<storage, read> positions: array<vec2<f32>>;

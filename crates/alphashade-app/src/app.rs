@@ -38,9 +38,10 @@ impl Gpu {
     pub fn from_render_state(state: &eframe::egui_wgpu::RenderState) -> Result<Self, String> {
         let info = state.adapter.get_info();
         let adapter = format!("{} / {:?}", info.name, info.backend);
-        let renderer = Renderer::new(&state.device, state.target_format)?;
+        let ctx = GpuContext::from_device(&state.device, &state.queue, info);
+        let renderer = Renderer::new(&ctx, state.target_format)?;
         Ok(Gpu {
-            ctx: GpuContext::from_device(&state.device, &state.queue, info),
+            ctx,
             renderer: Arc::new(renderer),
             adapter,
         })

@@ -19,10 +19,16 @@ use wgpu::util::DeviceExt;
 
 use crate::view::View;
 
-/// The render shader.
-pub const SOURCE: &str = include_str!("../../../shaders/draw.wgsl");
-/// The coverage kernel.
-pub const COVER_SOURCE: &str = include_str!("../../../shaders/cover.wgsl");
+/// The render shader (after the shared `canvas.wgsl`).
+pub const SOURCE: &str = concat!(
+    include_str!("../../../shaders/canvas.wgsl"),
+    include_str!("../../../shaders/draw.wgsl")
+);
+/// The coverage kernel (after the shared `canvas.wgsl`).
+pub const COVER_SOURCE: &str = concat!(
+    include_str!("../../../shaders/canvas.wgsl"),
+    include_str!("../../../shaders/cover.wgsl")
+);
 /// Threads per workgroup of the coverage kernel.
 const WORKGROUP: u32 = 256;
 
@@ -71,21 +77,11 @@ fn buffer_entry(
     }
 }
 
-/// `work` inside a validation error scope: a wgpu error is an `Err`, not a panic of
-/// eframe's error handler.
-fn scoped<T>(device: &wgpu::Device, work: impl FnOnce() -> T) -> Result<T, String> {
-    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let result = work();
-    match pollster::block_on(scope.pop()) {
-        Some(e) => Err(e.to_string()),
-        None => Ok(result),
-    }
-}
-
 impl Renderer {
     /// Compiles the draw shader for `format` (eframe's `target_format`).
-    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Self, String> {
-        scoped(device, || Self::build(device, format))
+    pub fn new(ctx: &GpuContext, format: wgpu::TextureFormat) -> Result<Self, String> {
+        ctx.scoped(|| Ok(Self::build(ctx.device(), format)))
+            .map_err(|e| e.to_string())
     }
 
     fn build(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
@@ -226,7 +222,8 @@ impl Scene {
     /// Uploads `shape`'s positions once (the rest is its resident buffers; the bind groups
     /// are made per canvas size, see `Target`).
     pub fn new(ctx: &GpuContext, shape: Arc<GpuAlphaShape>) -> Result<Self, String> {
-        scoped(ctx.device(), || Self::build(ctx, shape))
+        ctx.scoped(|| Ok(Self::build(ctx, shape)))
+            .map_err(|e| e.to_string())
     }
 
     fn build(ctx: &GpuContext, shape: Arc<GpuAlphaShape>) -> Self {
@@ -369,17 +366,10 @@ impl Scene {
 
 /// The middle of the bounding box.
 fn centre(points: &[[f64; 2]]) -> [f64; 2] {
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for p in points {
-        for k in 0..2 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
+    match alphashade::geometry::bounding_box(points) {
+        Some((lo, hi)) => [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])],
+        None => [0.0; 2],
     }
-    if points.is_empty() {
-        return [0.0; 2];
-    }
-    [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])]
 }
 
 /// A 2-D grid of workgroups covering `count` threads (at most 65 535 per dimension).

@@ -299,11 +299,24 @@ impl GpuContext {
         Ok(())
     }
 
-    /// Runs `work` inside validation and out-of-memory error scopes.
-    pub(crate) fn scoped<T>(
-        &self,
-        work: impl FnOnce() -> Result<T, GpuError>,
-    ) -> Result<T, GpuError> {
+    /// Runs `work` (wgpu calls on this context's device) inside validation and
+    /// out-of-memory error scopes: an error wgpu reports is an `Err`, never a panic of the
+    /// device's error handler; a lost device is [`GpuError::Lost`].
+    ///
+    /// ```
+    /// use alphashade_gpu::{ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let made = ctx.scoped(|| {
+    ///     Ok(ctx.device().create_buffer(&wgpu::BufferDescriptor {
+    ///         label: None,
+    ///         size: 256,
+    ///         usage: wgpu::BufferUsages::STORAGE,
+    ///         mapped_at_creation: false,
+    ///     }))
+    /// });
+    /// assert!(made.is_ok());
+    /// ```
+    pub fn scoped<T>(&self, work: impl FnOnce() -> Result<T, GpuError>) -> Result<T, GpuError> {
         self.check_lost()?;
         let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);

@@ -1,0 +1,25 @@
+// canvas: what the app's two drawing shaders share, put in front of draw.wgsl and
+// cover.wgsl when they are loaded (alphashade-app `gpu_canvas`), so the view, the class
+// codes and the coverage bits cannot drift apart. `ViewUniform` in gpu_canvas.rs mirrors
+// `View`.
+
+// Class codes as in classify.wgsl: 0 EXTERIOR, 1 SINGULAR, 2 REGULAR, 3 INTERIOR.
+const SINGULAR = 1u;
+const REGULAR = 2u;
+const INTERIOR = 3u;
+
+// Bits of a coverage pixel (cover.wgsl marks them, draw.wgsl's `composite` paints them).
+const FILL_BIT = 1u;
+const POINT_BIT = 2u;
+const SINGULAR_BIT = 4u;
+
+struct View {
+    // clip = position · scale + offset (positions are f32, relative to the data's centre).
+    scale: vec2<f32>,
+    offset: vec2<f32>,
+    // The coverage buffer's pixels.
+    size: vec2<u32>,
+    // Bit 0: the whole triangulation, bit 1: the boundary, bit 2: the points.
+    layers: u32,
+    _pad: u32,
+}
