@@ -231,40 +231,49 @@ impl Shape {
             singular_vertices,
         );
 
-        let mut triangles = Vec::with_capacity(triangle_chunks.iter().map(|c| c.0.len()).sum());
-        let mut area = CompensatedSum::default();
-        for (list, a) in triangle_chunks {
-            triangles.extend_from_slice(&list);
-            area.add(a.value());
-        }
-        let mut edges = EdgeLists::default();
-        for chunk in edge_chunks {
-            edges.regular.extend_from_slice(&chunk.regular);
-            edges.boundary.extend_from_slice(&chunk.boundary);
-            edges.singular.extend_from_slice(&chunk.singular);
-            edges
-                .representatives
-                .extend_from_slice(&chunk.representatives);
-            edges.perimeter.add(chunk.perimeter.value());
-        }
-        let (region, regions) = match labelled {
-            Some(labelled) => labelled,
-            None => regions_from_representatives(t, &edges.boundary, &edges.representatives),
+        // What the rings need is gathered first; the output lists are gathered beside the
+        // regions, rings and Betti numbers (copying 1.7M triangles at 1M points is a few
+        // milliseconds one core need not wait for).
+        let interior_triangles: usize = triangle_chunks.iter().map(|c| c.0.len()).sum();
+        let gather = |part: fn(&EdgeLists) -> &Vec<u32>| -> Vec<u32> {
+            let mut all = Vec::with_capacity(edge_chunks.iter().map(|c| part(c).len()).sum());
+            for chunk in &edge_chunks {
+                all.extend_from_slice(part(chunk));
+            }
+            all
         };
-
-        let (polygons, betti) = join(
-            || polygons::polygons(t, &region, regions, &edges.boundary),
-            || {
-                topology::betti_from_regions(
-                    t,
-                    c,
-                    mode,
-                    (&region, regions),
-                    triangles.len(),
-                    &edges.boundary,
-                )
-            },
-        );
+        let boundary = gather(|c| &c.boundary);
+        let representatives = gather(|c| &c.representatives);
+        let lists = || {
+            let mut triangles = Vec::with_capacity(interior_triangles);
+            let mut area = CompensatedSum::default();
+            for (list, a) in &triangle_chunks {
+                triangles.extend_from_slice(list);
+                area.add(a.value());
+            }
+            let mut edges = EdgeLists::default();
+            for chunk in &edge_chunks {
+                edges.regular.extend_from_slice(&chunk.regular);
+                edges.singular.extend_from_slice(&chunk.singular);
+                edges.perimeter.add(chunk.perimeter.value());
+            }
+            (triangles, area, edges)
+        };
+        let rings = || {
+            let (region, regions) = match labelled {
+                Some(labelled) => labelled,
+                None => regions_from_representatives(t, &boundary, &representatives),
+            };
+            let (polygons, betti) = join(
+                || polygons::polygons(t, &region, regions, &boundary),
+                || {
+                    let labels = (&region[..], regions);
+                    topology::betti_from_regions(t, c, mode, labels, interior_triangles, &boundary)
+                },
+            );
+            (polygons, betti, regions)
+        };
+        let ((triangles, area, edges), (polygons, betti, regions)) = join(lists, rings);
 
         Shape {
             alpha,

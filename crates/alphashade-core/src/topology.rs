@@ -71,39 +71,54 @@ pub(crate) fn betti_from_regions(
 ) -> [usize; 2] {
     let counted = |k: Class| mode == Mode::General || k != Class::Exterior;
     let vertices = c.vertices.iter().filter(|&&k| counted(k)).count();
-    let edges = c
-        .edges
-        .iter()
-        .filter(|&&k| match mode {
-            Mode::General => k != Class::Exterior,
-            Mode::Regularized => k == Class::Regular || k == Class::Interior,
-        })
-        .count();
-    // Nodes: the vertices, then one per region.
-    let n = t.unique_points() as u32;
-    let mut sets = DisjointSets::new(n as usize + regions);
-    for &h in boundary {
-        let (tri, k) = ((h / 3) as usize, (h % 3) as usize);
-        sets.union(t.triangles()[tri][k], n + region[tri]);
-    }
-    if mode == Mode::General {
-        for (e, &k) in c.edges.iter().enumerate() {
-            if k == Class::Singular {
-                let [a, b] = t.edges()[e];
-                sets.union(a, b);
-            }
+    // Every interior triangle has three edges: an interior edge is on two of them, a
+    // regular edge on one.
+    let regular = boundary.len();
+    let mut edges = (3 * triangles + regular) / 2;
+    // Nodes: the regions, then each vertex of the complex outside every region (SINGULAR,
+    // GENERAL mode only); a vertex on a region is that region's node.
+    let mut node_of = vec![NONE; t.unique_points()];
+    let mut nodes = regions as u32;
+    for (v, &k) in c.vertices.iter().enumerate() {
+        if counted(k) && k != Class::Regular && k != Class::Interior {
+            node_of[v] = nodes;
+            nodes += 1;
         }
     }
+    let singular: Vec<[u32; 2]> = match mode {
+        Mode::General => (0..c.edges.len())
+            .filter(|&e| c.edges[e] == Class::Singular)
+            .map(|e| t.edges()[e])
+            .collect(),
+        Mode::Regularized => Vec::new(),
+    };
+    edges += singular.len();
+    // (A vertex is never left without a node: a REGULAR vertex starts a boundary
+    // half-edge. The spare nodes keep that an assumption, not a requirement.)
+    let mut sets = DisjointSets::new(nodes as usize + 2 * singular.len());
+    let mut fresh = nodes;
+    for &h in boundary {
+        let (tri, k) = ((h / 3) as usize, (h % 3) as usize);
+        let v = t.triangles()[tri][k];
+        if node_of[v as usize] == NONE {
+            node_of[v as usize] = region[tri];
+        } else {
+            sets.union(node_of[v as usize], region[tri]);
+        }
+    }
+    for &[a, b] in &singular {
+        for v in [a, b] {
+            if node_of[v as usize] == NONE {
+                node_of[v as usize] = fresh;
+                fresh += 1;
+            }
+        }
+        sets.union(node_of[a as usize], node_of[b as usize]);
+    }
     // A component holds a region, or else a vertex outside every region.
-    let mut seen = vec![false; n as usize + regions];
+    let mut seen = vec![false; fresh as usize];
     let mut b0 = 0;
-    let outside = c
-        .vertices
-        .iter()
-        .enumerate()
-        .filter(|&(_, &k)| counted(k) && k != Class::Regular && k != Class::Interior)
-        .map(|(v, _)| v as u32);
-    for x in (n..n + regions as u32).chain(outside) {
+    for x in 0..fresh {
         let root = sets.find(x) as usize;
         if !seen[root] {
             seen[root] = true;
