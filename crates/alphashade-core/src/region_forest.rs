@@ -43,9 +43,18 @@ impl RegionForest {
     /// ```
     pub fn new(t: &Triangulation, triangle_squared: &[f64]) -> Self {
         let n = t.triangles().len();
-        // Non-negative values order like their bits; the id breaks ties, so "entered
-        // before" is a strict total order.
-        let key = |tri: u32| (triangle_squared[tri as usize].to_bits(), tri);
+        // The values in IEEE total order (as `f64::total_cmp`: non-negative values order
+        // like their bits, and this keeps any other value in its place too); the id breaks
+        // ties, so "entered before" is a strict total order.
+        let key = |tri: u32| {
+            let bits = triangle_squared[tri as usize].to_bits();
+            let ordered = if bits >> 63 == 1 {
+                !bits
+            } else {
+                bits | 1 << 63
+            };
+            (ordered, tri)
+        };
         let mut order: Vec<(u64, u32)> = (0..n as u32).map(key).collect();
         crate::parallel::sort_by_key(&mut order, |&k| k);
 
@@ -64,8 +73,8 @@ impl RegionForest {
             }
             x
         };
-        for &(bits, tri) in &order {
-            let entered = (bits, tri);
+        for &entered in &order {
+            let tri = entered.1;
             for &h in &twins[3 * tri as usize..3 * tri as usize + 3] {
                 if h == NONE || key(h / 3) > entered {
                     continue;
@@ -81,7 +90,7 @@ impl RegionForest {
                 sets[b as usize][0] = a;
                 sets[a as usize][1] += sets[b as usize][1];
                 parent[b as usize] = a;
-                link_squared[b as usize] = f64::from_bits(bits);
+                link_squared[b as usize] = triangle_squared[tri as usize];
             }
         }
         RegionForest {
@@ -131,7 +140,50 @@ impl RegionForest {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{generate, polygons, Alpha, AlphaShape, Class, Mode};
+    use crate::{generate, polygons, Alpha, AlphaShape, Mode};
+
+    /// Two interior triangles (value ≤ `r2`) share a representative exactly when the direct
+    /// labelling puts them in one region.
+    fn check(t: &crate::Triangulation, values: &[f64], forest: &RegionForest, r2: f64) {
+        let interior: Vec<bool> = values.iter().map(|&v| v <= r2).collect();
+        let (region, count) = polygons::regions(t, &interior);
+        let mut representative = vec![NONE; count];
+        let mut owner = std::collections::HashMap::new();
+        for tri in (0..interior.len()).filter(|&tri| interior[tri]) {
+            let root = forest.find(tri as u32, r2);
+            let r = region[tri] as usize;
+            if representative[r] == NONE {
+                representative[r] = root;
+            }
+            assert_eq!(representative[r], root, "r² {r2}");
+            assert_eq!(*owner.entry(root).or_insert(r), r, "r² {r2}");
+        }
+    }
+
+    /// Values that are not plain positive numbers (∞ from an overflowing circumradius, and,
+    /// though the filtration never makes them, NaN and −0) keep their place: such triangles
+    /// never join a region they are not in.
+    #[test]
+    fn odd_values_keep_their_place() {
+        let points: Vec<[f64; 2]> = (0..900)
+            .map(|i| [(i % 30) as f64, (i / 30) as f64 * 1.01])
+            .collect();
+        let t = crate::Triangulation::new(&points).unwrap();
+        let odd = [f64::INFINITY, f64::NAN, -0.0, 0.0, f64::MAX];
+        let values: Vec<f64> = (0..t.triangles().len())
+            .map(|tri| {
+                if tri % 7 == 3 {
+                    odd[tri % odd.len()]
+                } else {
+                    ((tri * 37) % 101) as f64
+                }
+            })
+            .collect();
+        let forest = RegionForest::new(&t, &values);
+        for r2 in [-1.0, 0.0, 10.0, 50.0, 100.0, f64::MAX, f64::INFINITY] {
+            check(&t, &values, &forest, r2.min(f64::MAX));
+        }
+    }
 
     /// At every α tried, two interior triangles share a representative exactly when the
     /// direct labelling puts them in one region.
@@ -153,23 +205,12 @@ mod tests {
             let spectrum = family.spectrum(Mode::Regularized);
             for k in (0..spectrum.len()).step_by(spectrum.len().div_ceil(30).max(1)) {
                 for radius in [spectrum[k], spectrum[k] * (1.0 - 1e-9)] {
-                    let alpha = Alpha::radius(radius).unwrap();
-                    let c = family.classify(alpha, Mode::Regularized);
-                    let interior: Vec<bool> =
-                        c.triangles.iter().map(|&k| k == Class::Interior).collect();
-                    let (region, count) = polygons::regions(t, &interior);
-                    // Region id → representative must be a bijection.
-                    let mut representative = vec![NONE; count];
-                    let mut owner = std::collections::HashMap::new();
-                    for tri in (0..interior.len()).filter(|&tri| interior[tri]) {
-                        let root = forest.find(tri as u32, alpha.squared_radius());
-                        let r = region[tri] as usize;
-                        if representative[r] == NONE {
-                            representative[r] = root;
-                        }
-                        assert_eq!(representative[r], root, "radius {radius}");
-                        assert_eq!(*owner.entry(root).or_insert(r), r, "radius {radius}");
-                    }
+                    check(
+                        t,
+                        f.triangle_squared(),
+                        &forest,
+                        Alpha::radius(radius).unwrap().squared_radius(),
+                    );
                 }
             }
         }
