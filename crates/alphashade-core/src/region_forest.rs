@@ -73,13 +73,26 @@ impl RegionForest {
             }
             x
         };
-        for &entered in &order {
-            let tri = entered.1;
-            for &h in &twins[3 * tri as usize..3 * tri as usize + 3] {
-                if h == NONE || key(h / 3) > entered {
+        // Which neighbours each triangle meets when it enters (those that entered before
+        // it): found in triangle order, side by side — neighbours are near in memory — so
+        // the merging below, a chain of dependent loads in value order, reads one entry a
+        // triangle.
+        let meets: Vec<[u32; 3]> = crate::parallel::map_indices(n, |tri| {
+            let entered = key(tri as u32);
+            let mut met = [NONE; 3];
+            for (k, &h) in twins[3 * tri..3 * tri + 3].iter().enumerate() {
+                if h != NONE && key(h / 3) < entered {
+                    met[k] = h / 3;
+                }
+            }
+            met
+        });
+        for &(_, tri) in &order {
+            for other in meets[tri as usize] {
+                if other == NONE {
                     continue;
                 }
-                let (mut a, mut b) = (find(&mut sets, tri), find(&mut sets, h / 3));
+                let (mut a, mut b) = (find(&mut sets, tri), find(&mut sets, other));
                 if a == b {
                     continue;
                 }
