@@ -35,6 +35,9 @@ pub struct RegionForest {
 impl RegionForest {
     /// Builds the forest of `t`'s triangles with their values `triangle_squared`.
     ///
+    /// # Panics
+    /// If `triangle_squared` does not hold one value a triangle.
+    ///
     /// ```
     /// use alphashade_core::{region_forest::RegionForest, AlphaShape};
     /// let family = AlphaShape::new(&alphashade_core::generate::uniform(2000, 1)).unwrap();
@@ -43,12 +46,21 @@ impl RegionForest {
     /// ```
     pub fn new(t: &Triangulation, triangle_squared: &[f64]) -> Self {
         let n = t.triangles().len();
-        // The values in IEEE total order (as `f64::total_cmp`: non-negative values order
-        // like their bits, and this keeps any other value in its place too); the id breaks
-        // ties, so "entered before" is a strict total order.
+        assert_eq!(
+            triangle_squared.len(),
+            n,
+            "one value a triangle is needed to build a region forest"
+        );
+        // The values in order (non-negative ones order like their bits, negative ones as
+        // `f64::total_cmp` has them) with every NaN last — whatever its sign bit (x86 makes
+        // 0/0 a negative NaN): a triangle that is never interior must never link two
+        // regions. The id breaks ties, so "entered before" is a strict total order.
         let key = |tri: u32| {
-            let bits = triangle_squared[tri as usize].to_bits();
-            let ordered = if bits >> 63 == 1 {
+            let value = triangle_squared[tri as usize];
+            let bits = value.to_bits();
+            let ordered = if value.is_nan() {
+                u64::MAX
+            } else if bits >> 63 == 1 {
                 !bits
             } else {
                 bits | 1 << 63
@@ -112,9 +124,11 @@ impl RegionForest {
         }
     }
 
-    /// The representative of the region of triangle `tri` at squared radius `r2`; `tri`
-    /// must be interior at `r2` (its value ≤ `r2`). Two interior triangles are in one
-    /// region at `r2` exactly when their representatives are equal.
+    /// The representative of the region of triangle `tri` at squared radius `r2` (`r2`
+    /// above `f64::MAX` counts as `f64::MAX`, as in the classification, so triangles of
+    /// value `+∞` are never joined); `tri` must be interior at `r2` (its value ≤ `r2`). Two
+    /// interior triangles are in one region at `r2` exactly when their representatives are
+    /// equal.
     ///
     /// ```
     /// use alphashade_core::{region_forest::RegionForest, AlphaShape};
@@ -174,15 +188,16 @@ mod tests {
     }
 
     /// Values that are not plain positive numbers (∞ from an overflowing circumradius, and,
-    /// though the filtration never makes them, NaN and −0) keep their place: such triangles
-    /// never join a region they are not in.
+    /// though the filtration never makes them, NaN of either sign and −0) keep their place:
+    /// such triangles never join a region they are not in.
     #[test]
     fn odd_values_keep_their_place() {
         let points: Vec<[f64; 2]> = (0..900)
             .map(|i| [(i % 30) as f64, (i / 30) as f64 * 1.01])
             .collect();
         let t = crate::Triangulation::new(&points).unwrap();
-        let odd = [f64::INFINITY, f64::NAN, -0.0, 0.0, f64::MAX];
+        let negative_nan = -f64::NAN; // the sign bit set, as x86 makes 0/0
+        let odd = [f64::INFINITY, f64::NAN, negative_nan, -0.0, 0.0, f64::MAX];
         let values: Vec<f64> = (0..t.triangles().len())
             .map(|tri| {
                 if tri % 7 == 3 {
