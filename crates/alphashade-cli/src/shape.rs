@@ -423,6 +423,14 @@ impl Batch<'_> {
             self.progress.inc(1);
             run
         };
+        // With more α than pay for the region forest, build it before the first: the
+        // family would build it by itself only after its first ten queries (it cannot know
+        // how many are to come; here they are all known).
+        if let Family::Cpu(cpu) = &family {
+            if alphas.len() > alphashade::alpha_shape::FOREST_AFTER_QUERIES {
+                cpu.region_forest();
+            }
+        }
         // Several α of one filtration run side by side: the shape assembly is only partly
         // parallel and the writers not at all, so this keeps both cores busy. (In input
         // order in the summary, whatever finishes first.)

@@ -102,6 +102,37 @@ fn several_inputs_and_alphas_give_one_output_each_identical_to_single_runs() {
     }
 }
 
+/// More α than the region forest's break-even: the run builds it first, and every shape is
+/// still byte for byte the one a single run (regions labelled) writes.
+#[test]
+fn many_alphas_through_the_region_forest_equal_single_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let files = inputs(dir.path());
+    let out = dir.path().join("out");
+    let radii: Vec<String> = (0..12)
+        .map(|k| format!("{}", 0.01 + 0.01 * k as f64))
+        .collect();
+    let list = radii.join(",");
+    let o = run(&[
+        "shape",
+        "--backend",
+        "cpu",
+        "--alpha",
+        &list,
+        "-o",
+        s(&out),
+        s(&files[0]),
+    ]);
+    ok(&o);
+    let stem = files[0].file_stem().unwrap().to_str().unwrap();
+    for r in &radii {
+        let single = run(&["shape", s(&files[0]), "--backend", "cpu", "--alpha", r]);
+        ok(&single);
+        let batch = std::fs::read(out.join(format!("{stem}_r{r}.json"))).unwrap();
+        assert_eq!(batch, single.stdout, "{stem} r={r}");
+    }
+}
+
 #[test]
 fn globs_alphas_from_a_file_templates_and_the_summary() {
     let dir = tempfile::tempdir().unwrap();
