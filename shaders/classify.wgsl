@@ -1,6 +1,8 @@
 // classify: CGAL's classification of every simplex at one α (class codes: 0 EXTERIOR,
 // 1 SINGULAR, 2 REGULAR, 3 INTERIOR). CPU mirror: alphashade-core `classification`.
 // Three entry points, dispatched in order (edges and vertices read the triangle classes).
+// Arrays larger than one storage binding are walked in windows (indices here are within the
+// window); only `triangle_class`, which the edges read at random, is bound whole for them.
 alias real = f64;
 
 const NONE = 0xffffffffu;

@@ -5,6 +5,8 @@
 //   count_blocks   → block_sums[b] = number of matches in block b
 //   scan_blocks    → exclusive prefix of block_sums in place (one workgroup), total at [n]
 //   scatter        → ids[offset + rank] = element id
+// An array larger than one storage binding is compacted window by window (the host
+// concatenates the windows' ids, which keeps them ascending).
 const WORKGROUP = 256u;
 // 16 elements a thread: few workgroups, so few barriers (they are what software
 // rasterizers pay most for).
@@ -12,10 +14,14 @@ const PER_THREAD = 16u;
 const BLOCK = 4096u; // WORKGROUP * PER_THREAD
 
 struct Params {
-    count: u32,       // elements
+    count: u32,       // elements (of this window)
     grid_width: u32,
     wanted: u32,      // the class to keep
     blocks: u32,      // number of blocks
+    first: u32,       // the window's first element: ids are first + index in the window
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 @group(0) @binding(0) var<uniform> params: Params;
@@ -127,7 +133,7 @@ fn scatter(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_inde
     var out = block_sums[block] + partial[lid] - n;
     for (var k = 0u; k < PER_THREAD; k++) {
         if (matches(base + k) == 1u) {
-            ids[out] = base + k;
+            ids[out] = params.first + base + k;
             out += 1u;
         }
     }

@@ -4,24 +4,39 @@
 // WebGPU's default 16 KiB). CPU mirror: `radix_sort::sort_cpu` (a stable sort by key).
 //
 //   make_keys  keys = f32 bits of the filtration values (monotone for values ≥ 0); payload =
-//              edge id, or triangle id | 0x80000000 (edges first at equal value, as the CPU)
+//              edge id, or triangle id | 0x80000000. Edges fill the first elements, padded
+//              to a whole tile (PAD_KEY / PAD, dropped after the sort), then the triangles:
+//              edges come first at equal value, as on the CPU.
 //   count      tile_counts[digit · tiles + tile] = elements of that digit in the tile
 //   (scan)     exclusive prefix of tile_counts: compact.wgsl's scan_blocks
 //   scatter    each element to tile_counts[digit · tiles + tile] + its rank in the tile
+//
+// Arrays larger than one storage binding are walked in windows of whole tiles: `count` and
+// `make_keys` run once a window (indices within it, `first_tile` placing its counts), and
+// `scatter` once a (source, destination) pair of windows, writing only the elements whose
+// position falls in the destination (one window: one dispatch, as without windows).
 alias real = f64;
 
 const THREADS = 128u;
 const PER_THREAD = 8u;
 const TILE = 1024u; // THREADS * PER_THREAD
 const DIGITS = 16u;
-const TRIANGLE = 0x80000000u;
+const PAD_KEY = 0xffffffffu;
+const PAD = 0x7fffffffu;
+// Set by the host when the keys span more than one window: only then does a scatter test
+// whether a position falls in its destination window (a cost on every element otherwise).
+override windowed: bool = true;
 
 struct Params {
-    count: u32,
+    count: u32,      // elements of this (source) window
     grid_width: u32,
     shift: u32,
-    tiles: u32,
-    edges: u32, // make_keys: elements below this are edges, the rest triangles
+    tiles: u32,      // tiles of the whole array: the stride of tile_counts
+    first_tile: u32, // the window's first tile in the whole array
+    dst_first: u32,  // scatter: the destination window's first element
+    dst_count: u32,  // scatter: its length
+    valid: u32,      // make_keys: elements with a value; the rest of the window is padding
+    payload: u32,    // make_keys: the payload of element 0 (element i gets payload + i)
     _pad0: u32,
     _pad1: u32,
     _pad2: u32,
@@ -33,8 +48,7 @@ struct Params {
 @group(0) @binding(3) var<storage, read_write> keys_out: array<u32>;
 @group(0) @binding(4) var<storage, read_write> values_out: array<u32>;
 @group(0) @binding(5) var<storage, read_write> tile_counts: array<u32>;
-@group(0) @binding(6) var<storage, read> edge_value: array<real>;
-@group(0) @binding(7) var<storage, read> triangle_value: array<real>;
+@group(0) @binding(6) var<storage, read> simplex_value: array<real>; // edges' or triangles'
 
 var<workgroup> histogram: array<atomic<u32>, 16>;
 var<workgroup> ranks: array<u32, 2048>; // [digit * THREADS + thread]
@@ -52,13 +66,12 @@ fn make_keys(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_in
         if (i >= params.count) {
             return;
         }
-        if (i < params.edges) {
-            keys_out[i] = bitcast<u32>(f32(edge_value[i]));
-            values_out[i] = i;
+        if (i < params.valid) {
+            keys_out[i] = bitcast<u32>(f32(simplex_value[i]));
+            values_out[i] = params.payload + i;
         } else {
-            let t = i - params.edges;
-            keys_out[i] = bitcast<u32>(f32(triangle_value[t]));
-            values_out[i] = t | TRIANGLE;
+            keys_out[i] = PAD_KEY;
+            values_out[i] = PAD;
         }
     }
 }
@@ -73,8 +86,8 @@ fn digit_of(i: u32) -> u32 {
 @compute @workgroup_size(128)
 fn count(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_index) lid: u32) {
     let tile = tile_index(wid);
-    if (tile >= params.tiles) {
-        return;
+    if (tile * TILE >= params.count) {
+        return; // uniform per workgroup: barriers stay in uniform control flow
     }
     if (lid < DIGITS) {
         atomicStore(&histogram[lid], 0u);
@@ -89,14 +102,14 @@ fn count(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_index)
     }
     workgroupBarrier();
     if (lid < DIGITS) {
-        tile_counts[lid * params.tiles + tile] = atomicLoad(&histogram[lid]);
+        tile_counts[lid * params.tiles + params.first_tile + tile] = atomicLoad(&histogram[lid]);
     }
 }
 
 @compute @workgroup_size(128)
 fn scatter(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_index) lid: u32) {
     let tile = tile_index(wid);
-    if (tile >= params.tiles) {
+    if (tile * TILE >= params.count) {
         return;
     }
     let base = tile * TILE + lid * PER_THREAD;
@@ -148,9 +161,11 @@ fn scatter(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_inde
         if (d < DIGITS) {
             let rank = ranks[d * THREADS + lid] - ranks[d * THREADS] + seen[d];
             seen[d] += 1u;
-            let position = tile_counts[d * params.tiles + tile] + rank;
-            keys_out[position] = keys_in[i];
-            values_out[position] = values_in[i];
+            let position = tile_counts[d * params.tiles + params.first_tile + tile] + rank;
+            if (!windowed || (position >= params.dst_first && position - params.dst_first < params.dst_count)) {
+                keys_out[position - params.dst_first] = keys_in[i];
+                values_out[position - params.dst_first] = values_in[i];
+            }
         }
     }
 }

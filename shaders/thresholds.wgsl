@@ -6,6 +6,10 @@
 // `real` is f64 where the adapter has SHADER_F64, else f32 on re-centred, rescaled
 // coordinates (the host rewrites the alias). A value whose determinant or Gabriel dot product
 // is ill-conditioned is flagged; the CPU recomputes exactly those.
+//
+// Arrays larger than one storage binding are walked in windows: each dispatch binds one
+// window of every per-element array (indices here are within the window), while `points`
+// and, for the edges, `triangle_value` are read at random and bound whole.
 alias real = f64;
 
 const ILL_CONDITIONED_RATIO = 0.0009765625; // 2^-10, as geometry::ILL_CONDITIONED_RATIO
@@ -32,6 +36,8 @@ struct Params {
 @group(0) @binding(5) var<storage, read_write> triangle_value: array<real>;
 @group(0) @binding(6) var<storage, read_write> edge_value: array<real>;
 @group(0) @binding(7) var<storage, read_write> flags: array<u32>;    // 1: refine on the CPU
+@group(0) @binding(8) var<storage, read> edge_opposite: array<u32>;  // 2 per edge: the corner
+                                                                     // opposite it, NONE = outer
 
 fn element(wid: vec3<u32>, lid: u32) -> u32 {
     // 2-D dispatch: more than 65 535 workgroups are laid out in rows of grid_width.
@@ -88,9 +94,7 @@ fn edge_thresholds(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocat
         if (t == NONE) {
             continue;
         }
-        // The corner that is neither endpoint (u32 arithmetic wraps and comes back).
-        let opposite = triangles[3u * t] + triangles[3u * t + 1u] + triangles[3u * t + 2u] - ia - ib;
-        let c = points[opposite];
+        let c = points[edge_opposite[2u * e + side]];
         let px = a.x - c.x;
         let py = a.y - c.y;
         let qx = b.x - c.x;

@@ -430,3 +430,134 @@ fn two_dimensional_dispatch_covers_every_element() {
         .zip(gpu.filtration().order())
         .all(|(a, b)| a.0.to_bits() == b.0.to_bits() && a.1 == b.1));
 }
+
+#[test]
+fn arrays_larger_than_one_binding_are_walked_in_windows() {
+    use alphashade::gpu::compact::{compact_cpu, Compact};
+    use alphashade::gpu::radix_sort::{sort_cpu, RadixSort};
+    if context(false).is_none() {
+        return;
+    }
+    // (tier, binding, points): the coordinates and the triangle values and classes (read at
+    // random, bound whole) fit one binding, every other array spans several windows — the
+    // edges' classes too in the f32 tier (4-byte values), which the compaction walks.
+    for (force_f32, binding, n) in [
+        (false, 8192, 480),
+        (false, 65_536, 3900),
+        (true, 8192, 900),
+        (true, 20_000, 2000),
+    ] {
+        let options = |max_binding_bytes| ContextOptions {
+            force_f32,
+            max_binding_bytes,
+            ..Default::default()
+        };
+        let whole = GpuContext::new(&options(None)).unwrap();
+        let small = GpuContext::new(&options(Some(binding))).unwrap();
+        let name = format!(
+            "{:?} tier, {binding}-byte bindings, {n} points",
+            small.precision()
+        );
+        let points = alphashade::generate::uniform(n, n as u64);
+        let t = Triangulation::new(&points).unwrap();
+        let (a, b) = (
+            GpuAlphaShape::new(&whole, t.clone()).unwrap(),
+            GpuAlphaShape::new(&small, t.clone()).unwrap(),
+        );
+        assert!(a.resident().fits_one_binding(&whole), "{name}");
+        assert!(
+            !b.resident().fits_one_binding(&small),
+            "{name}: not windowed"
+        );
+        assert!(8 * t.edges().len() as u64 > binding, "{name}: one window");
+        let (fa, fb) = (a.filtration(), b.filtration());
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(
+            bits(fa.triangle_squared()),
+            bits(fb.triangle_squared()),
+            "{name}"
+        );
+        assert_eq!(bits(fa.edge_squared()), bits(fb.edge_squared()), "{name}");
+        let cpu = AlphaShape::new(&points).unwrap();
+        let spectrum = cpu.spectrum(Mode::General);
+        for r in spectrum
+            .iter()
+            .step_by(spectrum.len() / 6 + 1)
+            .chain(&[0.0, f64::INFINITY])
+        {
+            for mode in [Mode::General, Mode::Regularized] {
+                let alpha = Alpha::radius(*r).unwrap();
+                let c = b.classify(alpha, mode).unwrap();
+                assert_eq!(c, a.classify(alpha, mode).unwrap(), "{name} r={r} {mode:?}");
+                assert_eq!(
+                    b.regular_edge_ids(alpha, mode).unwrap(),
+                    a.regular_edge_ids(alpha, mode).unwrap(),
+                    "{name} r={r} {mode:?}: compaction"
+                );
+                if !force_f32 {
+                    assert_eq!(c, cpu.classify(alpha, mode), "{name} r={r} {mode:?}");
+                    assert_eq!(b.at(alpha, mode).unwrap(), cpu.at(alpha, mode), "{name}");
+                }
+            }
+        }
+        a.sort_on_gpu().unwrap();
+        b.sort_on_gpu().unwrap();
+        let (oa, ob) = (a.filtration().order(), b.filtration().order());
+        assert!(
+            oa.len() == ob.len()
+                && oa
+                    .iter()
+                    .zip(ob)
+                    .all(|(x, y)| x.0.to_bits() == y.0.to_bits() && x.1 == y.1),
+            "{name}: orders differ"
+        );
+        if !force_f32 {
+            assert_eq!(cpu.filtration().order().len(), ob.len(), "{name}");
+            assert!(
+                cpu.filtration()
+                    .order()
+                    .iter()
+                    .zip(ob)
+                    .all(|(x, y)| x.1 == y.1),
+                "{name}"
+            );
+        }
+    }
+    // The kernels on their own: 5 000 pairs (3 windows of 2 048 keys: 9 scatters a pass),
+    // 10 000 classes (5 windows of 2 048).
+    let small = GpuContext::new(&ContextOptions {
+        max_binding_bytes: Some(8192),
+        ..Default::default()
+    })
+    .unwrap();
+    let pairs: Vec<(u32, u32)> = (0..5000u32)
+        .map(|i| (i.wrapping_mul(2_654_435_761) % 977, i))
+        .collect();
+    let mut want = pairs.clone();
+    sort_cpu(&mut want);
+    let scan = Compact::new(&small);
+    assert_eq!(
+        RadixSort::new(&small)
+            .sort_pairs(&small, &scan, &pairs)
+            .unwrap(),
+        want
+    );
+    let classes: Vec<u32> = (0..10_000u32)
+        .map(|i| i.wrapping_mul(2_654_435_761) >> 30)
+        .collect();
+    let usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
+    let buffer = small.device().create_buffer(&wgpu::BufferDescriptor {
+        label: None,
+        size: 40_000,
+        usage,
+        mapped_at_creation: false,
+    });
+    let bytes: Vec<u8> = classes.iter().flat_map(|w| w.to_le_bytes()).collect();
+    small.queue().write_buffer(&buffer, 0, &bytes);
+    for wanted in 0..4 {
+        assert_eq!(
+            scan.run(&small, &buffer, 10_000, wanted).unwrap(),
+            compact_cpu(&classes, wanted)
+        );
+    }
+}

@@ -108,6 +108,15 @@ impl Dataset {
         let (resident, gpu_error) = match gpu {
             None => (None, None),
             Some(ctx) => match GpuAlphaShape::new(ctx, family.triangulation().clone()) {
+                // The draw shaders bind the buffers whole (the kernels walk windows).
+                Ok(g) if !g.resident().fits_one_binding(ctx) => (
+                    None,
+                    Some(format!(
+                        "the data is too large to draw from the GPU (a buffer exceeds one \
+                         {}-byte binding)",
+                        ctx.max_binding_bytes()
+                    )),
+                ),
                 Ok(g) => (Some(Arc::new(g)), None),
                 Err(e) => (None, Some(e.to_string())),
             },

@@ -558,6 +558,53 @@ fn gpu_and_cpu_backends_are_byte_identical_on_every_golden() {
     }
 }
 
+/// With bindings too small for the triangles' and edges' arrays (400 000 bytes: the 20 000
+/// points' coordinates and triangle values fit, their 480 KB of corner ids do not), the GPU
+/// walks them in windows and still answers byte for byte as the CPU.
+#[test]
+fn gpu_arrays_over_one_binding_give_the_cpu_answer() {
+    let required = std::env::var("ALPHASHADE_REQUIRE_GPU").is_ok_and(|v| v == "1");
+    let f = data("annulus_2e4");
+    let args = |command: &str, backend: &str, extra: &[&str]| {
+        let mut c = bin();
+        c.args([command, f.as_str(), "--backend", backend])
+            .args(extra);
+        c.env("ALPHASHADE_MAX_BINDING_BYTES", "400000");
+        c.output().unwrap()
+    };
+    for (alpha, mode) in [("0.02", "general"), ("0.05", "regularized")] {
+        let extra = ["--alpha", alpha, "--mode", mode];
+        let gpu = args("shape", "gpu", &extra);
+        if gpu.status.code() == Some(3) && !required {
+            eprintln!("GPU CLI test NOT RUN: {}", stderr(&gpu));
+            return;
+        }
+        assert!(gpu.status.success(), "{}", stderr(&gpu));
+        let (g, c) = (json_of(&gpu), json_of(&args("shape", "cpu", &extra)));
+        assert_eq!(g["backend"], "gpu");
+        for field in [
+            "triangles",
+            "regular_edges",
+            "singular_edges",
+            "polygons",
+            "betti",
+        ] {
+            assert_eq!(
+                serde_json::to_string(&g[field]).unwrap(),
+                serde_json::to_string(&c[field]).unwrap(),
+                "{mode}: {field}"
+            );
+        }
+        assert!(
+            g["regular_edges"].as_array().is_some_and(|e| e.len() > 100),
+            "{g}"
+        );
+    }
+    let (g, c) = (args("spectrum", "gpu", &[]), args("spectrum", "cpu", &[]));
+    assert!(g.status.success(), "{}", stderr(&g));
+    assert_eq!(json_of(&g)["values"], json_of(&c)["values"]);
+}
+
 #[test]
 fn hole_and_region_flags() {
     let f = data("annulus_2e4");

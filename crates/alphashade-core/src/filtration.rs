@@ -388,10 +388,7 @@ pub fn edge_value(t: &Triangulation, triangle_squared: &[f64], e: usize) -> f64 
         if tri == NONE {
             continue;
         }
-        let [p, q, r] = t.triangles()[tri as usize];
-        // The corner that is neither endpoint.
-        let opposite = (p as u64 + q as u64 + r as u64 - ab[0] as u64 - ab[1] as u64) as u32;
-        if in_diametral_circle(a, b, t.vertex(opposite)) {
+        if in_diametral_circle(a, b, t.vertex(t.opposite_corner(e, tri))) {
             attached = attached.min(triangle_squared[tri as usize]);
         }
     }

@@ -584,6 +584,48 @@ impl Triangulation {
     pub fn edge_triangles(&self) -> &[[u32; 2]] {
         &self.edge_triangles
     }
+    /// The corner of triangle `tri` (one beside edge `e`) that is not an endpoint of `e`.
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap();
+    /// for e in 0..3 {
+    ///     let c = t.opposite_corner(e, 0);
+    ///     assert!(t.triangles()[0].contains(&c) && !t.edges()[e].contains(&c));
+    /// }
+    /// ```
+    pub fn opposite_corner(&self, e: usize, tri: u32) -> u32 {
+        let [a, b] = self.edges[e];
+        let [p, q, r] = self.triangles[tri as usize];
+        (p as u64 + q as u64 + r as u64 - a as u64 - b as u64) as u32
+    }
+    /// [`Self::opposite_corner`] on both sides of every edge ([`NONE`] for the outer face):
+    /// what the GPU's edge thresholds read instead of the triangles, so that they walk the
+    /// edges in windows without reading triangles at random.
+    ///
+    /// ```
+    /// use alphashade_core::{triangulation::NONE, Triangulation};
+    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let opposite = t.opposite_corners();
+    /// let diagonal = t.edge_triangles().iter().position(|s| !s.contains(&NONE)).unwrap();
+    /// let [a, b] = t.edges()[diagonal];
+    /// let mut corners = opposite[diagonal];
+    /// corners.sort();
+    /// let mut others: Vec<u32> = (0..4).filter(|v| *v != a && *v != b).collect();
+    /// others.sort();
+    /// assert_eq!(corners.to_vec(), others); // the square's two other corners
+    /// ```
+    pub fn opposite_corners(&self) -> Vec<[u32; 2]> {
+        parallel::map_indices(self.edges.len(), |e| {
+            self.edge_triangles[e].map(|tri| {
+                if tri == NONE {
+                    NONE
+                } else {
+                    self.opposite_corner(e, tri)
+                }
+            })
+        })
+    }
     /// Number of input points, duplicates included.
     ///
     /// ```

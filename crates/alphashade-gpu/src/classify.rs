@@ -155,49 +155,64 @@ impl Classify {
             b
         };
         let [nt, ne, nv] = counts;
-        let jobs = [
+        let real = kernel::real_size(ctx.precision());
+        // Per kind: the pipeline, how many, the widest element, and the bindings of one
+        // window (the triangle classes the edges read at random are bound whole).
+        type Bindings<'a> = Box<dyn Fn(kernel::Window) -> Vec<(u32, wgpu::BufferBinding<'a>)> + 'a>;
+        let jobs: [(&wgpu::ComputePipeline, u32, u64, Bindings<'_>); 3] = [
             (
                 &self.triangles,
                 nt,
-                vec![(1, &r.triangle_value), (6, &r.triangle_class)],
+                real,
+                Box::new(|w| {
+                    vec![
+                        (1, kernel::window(&r.triangle_value, w, real)),
+                        (6, kernel::window(&r.triangle_class, w, 4)),
+                    ]
+                }),
             ),
             (
                 &self.edges,
                 ne,
-                vec![
-                    (2, &r.edge_value),
-                    (3, &r.edge_triangles),
-                    (6, &r.triangle_class),
-                    (7, &r.edge_class),
-                ],
+                8,
+                Box::new(|w| {
+                    vec![
+                        (2, kernel::window(&r.edge_value, w, real)),
+                        (3, kernel::window(&r.edge_triangles, w, 8)),
+                        (6, kernel::whole(&r.triangle_class)),
+                        (7, kernel::window(&r.edge_class, w, 4)),
+                    ]
+                }),
             ),
             (
                 &self.vertices,
                 nv,
-                vec![
-                    (4, &r.vertex_first),
-                    (5, &r.vertex_last),
-                    (8, &r.vertex_class),
-                ],
+                real,
+                Box::new(|w| {
+                    vec![
+                        (4, kernel::window(&r.vertex_first, w, real)),
+                        (5, kernel::window(&r.vertex_last, w, real)),
+                        (8, kernel::window(&r.vertex_class, w, 4)),
+                    ]
+                }),
             ),
         ];
         let mut prepared = Vec::new();
-        for (pipeline, count, buffers) in &jobs {
-            if *count == 0 {
-                continue;
+        for (pipeline, count, element_bytes, bindings) in &jobs {
+            for w in kernel::windows(ctx, *count, *element_bytes, kernel::GRANULE) {
+                let grid = kernel::grid(ctx, w.len, WORKGROUP);
+                let p = kernel::uniform(ctx, &params(w.len, grid.2));
+                let mut entries = vec![(0, kernel::whole(&p))];
+                entries.extend(bindings(w));
+                let bg = kernel::bind(ctx, pipeline, &entries);
+                prepared.push((*pipeline, bg, grid));
             }
-            let grid = kernel::grid(ctx, *count, WORKGROUP);
-            let p = kernel::uniform(ctx, &params(*count, grid.2));
-            let mut entries: Vec<(u32, &wgpu::Buffer)> = vec![(0, &p)];
-            entries.extend(buffers.iter().map(|&(b, buf)| (b, buf)));
-            let bg = kernel::bind(ctx, pipeline, &entries);
-            prepared.push((*pipeline, bg, grid, p));
         }
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
             label: Some("classify"),
             timestamp_writes: None,
         });
-        for (pipeline, bg, grid, _) in &prepared {
+        for (pipeline, bg, grid) in &prepared {
             kernel::dispatch(&mut pass, pipeline, bg, *grid);
         }
     }

@@ -127,8 +127,12 @@ impl Compact {
         buffer: &wgpu::Buffer,
         len: u32,
     ) -> Result<(), GpuError> {
-        let params = kernel::uniform(ctx, bytemuck::cast_slice(&[0, 1, 0, len]));
-        let bg = kernel::bind(ctx, &self.scan, &[(0, &params), (2, buffer)]);
+        let params = kernel::uniform(ctx, bytemuck::cast_slice(&[0, 1, 0, len, 0, 0, 0, 0]));
+        let bg = kernel::bind(
+            ctx,
+            &self.scan,
+            &[(0, kernel::whole(&params)), (2, kernel::whole(buffer))],
+        );
         kernel::submit(ctx, |pass| {
             kernel::dispatch(pass, &self.scan, &bg, (1, 1, 1))
         });
@@ -159,38 +163,48 @@ impl Compact {
         count: u32,
         wanted: u32,
     ) -> Result<Vec<u32>, GpuError> {
-        if count == 0 {
-            return Ok(Vec::new());
-        }
-        let blocks = count.div_ceil(BLOCK);
-        let grid = kernel::grid(ctx, count, BLOCK);
-        let params = kernel::uniform(ctx, bytemuck::cast_slice(&[count, grid.2, wanted, blocks]));
+        let windows = kernel::windows(ctx, count, 4, kernel::GRANULE);
+        let largest = windows.iter().map(|w| w.len).max().unwrap_or(0);
         let mut guard = self
             .scratch
             .lock()
             .map_err(|_| GpuError::Wait("a compaction panicked".into()))?;
-        if guard.as_ref().is_none_or(|s| s.elements < count) {
+        if guard.as_ref().is_none_or(|s| s.elements < largest) {
             *guard = Some(Scratch {
-                elements: count,
-                sums: kernel::scratch(ctx, "block sums", 4 * (blocks as u64 + 1))?,
-                ids: kernel::scratch(ctx, "ids", 4 * count as u64)?,
+                elements: largest,
+                sums: kernel::scratch(ctx, "block sums", 4 * (largest.div_ceil(BLOCK) as u64 + 1))?,
+                ids: kernel::scratch(ctx, "ids", 4 * largest as u64)?,
             });
         }
         let Some(Scratch { sums, ids, .. }) = guard.as_ref() else {
             return Err(GpuError::Wait("no scratch".into()));
         };
-        let entries = [(0, &params), (1, classes), (2, sums), (3, ids)];
-        let count_bg = kernel::bind(ctx, &self.count, &entries[..3]);
-        let scan_entries = [(0, &params), (2, sums)];
-        let scan_bg = kernel::bind(ctx, &self.scan, &scan_entries);
-        let scatter_bg = kernel::bind(ctx, &self.scatter, &entries);
-        kernel::submit(ctx, |pass| {
-            kernel::dispatch(pass, &self.count, &count_bg, grid);
-            kernel::dispatch(pass, &self.scan, &scan_bg, (1, 1, 1));
-            kernel::dispatch(pass, &self.scatter, &scatter_bg, grid);
-        });
-        // The total sits after the block offsets.
-        let total = kernel::read_back_at::<u32>(ctx, sums, blocks as u64 * 4, 1)?[0];
-        kernel::read_back(ctx, ids, total as usize)
+        let mut out = Vec::new();
+        for w in windows {
+            let blocks = w.len.div_ceil(BLOCK);
+            let grid = kernel::grid(ctx, w.len, BLOCK);
+            let params = kernel::uniform(
+                ctx,
+                bytemuck::cast_slice(&[w.len, grid.2, wanted, blocks, w.first, 0, 0, 0]),
+            );
+            let entries = [
+                (0, kernel::whole(&params)),
+                (1, kernel::window(classes, w, 4)),
+                (2, kernel::whole(sums)),
+                (3, kernel::whole(ids)),
+            ];
+            let count_bg = kernel::bind(ctx, &self.count, &entries[..3]);
+            let scan_bg = kernel::bind(ctx, &self.scan, &[entries[0].clone(), entries[2].clone()]);
+            let scatter_bg = kernel::bind(ctx, &self.scatter, &entries);
+            kernel::submit(ctx, |pass| {
+                kernel::dispatch(pass, &self.count, &count_bg, grid);
+                kernel::dispatch(pass, &self.scan, &scan_bg, (1, 1, 1));
+                kernel::dispatch(pass, &self.scatter, &scatter_bg, grid);
+            });
+            // The total sits after the block offsets.
+            let total = kernel::read_back_at::<u32>(ctx, sums, blocks as u64 * 4, 1)?[0];
+            out.extend(kernel::read_back::<u32>(ctx, ids, total as usize)?);
+        }
+        Ok(out)
     }
 }

@@ -33,6 +33,9 @@ pub enum Precision {
     F32,
 }
 
+/// The smallest binding the windows are cut for: a radix-sort tile of 1024 f64 values.
+const MIN_BINDING_BYTES: u64 = 8192;
+
 /// How to choose the adapter.
 ///
 /// ```
@@ -57,6 +60,11 @@ pub struct ContextOptions {
     /// Dispatch at most this many workgroups per dimension (to test the 2-D dispatch that
     /// large inputs need, on small ones). Default: the adapter's limit.
     pub max_workgroups_per_dimension: Option<u32>,
+    /// Bind at most this many bytes of an array at once (at least 8192; to test, on small
+    /// inputs, the windows that arrays larger than one storage binding are walked in).
+    /// Default: the `ALPHASHADE_MAX_BINDING_BYTES` environment variable, if set, else the
+    /// adapter's `max_storage_buffer_binding_size`.
+    pub max_binding_bytes: Option<u64>,
 }
 
 /// A device and queue with what the kernels need to know about them. Cheap to clone.
@@ -79,6 +87,7 @@ pub struct GpuContext {
     precision: Precision,
     pub(crate) max_workgroups: u32,
     pub(crate) max_binding_bytes: u64,
+    pub(crate) max_buffer_bytes: u64,
     pub(crate) timeout: Duration,
     /// Set when our own device is lost (a driver reset, `destroy`): every later call fails
     /// with [`GpuError::Lost`] at once instead of piling errors on a dead device.
@@ -150,6 +159,14 @@ impl GpuContext {
         if let Some(m) = options.max_workgroups_per_dimension {
             ctx.max_workgroups = ctx.max_workgroups.min(m.max(1));
         }
+        let max_binding = options.max_binding_bytes.or_else(|| {
+            std::env::var("ALPHASHADE_MAX_BINDING_BYTES")
+                .ok()
+                .and_then(|v| v.trim().parse().ok())
+        });
+        if let Some(m) = max_binding {
+            ctx.max_binding_bytes = ctx.max_binding_bytes.min(m.max(MIN_BINDING_BYTES));
+        }
         Ok(ctx)
     }
 
@@ -192,7 +209,9 @@ impl GpuContext {
             max_workgroups: limits.max_compute_workgroups_per_dimension,
             max_binding_bytes: limits
                 .max_storage_buffer_binding_size
-                .min(limits.max_buffer_size),
+                .min(limits.max_buffer_size)
+                .max(MIN_BINDING_BYTES),
+            max_buffer_bytes: limits.max_buffer_size,
             device,
             queue,
             info,
@@ -245,6 +264,21 @@ impl GpuContext {
     /// ```
     pub fn precision(&self) -> Precision {
         self.precision
+    }
+
+    /// The most bytes of one array a kernel binds at once: arrays larger than this are walked
+    /// in windows; the few read at random (coordinates, triangle values and classes) must fit.
+    ///
+    /// ```
+    /// use alphashade_gpu::{ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let limit = ctx.device().limits().max_storage_buffer_binding_size;
+    /// assert_eq!(ctx.max_binding_bytes(), limit.min(ctx.device().limits().max_buffer_size));
+    /// let small = ContextOptions { max_binding_bytes: Some(1), ..Default::default() };
+    /// assert_eq!(GpuContext::new(&small).unwrap().max_binding_bytes(), 8192); // the floor
+    /// ```
+    pub fn max_binding_bytes(&self) -> u64 {
+        self.max_binding_bytes
     }
 
     /// The device.

@@ -53,28 +53,45 @@ pub(crate) fn pipeline(
     module: &wgpu::ShaderModule,
     entry: &str,
 ) -> wgpu::ComputePipeline {
+    pipeline_with(ctx, module, entry, &[])
+}
+
+/// [`pipeline`] with values for the shader's `override` constants.
+pub(crate) fn pipeline_with(
+    ctx: &GpuContext,
+    module: &wgpu::ShaderModule,
+    entry: &str,
+    constants: &[(&str, f64)],
+) -> wgpu::ComputePipeline {
     ctx.device
         .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
             label: Some(entry),
             layout: None,
             module,
             entry_point: Some(entry),
-            compilation_options: Default::default(),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants,
+                // Every kernel writes its workgroup memory before reading it (each one says
+                // where), so the zeroing WebGPU does by default is pure cost: on lavapipe it
+                // is a loop over the radix sort's 8 KiB of ranks in every workgroup.
+                zero_initialize_workgroup_memory: false,
+            },
             cache: None,
         })
 }
 
-/// Binds `(binding, buffer)` pairs to group 0 of `pipeline`.
+/// Binds `(binding, buffer range)` pairs to group 0 of `pipeline` (see [`whole`] and
+/// [`window`]).
 pub(crate) fn bind(
     ctx: &GpuContext,
     pipeline: &wgpu::ComputePipeline,
-    entries: &[(u32, &wgpu::Buffer)],
+    entries: &[(u32, wgpu::BufferBinding<'_>)],
 ) -> wgpu::BindGroup {
     let entries: Vec<wgpu::BindGroupEntry> = entries
         .iter()
-        .map(|&(binding, buffer)| wgpu::BindGroupEntry {
-            binding,
-            resource: buffer.as_entire_binding(),
+        .map(|(binding, range)| wgpu::BindGroupEntry {
+            binding: *binding,
+            resource: wgpu::BindingResource::Buffer(range.clone()),
         })
         .collect();
     ctx.device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -84,13 +101,67 @@ pub(crate) fn bind(
     })
 }
 
+/// All of `buffer`, for a binding the kernel reads at random (it must fit one binding: see
+/// [`check_binding`]) or a small one (parameters, sums).
+pub(crate) fn whole(buffer: &wgpu::Buffer) -> wgpu::BufferBinding<'_> {
+    buffer.as_entire_buffer_binding()
+}
+
+/// Elements `window.first .. window.first + window.len` of an array of `element_bytes`-byte
+/// elements in `buffer`: what one dispatch of an elementwise kernel binds.
+pub(crate) fn window(
+    buffer: &wgpu::Buffer,
+    window: Window,
+    element_bytes: u64,
+) -> wgpu::BufferBinding<'_> {
+    wgpu::BufferBinding {
+        buffer,
+        offset: u64::from(window.first) * element_bytes,
+        size: std::num::NonZeroU64::new(u64::from(window.len.max(1)) * element_bytes),
+    }
+}
+
+/// A range of elements that fits one storage binding.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Window {
+    /// The first element.
+    pub first: u32,
+    /// How many (at least one).
+    pub len: u32,
+}
+
+/// The elements of an array that elementwise kernels walk, `count` of them, cut into windows
+/// of whole `granule`s (a multiple of 64 elements keeps every window's byte offset a
+/// multiple of 256, the largest storage-offset alignment WebGPU allows) that each fit one
+/// binding of the context when an element takes `element_bytes` (the largest of the arrays
+/// the dispatch binds). One window below the limit: the kernels see the whole arrays.
+pub(crate) fn windows(
+    ctx: &GpuContext,
+    count: u32,
+    element_bytes: u64,
+    granule: u32,
+) -> Vec<Window> {
+    let fit = (ctx.max_binding_bytes / element_bytes).min(u64::from(u32::MAX)) as u32;
+    let per = (fit / granule * granule).max(granule);
+    (0..count)
+        .step_by(per as usize)
+        .map(|first| Window {
+            first,
+            len: per.min(count - first),
+        })
+        .collect()
+}
+
+/// Elements a window is made of, for the kernels that need no larger unit.
+pub(crate) const GRANULE: u32 = 64;
+
 /// A storage buffer holding `bytes` (at least 16 bytes: empty bindings are not allowed).
 pub(crate) fn storage(
     ctx: &GpuContext,
     label: &str,
     bytes: &[u8],
 ) -> Result<wgpu::Buffer, GpuError> {
-    check_binding(ctx, label, bytes.len() as u64)?;
+    check_buffer(ctx, label, bytes.len() as u64)?;
     let mut padded;
     let contents = if bytes.len() < 16 {
         padded = bytes.to_vec();
@@ -134,7 +205,7 @@ fn filled(
 
 /// A zeroed storage buffer of `size` bytes (at least 16).
 pub(crate) fn scratch(ctx: &GpuContext, label: &str, size: u64) -> Result<wgpu::Buffer, GpuError> {
-    check_binding(ctx, label, size)?;
+    check_buffer(ctx, label, size)?;
     Ok(ctx.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some(label),
         size: size.max(16).next_multiple_of(4),
@@ -151,11 +222,24 @@ pub(crate) fn uniform(ctx: &GpuContext, bytes: &[u8]) -> wgpu::Buffer {
     filled(ctx, "params", &padded, wgpu::BufferUsages::UNIFORM)
 }
 
-fn check_binding(ctx: &GpuContext, label: &str, size: u64) -> Result<(), GpuError> {
+/// An array a kernel reads at random (by the ids another array holds) is bound whole, so it
+/// must fit one binding; every other array is bound in [`windows`].
+pub(crate) fn check_binding(ctx: &GpuContext, label: &str, size: u64) -> Result<(), GpuError> {
     if size > ctx.max_binding_bytes {
         return Err(GpuError::TooLarge(format!(
-            "{label} needs {size} bytes in one binding, the adapter allows {}",
+            "{label} needs {size} bytes in one binding (the kernels read it at random), \
+             the adapter allows {}",
             ctx.max_binding_bytes
+        )));
+    }
+    Ok(())
+}
+
+fn check_buffer(ctx: &GpuContext, label: &str, size: u64) -> Result<(), GpuError> {
+    if size > ctx.max_buffer_bytes {
+        return Err(GpuError::TooLarge(format!(
+            "{label} needs a buffer of {size} bytes, the adapter allows {}",
+            ctx.max_buffer_bytes
         )));
     }
     Ok(())

@@ -21,6 +21,44 @@ pub const SOURCE: &str = include_str!("../shaders/radix_sort.wgsl");
 
 const TILE: u32 = 1024;
 const TRIANGLE: u32 = 0x8000_0000;
+/// The payload of the padding between the edges and the triangles (never an edge id: a
+/// triangulation has fewer than 2³¹ − 1 edges in any buffer a device allows).
+const PAD: u32 = 0x7fff_ffff;
+/// The key of the padding: the largest.
+const PAD_KEY: u32 = u32::MAX;
+
+/// The parameters of one dispatch (the shader's `Params`).
+#[derive(Default, Clone, Copy)]
+struct Params {
+    count: u32,
+    grid_width: u32,
+    shift: u32,
+    tiles: u32,
+    first_tile: u32,
+    dst_first: u32,
+    dst_count: u32,
+    valid: u32,
+    payload: u32,
+}
+
+impl Params {
+    fn bytes(self) -> [u32; 12] {
+        [
+            self.count,
+            self.grid_width,
+            self.shift,
+            self.tiles,
+            self.first_tile,
+            self.dst_first,
+            self.dst_count,
+            self.valid,
+            self.payload,
+            0,
+            0,
+            0,
+        ]
+    }
+}
 
 /// The CPU reference of the GPU passes: a stable sort of `(key, payload)` by key.
 ///
@@ -50,6 +88,7 @@ pub struct RadixSort {
     make_keys: wgpu::ComputePipeline,
     count: wgpu::ComputePipeline,
     scatter: wgpu::ComputePipeline,
+    scatter_windowed: wgpu::ComputePipeline,
 }
 
 impl RadixSort {
@@ -67,7 +106,8 @@ impl RadixSort {
         RadixSort {
             make_keys: kernel::pipeline(ctx, &module, "make_keys"),
             count: kernel::pipeline(ctx, &module, "count"),
-            scatter: kernel::pipeline(ctx, &module, "scatter"),
+            scatter: kernel::pipeline_with(ctx, &module, "scatter", &[("windowed", 0.0)]),
+            scatter_windowed: kernel::pipeline(ctx, &module, "scatter"),
         }
     }
 
@@ -117,34 +157,94 @@ impl RadixSort {
         f: &Filtration,
     ) -> Result<Vec<(f64, Simplex)>, GpuError> {
         let edges = f.edge_squared().len() as u32;
-        let n = edges + f.triangle_squared().len() as u32;
+        let triangles = f.triangle_squared().len() as u32;
+        // Edges, padding to a whole tile, triangles: every window starts on a tile.
+        let edges_padded = edges.next_multiple_of(TILE);
+        let n = edges_padded
+            .checked_add(triangles)
+            .filter(|&n| edges < PAD && n < u32::MAX);
+        let Some(n) = n else {
+            return Err(GpuError::TooLarge(format!(
+                "{edges} edges and {triangles} triangles are more simplices than the sort indexes"
+            )));
+        };
         if n == 0 {
             return Ok(Vec::new());
         }
         let k = kernel::scratch(ctx, "keys", 4 * n as u64)?;
         let v = kernel::scratch(ctx, "payloads", 4 * n as u64)?;
-        let grid = kernel::grid(ctx, n, TILE);
-        let p = kernel::uniform(
-            ctx,
-            bytemuck::cast_slice(&[n, grid.2, 0, 0, edges, 0, 0, 0]),
-        );
-        let bg = kernel::bind(
-            ctx,
-            &self.make_keys,
-            &[
-                (0, &p),
-                (3, &k),
-                (4, &v),
-                (6, &r.edge_value),
-                (7, &r.triangle_value),
-            ],
-        );
+        let real = kernel::real_size(ctx.precision());
+        // (values, first key, how many keys, how many with a value, first payload)
+        let mut jobs = Vec::new();
+        for w in kernel::windows(ctx, edges_padded, real, TILE) {
+            let valid = w.len.min(edges - w.first);
+            jobs.push((&r.edge_value, w.first, w.len, valid, w.first));
+        }
+        for w in kernel::windows(ctx, triangles, real, TILE) {
+            jobs.push((
+                &r.triangle_value,
+                edges_padded + w.first,
+                w.len,
+                w.len,
+                w.first | TRIANGLE,
+            ));
+        }
+        let dispatches: Vec<_> = jobs
+            .into_iter()
+            .map(|(values, first, len, valid, payload)| {
+                let grid = kernel::grid(ctx, len, TILE);
+                let params = Params {
+                    count: len,
+                    grid_width: grid.2,
+                    valid,
+                    payload,
+                    ..Default::default()
+                };
+                let p = kernel::uniform(ctx, bytemuck::cast_slice(&params.bytes()));
+                let keys = kernel::Window { first, len };
+                let first_value = payload & !TRIANGLE;
+                let bg = kernel::bind(
+                    ctx,
+                    &self.make_keys,
+                    &[
+                        (0, kernel::whole(&p)),
+                        (3, kernel::window(&k, keys, 4)),
+                        (4, kernel::window(&v, keys, 4)),
+                        (
+                            6,
+                            kernel::window(
+                                values,
+                                kernel::Window {
+                                    first: first_value,
+                                    len: valid.max(1),
+                                },
+                                real,
+                            ),
+                        ),
+                    ],
+                );
+                (bg, grid)
+            })
+            .collect();
         kernel::submit(ctx, |pass| {
-            kernel::dispatch(pass, &self.make_keys, &bg, grid)
+            for (bg, grid) in &dispatches {
+                kernel::dispatch(pass, &self.make_keys, bg, *grid);
+            }
         });
         let (k, v) = self.sort_buffers(ctx, scan, k, v, n)?;
-        let keys: Vec<u32> = kernel::read_back(ctx, &k, n as usize)?;
-        let payloads: Vec<u32> = kernel::read_back(ctx, &v, n as usize)?;
+        let mut keys: Vec<u32> = kernel::read_back(ctx, &k, n as usize)?;
+        let mut payloads: Vec<u32> = kernel::read_back(ctx, &v, n as usize)?;
+        // The padding has the largest key, so it sits in the run of largest keys at the end
+        // (with any real value whose f32 bits are all ones: a NaN): drop it there.
+        let tail = keys.len() - keys.iter().rev().take_while(|&&k| k == PAD_KEY).count();
+        let kept: Vec<u32> = payloads[tail..]
+            .iter()
+            .copied()
+            .filter(|&p| p != PAD)
+            .collect();
+        keys.truncate(tail + kept.len());
+        payloads.truncate(tail);
+        payloads.extend(kept);
         let mut order: Vec<(f64, Simplex)> = payloads
             .iter()
             .map(|&p| {
@@ -183,34 +283,71 @@ impl RadixSort {
             return Ok((keys, values));
         }
         let tiles = n.div_ceil(TILE);
-        let grid = kernel::grid(ctx, n, TILE);
+        let windows = kernel::windows(ctx, n, 4, TILE);
+        let scatter_pipeline = if windows.len() > 1 {
+            &self.scatter_windowed
+        } else {
+            &self.scatter
+        };
         let counts = kernel::scratch(ctx, "tile counts", 4 * (16 * tiles as u64 + 1))?;
         let mut keys_out = kernel::scratch(ctx, "keys", 4 * n as u64)?;
         let mut values_out = kernel::scratch(ctx, "payloads", 4 * n as u64)?;
         for pass in 0..8u32 {
-            let p = kernel::uniform(
-                ctx,
-                bytemuck::cast_slice(&[n, grid.2, 4 * pass, tiles, 0, 0, 0, 0]),
-            );
-            let count_bg = kernel::bind(ctx, &self.count, &[(0, &p), (1, &keys), (5, &counts)]);
-            let scatter_bg = kernel::bind(
-                ctx,
-                &self.scatter,
-                &[
-                    (0, &p),
-                    (1, &keys),
-                    (2, &values),
-                    (3, &keys_out),
-                    (4, &values_out),
-                    (5, &counts),
-                ],
-            );
+            let mut count = Vec::new();
+            let mut scatter = Vec::new();
+            for &from in &windows {
+                let grid = kernel::grid(ctx, from.len, TILE);
+                let params = Params {
+                    count: from.len,
+                    grid_width: grid.2,
+                    shift: 4 * pass,
+                    tiles,
+                    first_tile: from.first / TILE,
+                    ..Default::default()
+                };
+                let p = kernel::uniform(ctx, bytemuck::cast_slice(&params.bytes()));
+                let bg = kernel::bind(
+                    ctx,
+                    &self.count,
+                    &[
+                        (0, kernel::whole(&p)),
+                        (1, kernel::window(&keys, from, 4)),
+                        (5, kernel::whole(&counts)),
+                    ],
+                );
+                count.push((bg, grid));
+                for &to in &windows {
+                    let params = Params {
+                        dst_first: to.first,
+                        dst_count: to.len,
+                        ..params
+                    };
+                    let p = kernel::uniform(ctx, bytemuck::cast_slice(&params.bytes()));
+                    let bg = kernel::bind(
+                        ctx,
+                        scatter_pipeline,
+                        &[
+                            (0, kernel::whole(&p)),
+                            (1, kernel::window(&keys, from, 4)),
+                            (2, kernel::window(&values, from, 4)),
+                            (3, kernel::window(&keys_out, to, 4)),
+                            (4, kernel::window(&values_out, to, 4)),
+                            (5, kernel::whole(&counts)),
+                        ],
+                    );
+                    scatter.push((bg, grid));
+                }
+            }
             kernel::submit(ctx, |pass| {
-                kernel::dispatch(pass, &self.count, &count_bg, grid)
+                for (bg, grid) in &count {
+                    kernel::dispatch(pass, &self.count, bg, *grid);
+                }
             });
             scan.scan_in_place(ctx, &counts, 16 * tiles)?;
             kernel::submit(ctx, |pass| {
-                kernel::dispatch(pass, &self.scatter, &scatter_bg, grid)
+                for (bg, grid) in &scatter {
+                    kernel::dispatch(pass, scatter_pipeline, bg, *grid);
+                }
             });
             std::mem::swap(&mut keys, &mut keys_out);
             std::mem::swap(&mut values, &mut values_out);

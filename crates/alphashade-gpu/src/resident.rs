@@ -95,6 +95,11 @@ impl Resident {
             t.edges().len() as u64,
             t.unique_points() as u64,
         );
+        // Read at random by the kernels (by the ids in the triangles and edges), so bound
+        // whole; every other array is walked in windows of one binding.
+        kernel::check_binding(ctx, "the coordinate array", points.len() as u64)?;
+        kernel::check_binding(ctx, "the triangle-value array", nt * real)?;
+        kernel::check_binding(ctx, "the triangle-class array", nt * 4)?;
         Ok(Resident {
             points: kernel::storage(ctx, "points", &points)?,
             triangles: kernel::storage(ctx, "triangles", &flat(t.triangles()))?,
@@ -114,6 +119,42 @@ impl Resident {
             centre,
             scale,
         })
+    }
+}
+
+impl Resident {
+    /// Whether every buffer fits one storage binding of `ctx`: hosts that bind them whole
+    /// (a draw shader pulling vertices) need it; the kernels walk larger ones in windows.
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// use alphashade_gpu::{ContextOptions, GpuContext, Resident};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
+    /// assert!(Resident::upload(&ctx, &t).unwrap().fits_one_binding(&ctx));
+    /// // With 8 KiB bindings, 480 points' coordinates fit (7.7 KB in f64) but not the
+    /// // corner ids of their ≈ 940 triangles (12 bytes each).
+    /// let small = GpuContext::new(&ContextOptions { max_binding_bytes: Some(8192), ..Default::default() }).unwrap();
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(480, 1)).unwrap();
+    /// assert!(t.triangles().len() * 12 > 8192);
+    /// assert!(!Resident::upload(&small, &t).unwrap().fits_one_binding(&small));
+    /// ```
+    pub fn fits_one_binding(&self, ctx: &GpuContext) -> bool {
+        [
+            &self.points,
+            &self.triangles,
+            &self.edges,
+            &self.edge_triangles,
+            &self.triangle_value,
+            &self.edge_value,
+            &self.vertex_first,
+            &self.vertex_last,
+            &self.triangle_class,
+            &self.edge_class,
+            &self.vertex_class,
+        ]
+        .iter()
+        .all(|b| b.size() <= ctx.max_binding_bytes())
     }
 }
 

@@ -74,52 +74,72 @@ pub fn run(ctx: &GpuContext, t: &Triangulation, r: &Resident) -> Result<Values, 
     let n_edge = t.edges().len() as u32;
     let flags = kernel::scratch(ctx, "flags", 4 * n_tri.max(n_edge) as u64)?;
     let value_scale = r.scale * r.scale;
+    let real = kernel::real_size(ctx.precision());
 
-    // Triangles.
-    let grid = kernel::grid(ctx, n_tri, WORKGROUP);
-    let p = kernel::uniform(ctx, bytemuck::cast_slice(&params(n_tri, grid.2)));
-    let bg = kernel::bind(
-        ctx,
-        &tri_pipeline,
-        &[
-            (0, &p),
-            (1, &r.points),
-            (2, &r.triangles),
-            (5, &r.triangle_value),
-            (7, &flags),
-        ],
-    );
-    if n_tri > 0 {
-        kernel::submit(ctx, |pass| kernel::dispatch(pass, &tri_pipeline, &bg, grid));
-    }
-    let triangle_squared = refine(ctx, &r.triangle_value, &flags, n_tri, value_scale, |tri| {
-        triangle_value(t, tri as u32).0
-    })?;
-    let refined_triangles = triangle_squared.1;
-    let triangle_squared = triangle_squared.0;
+    // Triangles: 3 corner ids (12 bytes) are the widest element.
+    let dispatches = kernel::windows(ctx, n_tri, 12, kernel::GRANULE)
+        .into_iter()
+        .map(|w| {
+            let grid = kernel::grid(ctx, w.len, WORKGROUP);
+            let p = kernel::uniform(ctx, bytemuck::cast_slice(&params(w.len, grid.2)));
+            let bg = kernel::bind(
+                ctx,
+                &tri_pipeline,
+                &[
+                    (0, kernel::whole(&p)),
+                    (1, kernel::whole(&r.points)),
+                    (2, kernel::window(&r.triangles, w, 12)),
+                    (5, kernel::window(&r.triangle_value, w, real)),
+                    (7, kernel::window(&flags, w, 4)),
+                ],
+            );
+            (bg, grid)
+        })
+        .collect::<Vec<_>>();
+    kernel::submit(ctx, |pass| {
+        for (bg, grid) in &dispatches {
+            kernel::dispatch(pass, &tri_pipeline, bg, *grid);
+        }
+    });
+    let (triangle_squared, refined_triangles) =
+        refine(ctx, &r.triangle_value, &flags, n_tri, value_scale, |tri| {
+            triangle_value(t, tri as u32).0
+        })?;
 
-    // Edges.
-    let grid = kernel::grid(ctx, n_edge, WORKGROUP);
-    let p = kernel::uniform(ctx, bytemuck::cast_slice(&params(n_edge, grid.2)));
-    let bg = kernel::bind(
+    // Edges: 2 ids (8 bytes) are the widest element; the opposite corners are uploaded for
+    // this pass only, so that it reads no triangle at random.
+    let opposite = kernel::storage(
         ctx,
-        &edge_pipeline,
-        &[
-            (0, &p),
-            (1, &r.points),
-            (2, &r.triangles),
-            (3, &r.edges),
-            (4, &r.edge_triangles),
-            (5, &r.triangle_value),
-            (6, &r.edge_value),
-            (7, &flags),
-        ],
-    );
-    if n_edge > 0 {
-        kernel::submit(ctx, |pass| {
-            kernel::dispatch(pass, &edge_pipeline, &bg, grid)
-        });
-    }
+        "edge_opposite",
+        bytemuck::cast_slice(&t.opposite_corners()),
+    )?;
+    let dispatches = kernel::windows(ctx, n_edge, 8, kernel::GRANULE)
+        .into_iter()
+        .map(|w| {
+            let grid = kernel::grid(ctx, w.len, WORKGROUP);
+            let p = kernel::uniform(ctx, bytemuck::cast_slice(&params(w.len, grid.2)));
+            let bg = kernel::bind(
+                ctx,
+                &edge_pipeline,
+                &[
+                    (0, kernel::whole(&p)),
+                    (1, kernel::whole(&r.points)),
+                    (3, kernel::window(&r.edges, w, 8)),
+                    (4, kernel::window(&r.edge_triangles, w, 8)),
+                    (5, kernel::whole(&r.triangle_value)),
+                    (6, kernel::window(&r.edge_value, w, real)),
+                    (7, kernel::window(&flags, w, 4)),
+                    (8, kernel::window(&opposite, w, 8)),
+                ],
+            );
+            (bg, grid)
+        })
+        .collect::<Vec<_>>();
+    kernel::submit(ctx, |pass| {
+        for (bg, grid) in &dispatches {
+            kernel::dispatch(pass, &edge_pipeline, bg, *grid);
+        }
+    });
     let (edge_squared, refined_edges) =
         refine(ctx, &r.edge_value, &flags, n_edge, value_scale, |e| {
             edge_value(t, &triangle_squared, e)
