@@ -1,8 +1,8 @@
 // classify: CGAL's classification of every simplex at one α (class codes: 0 EXTERIOR,
 // 1 SINGULAR, 2 REGULAR, 3 INTERIOR). CPU mirror: alphashade-core `classification`.
-// Three entry points, dispatched in order (edges and vertices read the triangle classes).
+// Three independent entry points (the edges decide their triangles from the values).
 // Arrays larger than one storage binding are walked in windows (indices here are within the
-// window); only `triangle_class`, which the edges read at random, is bound whole for them.
+// window); only `triangle_value`, which the edges read at random, is bound whole for them.
 alias real = f64;
 
 const NONE = 0xffffffffu;
@@ -42,11 +42,14 @@ fn classify_triangles(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invo
     triangle_class[t] = select(EXTERIOR, INTERIOR, triangle_value[t] <= params.squared_radius);
 }
 
+// Decided from the triangle's value, as classify_triangles does, rather than read from its
+// class: the edges need no triangle pass before them (a host asking only for the boundary
+// skips it).
 fn is_interior(t: u32) -> u32 {
     if (t == NONE) {
         return 0u;
     }
-    return select(0u, 1u, triangle_class[t] == INTERIOR);
+    return select(0u, 1u, triangle_value[t] <= params.squared_radius);
 }
 
 @compute @workgroup_size(256)

@@ -7,6 +7,9 @@
 //   scatter        → ids[offset + rank] = element id
 // An array larger than one storage binding is compacted window by window (the host
 // concatenates the windows' ids, which keeps them ascending).
+//   pack_matches   → ids[first / 32 + w] = bit k set where element 32·w + k matches: the
+//                    same answer as a bitmask (one bit an element), no scan and no barrier
+//                    (which software rasterizers pay most for); the host expands it.
 const WORKGROUP = 256u;
 // 16 elements a thread: few workgroups, so few barriers (they are what software
 // rasterizers pay most for).
@@ -137,4 +140,18 @@ fn scatter(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_inde
             out += 1u;
         }
     }
+}
+
+@compute @workgroup_size(256)
+fn pack_matches(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_index) lid: u32) {
+    let word = block_index(wid) * WORKGROUP + lid;
+    let base = word * 32u;
+    if (base >= params.count) {
+        return;
+    }
+    var bits = 0u;
+    for (var k = 0u; k < 32u; k++) {
+        bits |= matches(base + k) << k;
+    }
+    ids[params.first / 32u + word] = bits;
 }

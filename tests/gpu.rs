@@ -555,9 +555,8 @@ fn arrays_larger_than_one_binding_are_walked_in_windows() {
     let bytes: Vec<u8> = classes.iter().flat_map(|w| w.to_le_bytes()).collect();
     small.queue().write_buffer(&buffer, 0, &bytes);
     for wanted in 0..4 {
-        assert_eq!(
-            scan.run(&small, &buffer, 10_000, wanted).unwrap(),
-            compact_cpu(&classes, wanted)
-        );
+        let want = compact_cpu(&classes, wanted);
+        assert_eq!(scan.run(&small, &buffer, 10_000, wanted).unwrap(), want);
+        assert_eq!(scan.marked(&small, &buffer, 10_000, wanted).unwrap(), want);
     }
 }

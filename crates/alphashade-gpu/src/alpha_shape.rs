@@ -371,8 +371,10 @@ impl GpuAlphaShape {
         Ok(Mesh::from_classification(&self.triangulation, &c))
     }
 
-    /// Only the ids of the regular (boundary) edges at `alpha`, ascending: one classification
-    /// and a compaction on the GPU, and a read-back of just those ids.
+    /// Only the ids of the regular (boundary) edges at `alpha`, ascending: the edges'
+    /// classification on the GPU, their regular ones packed into a bitmask there, and a
+    /// read-back of just that (one bit an edge, expanded on the CPU: see
+    /// [`Compact::marked`](crate::compact::Compact::marked)).
     ///
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
@@ -387,13 +389,15 @@ impl GpuAlphaShape {
     /// assert_eq!(ids, expected); // ascending
     /// ```
     pub fn regular_edge_ids(&self, alpha: Alpha, mode: Mode) -> Result<Vec<u32>, GpuError> {
-        // Triangles and edges only: the vertices' classes are not needed for the boundary.
-        let [nt, ne, _] = self.counts();
-        let edges_only = [nt, ne, 0];
+        // The edges only: they decide their triangles from the values, and neither the
+        // triangles' nor the vertices' classes are needed for the boundary (those resident
+        // classes are left as they were).
+        let [_, ne, _] = self.counts();
+        let edges_only = [0, ne, 0];
         self.ctx.scoped(|| {
             self.classify
                 .run(&self.ctx, &self.resident, edges_only, alpha, mode)?;
-            self.compact.run(
+            self.compact.marked(
                 &self.ctx,
                 &self.resident.edge_class,
                 self.counts()[1],

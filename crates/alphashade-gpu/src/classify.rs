@@ -75,7 +75,7 @@ impl Classify {
     }
 
     /// Classifies the first `counts = [triangles, edges, vertices]` simplices at `alpha`
-    /// (triangles first: edges read them; a zero count skips that kind).
+    /// (each kind on its own: a zero count skips it).
     ///
     /// ```
     /// # use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
@@ -88,8 +88,8 @@ impl Classify {
     /// # thresholds::run(&ctx, &t, &r).unwrap(); // the values the classes are decided from
     /// # let (nt, alpha) = (t.triangles().len() as u32, Alpha::radius(1.0).unwrap());
     /// // (the setup of `Classify`: the uploaded values of six points)
-    /// let ne = t.edges().len() as u32; // edges read the triangles' classes: one run
-    /// Classify::new(&ctx).run(&ctx, &r, [nt, ne, 0], alpha, Mode::Regularized).unwrap();
+    /// let ne = t.edges().len() as u32; // the edges alone: no triangle pass needed
+    /// Classify::new(&ctx).run(&ctx, &r, [0, ne, 0], alpha, Mode::Regularized).unwrap();
     /// let regular = Compact::new(&ctx).run(&ctx, &r.edge_class, ne, Class::Regular as u32).unwrap();
     /// let cpu = AlphaShape::from_triangulation(t).classify(alpha, Mode::Regularized);
     /// let cpu_edges: Vec<u32> = cpu.edges.iter().map(|&c| c as u32).collect();
@@ -157,7 +157,7 @@ impl Classify {
         let [nt, ne, nv] = counts;
         let real = kernel::real_size(ctx.precision());
         // Per kind: the pipeline, how many, the widest element, and the bindings of one
-        // window (the triangle classes the edges read at random are bound whole).
+        // window (the triangle values the edges read at random are bound whole).
         type Bindings<'a> = Box<dyn Fn(kernel::Window) -> Vec<(u32, wgpu::BufferBinding<'a>)> + 'a>;
         let jobs: [(&wgpu::ComputePipeline, u32, u64, Bindings<'_>); 3] = [
             (
@@ -178,8 +178,8 @@ impl Classify {
                 Box::new(|w| {
                     vec![
                         (2, kernel::window(&r.edge_value, w, real)),
+                        (1, kernel::whole(&r.triangle_value)),
                         (3, kernel::window(&r.edge_triangles, w, 8)),
-                        (6, kernel::whole(&r.triangle_class)),
                         (7, kernel::window(&r.edge_class, w, 4)),
                     ]
                 }),

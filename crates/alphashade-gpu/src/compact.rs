@@ -55,7 +55,9 @@ pub struct Compact {
     count: wgpu::ComputePipeline,
     scan: wgpu::ComputePipeline,
     scatter: wgpu::ComputePipeline,
+    pack: wgpu::ComputePipeline,
     scratch: std::sync::Mutex<Option<Scratch>>,
+    mask: std::sync::Mutex<Option<(u32, wgpu::Buffer)>>,
 }
 
 #[derive(Debug)]
@@ -89,7 +91,9 @@ impl Compact {
             count: kernel::pipeline(ctx, &module, "count_blocks"),
             scan: kernel::pipeline(ctx, &module, "scan_blocks"),
             scatter: kernel::pipeline(ctx, &module, "scatter"),
+            pack: kernel::pipeline(ctx, &module, "pack_matches"),
             scratch: std::sync::Mutex::new(None),
+            mask: std::sync::Mutex::new(None),
         }
     }
 
@@ -206,5 +210,87 @@ impl Compact {
             out.extend(kernel::read_back::<u32>(ctx, ids, total as usize)?);
         }
         Ok(out)
+    }
+
+    /// The same ids as [`Compact::run`], found another way: the GPU packs the matches into
+    /// a bitmask (one bit an element, no scan, no barrier), the CPU reads it back (count / 8
+    /// bytes) and expands it. Cheaper where barriers are dear (software rasterizers) or the
+    /// matches many; [`GpuAlphaShape::regular_edge_ids`](crate::GpuAlphaShape::regular_edge_ids)
+    /// uses it.
+    ///
+    /// ```
+    /// # fn upload(ctx: &alphashade_gpu::GpuContext, words: &[u32]) -> wgpu::Buffer {
+    /// #     let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+    /// #     let usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
+    /// #     let buffer = ctx.device().create_buffer(&wgpu::BufferDescriptor { label: None, size: bytes.len() as u64, usage, mapped_at_creation: false });
+    /// #     ctx.queue().write_buffer(&buffer, 0, &bytes);
+    /// #     buffer
+    /// # }
+    /// use alphashade_gpu::{compact::{compact_cpu, Compact}, ContextOptions, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let classes: Vec<u32> = (0..10_001u32).map(|i| i.wrapping_mul(2_654_435_761) >> 30).collect();
+    /// let buffer = upload(&ctx, &classes); // a storage buffer of u32 (hidden helper)
+    /// let compact = Compact::new(&ctx);
+    /// for (count, wanted) in [(10_001, 0), (10_001, 3), (33, 1), (1, 2)] {
+    ///     let want = compact_cpu(&classes[..count], wanted);
+    ///     assert_eq!(compact.marked(&ctx, &buffer, count as u32, wanted).unwrap(), want);
+    ///     assert_eq!(compact.run(&ctx, &buffer, count as u32, wanted).unwrap(), want);
+    /// }
+    /// ```
+    pub fn marked(
+        &self,
+        ctx: &GpuContext,
+        classes: &wgpu::Buffer,
+        count: u32,
+        wanted: u32,
+    ) -> Result<Vec<u32>, GpuError> {
+        if count == 0 {
+            return Ok(Vec::new());
+        }
+        let words = count.div_ceil(32);
+        let mut guard = self
+            .mask
+            .lock()
+            .map_err(|_| GpuError::Wait("a compaction panicked".into()))?;
+        if guard.as_ref().is_none_or(|(w, _)| *w < words) {
+            *guard = Some((words, kernel::scratch(ctx, "mask", 4 * words as u64)?));
+        }
+        let Some((_, mask)) = guard.as_ref() else {
+            return Err(GpuError::Wait("no scratch".into()));
+        };
+        // Windows start on a multiple of 64 elements: on a whole word.
+        let dispatches: Vec<_> = kernel::windows(ctx, count, 4, kernel::GRANULE)
+            .into_iter()
+            .map(|w| {
+                let grid = kernel::grid(ctx, w.len.div_ceil(32), kernel::WORKGROUP);
+                let params = [w.len, grid.2, wanted, 0, w.first, 0, 0, 0];
+                let p = kernel::uniform(ctx, bytemuck::cast_slice(&params));
+                let bg = kernel::bind(
+                    ctx,
+                    &self.pack,
+                    &[
+                        (0, kernel::whole(&p)),
+                        (1, kernel::window(classes, w, 4)),
+                        (3, kernel::whole(mask)),
+                    ],
+                );
+                (bg, grid)
+            })
+            .collect();
+        kernel::submit(ctx, |pass| {
+            for (bg, grid) in &dispatches {
+                kernel::dispatch(pass, &self.pack, bg, *grid);
+            }
+        });
+        let bits: Vec<u32> = kernel::read_back(ctx, mask, words as usize)?;
+        let mut ids = Vec::new();
+        for (w, &word) in (0u32..).zip(&bits) {
+            let mut rest = word;
+            while rest != 0 {
+                ids.push(32 * w + rest.trailing_zeros());
+                rest &= rest - 1;
+            }
+        }
+        Ok(ids)
     }
 }

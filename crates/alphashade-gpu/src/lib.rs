@@ -14,8 +14,8 @@
 //!   (eframe's, a game engine's) and [`GpuAlphaShape::resident`] exposes the buffers.
 //! - Size: arrays larger than one storage binding (128 MiB on lavapipe) are walked in
 //!   windows of one binding each (elementwise kernels once a window; the sort's scatter once
-//!   a pair of windows). The arrays read at random — coordinates, triangle values and
-//!   classes — are bound whole and must fit one binding: in the f64 tier about 8.4M points
+//!   a pair of windows). The arrays read at random — coordinates and triangle values — are
+//!   bound whole and must fit one binding: in the f64 tier about 8.4M points
 //!   a 128 MiB binding, in f32 about 16M; beyond, [`GpuError::TooLarge`] (the CLI's `auto`
 //!   then takes the CPU). [`ContextOptions::max_binding_bytes`] lowers the binding to test
 //!   the windows on small inputs.
