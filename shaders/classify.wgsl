@@ -2,7 +2,8 @@
 // 1 SINGULAR, 2 REGULAR, 3 INTERIOR). CPU mirror: alphashade-core `classification`.
 // Three independent entry points (the edges decide their triangles from the values).
 // Arrays larger than one storage binding are walked in windows (indices here are within the
-// window); only `triangle_value`, which the edges read at random, is bound whole for them.
+// window); only the triangle values, which the edges read at random, are bound whole for
+// them, in up to two bindings.
 alias real = f64;
 
 const NONE = 0xffffffffu;
@@ -16,7 +17,9 @@ struct Params {
     squared_radius: real,
     count: u32,
     grid_width: u32,
-    general: u32, // 1: GENERAL mode, 0: REGULARIZED
+    general: u32,      // 1: GENERAL mode, 0: REGULARIZED
+    values_split: u32, // the edges: triangle values below this in `triangle_value`, the
+                       // rest in `triangle_value_high` (two bindings when one is too small)
 }
 
 @group(0) @binding(0) var<uniform> params: Params;
@@ -28,6 +31,7 @@ struct Params {
 @group(0) @binding(6) var<storage, read_write> triangle_class: array<u32>;
 @group(0) @binding(7) var<storage, read_write> edge_class: array<u32>;
 @group(0) @binding(8) var<storage, read_write> vertex_class: array<u32>;
+@group(0) @binding(9) var<storage, read> triangle_value_high: array<real>;
 
 fn element(wid: vec3<u32>, lid: u32) -> u32 {
     return (wid.x + wid.y * params.grid_width) * WORKGROUP + lid;
@@ -49,7 +53,13 @@ fn is_interior(t: u32) -> u32 {
     if (t == NONE) {
         return 0u;
     }
-    return select(0u, 1u, triangle_value[t] <= params.squared_radius);
+    var value: real;
+    if (t < params.values_split) {
+        value = triangle_value[t];
+    } else {
+        value = triangle_value_high[t - params.values_split];
+    }
+    return select(0u, 1u, value <= params.squared_radius);
 }
 
 @compute @workgroup_size(256)

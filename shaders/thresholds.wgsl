@@ -8,8 +8,9 @@
 // is ill-conditioned is flagged; the CPU recomputes exactly those.
 //
 // Arrays larger than one storage binding are walked in windows: each dispatch binds one
-// window of every per-element array (indices here are within the window), while `points`
-// and, for the edges, `triangle_value` are read at random and bound whole.
+// window of every per-element array (indices here are within the window), while the points
+// and, for the edges, the triangle values are read at random: bound whole, in up to two
+// bindings each.
 alias real = f64;
 
 const ILL_CONDITIONED_RATIO = 0.0009765625; // 2^-10, as geometry::ILL_CONDITIONED_RATIO
@@ -24,20 +25,39 @@ const WORKGROUP = 256u;
 struct Params {
     count: u32,
     grid_width: u32,
-    _pad0: u32,
-    _pad1: u32,
+    points_split: u32, // points below this are in `points`, the rest in `points_high`
+    values_split: u32, // the same for the triangle values the edges read
 }
 
 @group(0) @binding(0) var<uniform> params: Params;
 @group(0) @binding(1) var<storage, read> points: array<vec2<real>>;
 @group(0) @binding(2) var<storage, read> triangles: array<u32>;      // 3 per triangle, CCW
-@group(0) @binding(3) var<storage, read> edges: array<u32>;          // 2 per edge
 @group(0) @binding(4) var<storage, read> edge_triangles: array<u32>; // 2 per edge, NONE = outer
 @group(0) @binding(5) var<storage, read_write> triangle_value: array<real>;
 @group(0) @binding(6) var<storage, read_write> edge_value: array<real>;
 @group(0) @binding(7) var<storage, read_write> flags: array<u32>;    // 1: refine on the CPU
-@group(0) @binding(8) var<storage, read> edge_opposite: array<u32>;  // 2 per edge: the corner
-                                                                     // opposite it, NONE = outer
+@group(0) @binding(8) var<storage, read> edge_corners: array<u32>;   // 4 per edge: its ends,
+                                                                     // then the corner opposite
+                                                                     // it on each side (NONE)
+@group(0) @binding(9) var<storage, read> points_high: array<vec2<real>>;
+@group(0) @binding(10) var<storage, read> values: array<real>;       // the triangle values,
+@group(0) @binding(11) var<storage, read> values_high: array<real>;  // read by the edges
+
+// The arrays read at random may take two bindings (twice the points one binding holds): the
+// host binds their halves, or the same whole array twice with the split at its end.
+fn point(i: u32) -> vec2<real> {
+    if (i < params.points_split) {
+        return points[i];
+    }
+    return points_high[i - params.points_split];
+}
+
+fn value_of(t: u32) -> real {
+    if (t < params.values_split) {
+        return values[t];
+    }
+    return values_high[t - params.values_split];
+}
 
 fn element(wid: vec3<u32>, lid: u32) -> u32 {
     // 2-D dispatch: more than 65 535 workgroups are laid out in rows of grid_width.
@@ -56,9 +76,9 @@ fn triangle_thresholds(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_inv
     if (t >= params.count) {
         return;
     }
-    let a = points[triangles[3u * t]];
-    let b = points[triangles[3u * t + 1u]];
-    let c = points[triangles[3u * t + 2u]];
+    let a = point(triangles[3u * t]);
+    let b = point(triangles[3u * t + 1u]);
+    let c = point(triangles[3u * t + 2u]);
     let ux = b.x - a.x;
     let uy = b.y - a.y;
     let vx = c.x - a.x;
@@ -82,10 +102,8 @@ fn edge_thresholds(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocat
     if (e >= params.count) {
         return;
     }
-    let ia = edges[2u * e];
-    let ib = edges[2u * e + 1u];
-    let a = points[ia];
-    let b = points[ib];
+    let a = point(edge_corners[4u * e]);
+    let b = point(edge_corners[4u * e + 1u]);
     var attached = false;
     var value = real(0.0);
     var refine = false;
@@ -94,7 +112,7 @@ fn edge_thresholds(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocat
         if (t == NONE) {
             continue;
         }
-        let c = points[edge_opposite[2u * e + side]];
+        let c = point(edge_corners[4u * e + 2u + side]);
         let px = a.x - c.x;
         let py = a.y - c.y;
         let qx = b.x - c.x;
@@ -105,7 +123,8 @@ fn edge_thresholds(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocat
         if (abs(dot) < real(ILL_CONDITIONED_RATIO) * (abs(s) + abs(u))) {
             refine = true;
         } else if (dot < real(0.0)) {
-            value = select(triangle_value[t], min(value, triangle_value[t]), attached);
+            let v = value_of(t);
+            value = select(v, min(value, v), attached);
             attached = true;
         }
     }

@@ -438,14 +438,17 @@ fn arrays_larger_than_one_binding_are_walked_in_windows() {
     if context(false).is_none() {
         return;
     }
-    // (tier, binding, points): the coordinates and the triangle values and classes (read at
-    // random, bound whole) fit one binding, every other array spans several windows — the
+    // (tier, binding, points): the coordinates and the triangle values (read at random,
+    // bound whole in up to two bindings) fit, every other array spans several windows — the
     // edges' classes too in the f32 tier (4-byte values), which the compaction walks.
+    // The last two: the coordinates and the triangle values too take two bindings each.
     for (force_f32, binding, n) in [
         (false, 8192, 480),
         (false, 65_536, 3900),
         (true, 8192, 900),
         (true, 20_000, 2000),
+        (false, 8192, 900),
+        (true, 8192, 1800),
     ] {
         let options = |max_binding_bytes| ContextOptions {
             force_f32,
@@ -522,6 +525,23 @@ fn arrays_larger_than_one_binding_are_walked_in_windows() {
                 "{name}"
             );
         }
+    }
+    // Beyond two bindings of coordinates (two of 8 KiB: 1 024 points in f64): refused.
+    let small = GpuContext::new(&ContextOptions {
+        max_binding_bytes: Some(8192),
+        ..Default::default()
+    })
+    .unwrap();
+    let point_bytes = if small.precision() == Precision::F64 {
+        16
+    } else {
+        8
+    };
+    let n = 2 * 8192 / point_bytes + 100;
+    let t = Triangulation::new(&alphashade::generate::uniform(n, 1)).unwrap();
+    match GpuAlphaShape::new(&small, t) {
+        Err(alphashade::gpu::GpuError::TooLarge(m)) => assert!(m.contains("coordinate"), "{m}"),
+        other => panic!("expected TooLarge, got {other:?}"),
     }
     // The kernels on their own: 5 000 pairs (3 windows of 2 048 keys: 9 scatters a pass),
     // 10 000 classes (5 windows of 2 048).

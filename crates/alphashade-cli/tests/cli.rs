@@ -558,9 +558,9 @@ fn gpu_and_cpu_backends_are_byte_identical_on_every_golden() {
     }
 }
 
-/// With bindings too small for the triangles' and edges' arrays (400 000 bytes: the 20 000
-/// points' coordinates and triangle values fit, their 480 KB of corner ids do not), the GPU
-/// walks them in windows and still answers byte for byte as the CPU.
+/// With bindings too small for every array (200 000 bytes: the 20 000 points' coordinates
+/// and triangle values, 320 KB each in f64, take two; their corner ids, 480 KB, three
+/// windows), the GPU still answers byte for byte as the CPU.
 #[test]
 fn gpu_arrays_over_one_binding_give_the_cpu_answer() {
     let required = std::env::var("ALPHASHADE_REQUIRE_GPU").is_ok_and(|v| v == "1");
@@ -569,7 +569,7 @@ fn gpu_arrays_over_one_binding_give_the_cpu_answer() {
         let mut c = bin();
         c.args([command, f.as_str(), "--backend", backend])
             .args(extra);
-        c.env("ALPHASHADE_MAX_BINDING_BYTES", "400000");
+        c.env("ALPHASHADE_MAX_BINDING_BYTES", "200000");
         c.output().unwrap()
     };
     for (alpha, mode) in [("0.02", "general"), ("0.05", "regularized")] {

@@ -140,6 +140,10 @@ impl Classify {
     ) {
         let r2 = alpha.squared_radius() * r.scale * r.scale;
         let general = u32::from(mode == Mode::General);
+        let real = kernel::real_size(ctx.precision());
+        // The triangle values the edges read at random: in up to two bindings.
+        let triangles = (r.triangle_value.size() / real) as u32;
+        let (values_low, values_high, values_split) = kernel::halves(ctx, triangles, real);
         let params = |count: u32, grid_width: u32| -> Vec<u8> {
             // α = ∞ is compared as the largest finite value: every finite value is in, while
             // the +∞ markers (a vertex with no triangle, a vertex on the hull) stay out, as on
@@ -149,15 +153,14 @@ impl Classify {
                 // The nearest f32: the f32 tier is exact only away from ties (see Precision).
                 Precision::F32 => (r2 as f32).min(f32::MAX).to_le_bytes().to_vec(),
             };
-            for w in [count, grid_width, general, 0] {
+            for w in [count, grid_width, general, values_split] {
                 b.extend_from_slice(&w.to_le_bytes());
             }
             b
         };
         let [nt, ne, nv] = counts;
-        let real = kernel::real_size(ctx.precision());
         // Per kind: the pipeline, how many, the widest element, and the bindings of one
-        // window (the triangle values the edges read at random are bound whole).
+        // window (the triangle values the edges read at random are bound whole, in halves).
         type Bindings<'a> = Box<dyn Fn(kernel::Window) -> Vec<(u32, wgpu::BufferBinding<'a>)> + 'a>;
         let jobs: [(&wgpu::ComputePipeline, u32, u64, Bindings<'_>); 3] = [
             (
@@ -178,7 +181,8 @@ impl Classify {
                 Box::new(|w| {
                     vec![
                         (2, kernel::window(&r.edge_value, w, real)),
-                        (1, kernel::whole(&r.triangle_value)),
+                        (1, kernel::window(&r.triangle_value, values_low, real)),
+                        (9, kernel::window(&r.triangle_value, values_high, real)),
                         (3, kernel::window(&r.edge_triangles, w, 8)),
                         (7, kernel::window(&r.edge_class, w, 4)),
                     ]

@@ -267,7 +267,7 @@ impl GpuContext {
     }
 
     /// The most bytes of one array a kernel binds at once: arrays larger than this are walked
-    /// in windows; the two read at random (coordinates, triangle values) must fit.
+    /// in windows; the two read at random (coordinates, triangle values) must fit two bindings.
     ///
     /// ```
     /// use alphashade_gpu::{ContextOptions, GpuContext};

@@ -155,6 +155,55 @@ pub(crate) fn windows(
 /// Elements a window is made of, for the kernels that need no larger unit.
 pub(crate) const GRANULE: u32 = 64;
 
+/// How many `element_bytes`-byte elements one binding holds (in whole granules).
+fn per_binding(ctx: &GpuContext, element_bytes: u64) -> u32 {
+    let fit = (ctx.max_binding_bytes / element_bytes).min(u64::from(u32::MAX)) as u32;
+    (fit / GRANULE * GRANULE).max(GRANULE)
+}
+
+/// An array the kernels read at random, bound whole in (at most) two bindings: the low and
+/// the high window and where the high one starts — `count` when the array fits one binding
+/// (both then hold all of it, and the shader never reads the second).
+pub(crate) fn halves(ctx: &GpuContext, count: u32, element_bytes: u64) -> (Window, Window, u32) {
+    let per = per_binding(ctx, element_bytes);
+    if count <= per {
+        let all = Window {
+            first: 0,
+            len: count,
+        };
+        (all, all, count)
+    } else {
+        let low = Window { first: 0, len: per };
+        (
+            low,
+            Window {
+                first: per,
+                len: count - per,
+            },
+            per,
+        )
+    }
+}
+
+/// An array read at random (by the ids another array holds) is bound whole, in up to two
+/// bindings (see [`halves`]); every other array is walked in [`windows`].
+pub(crate) fn check_random_access(
+    ctx: &GpuContext,
+    label: &str,
+    count: u64,
+    element_bytes: u64,
+) -> Result<(), GpuError> {
+    let most = 2 * u64::from(per_binding(ctx, element_bytes));
+    if count > most {
+        return Err(GpuError::TooLarge(format!(
+            "{label} holds {count} elements of {element_bytes} bytes, read at random: at most \
+             {most} fit the two bindings of {} bytes the kernels give it",
+            ctx.max_binding_bytes
+        )));
+    }
+    Ok(())
+}
+
 /// A storage buffer holding `bytes` (at least 16 bytes: empty bindings are not allowed).
 pub(crate) fn storage(
     ctx: &GpuContext,
@@ -220,19 +269,6 @@ pub(crate) fn uniform(ctx: &GpuContext, bytes: &[u8]) -> wgpu::Buffer {
     let mut padded = bytes.to_vec();
     padded.resize(bytes.len().next_multiple_of(16).max(32), 0);
     filled(ctx, "params", &padded, wgpu::BufferUsages::UNIFORM)
-}
-
-/// An array a kernel reads at random (by the ids another array holds) is bound whole, so it
-/// must fit one binding; every other array is bound in [`windows`].
-pub(crate) fn check_binding(ctx: &GpuContext, label: &str, size: u64) -> Result<(), GpuError> {
-    if size > ctx.max_binding_bytes {
-        return Err(GpuError::TooLarge(format!(
-            "{label} needs {size} bytes in one binding (the kernels read it at random), \
-             the adapter allows {}",
-            ctx.max_binding_bytes
-        )));
-    }
-    Ok(())
 }
 
 fn check_buffer(ctx: &GpuContext, label: &str, size: u64) -> Result<(), GpuError> {

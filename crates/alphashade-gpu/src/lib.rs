@@ -14,11 +14,11 @@
 //!   (eframe's, a game engine's) and [`GpuAlphaShape::resident`] exposes the buffers.
 //! - Size: arrays larger than one storage binding (128 MiB on lavapipe) are walked in
 //!   windows of one binding each (elementwise kernels once a window; the sort's scatter once
-//!   a pair of windows). The arrays read at random — coordinates and triangle values — are
-//!   bound whole and must fit one binding: in the f64 tier about 8.4M points
-//!   a 128 MiB binding, in f32 about 16M; beyond, [`GpuError::TooLarge`] (the CLI's `auto`
-//!   then takes the CPU). [`ContextOptions::max_binding_bytes`] lowers the binding to test
-//!   the windows on small inputs.
+//!   a pair of windows). The two arrays read at random — coordinates and triangle values —
+//!   are bound whole in up to two bindings (the shader picks the half): in the f64 tier up
+//!   to about 16.7M points with 128 MiB bindings; beyond, [`GpuError::TooLarge`] (the CLI's
+//!   `auto` then takes the CPU). [`ContextOptions::max_binding_bytes`] lowers the binding
+//!   to test all of it on small inputs.
 //! - Errors: validation and out-of-memory errors are caught in error scopes and waits time
 //!   out; every failure is a [`GpuError`], never a panic.
 

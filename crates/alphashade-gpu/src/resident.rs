@@ -96,10 +96,9 @@ impl Resident {
             t.unique_points() as u64,
         );
         // Read at random by the kernels (by the ids in the triangles and edges), so bound
-        // whole; every other array is walked in windows of one binding (a triangle class is
-        // at most half a triangle value, so the classes fit too, for hosts that bind them).
-        kernel::check_binding(ctx, "the coordinate array", points.len() as u64)?;
-        kernel::check_binding(ctx, "the triangle-value array", nt * real)?;
+        // whole, in up to two bindings; every other array is walked in windows of one.
+        kernel::check_random_access(ctx, "the coordinate array", nv, 2 * real)?;
+        kernel::check_random_access(ctx, "the triangle-value array", nt, real)?;
         Ok(Resident {
             points: kernel::storage(ctx, "points", &points)?,
             triangles: kernel::storage(ctx, "triangles", &flat(t.triangles()))?,

@@ -45,8 +45,8 @@ pub struct Values {
     pub refined_edges: usize,
 }
 
-fn params(count: u32, grid_width: u32) -> [u32; 4] {
-    [count, grid_width, 0, 0]
+fn params(count: u32, grid_width: u32, points_split: u32, values_split: u32) -> [u32; 4] {
+    [count, grid_width, points_split, values_split]
 }
 
 /// Computes every value on the GPU into `r.triangle_value` / `r.edge_value`, refines the
@@ -75,19 +75,23 @@ pub fn run(ctx: &GpuContext, t: &Triangulation, r: &Resident) -> Result<Values, 
     let flags = kernel::scratch(ctx, "flags", 4 * n_tri.max(n_edge) as u64)?;
     let value_scale = r.scale * r.scale;
     let real = kernel::real_size(ctx.precision());
+    let (points_low, points_high, points_split) =
+        kernel::halves(ctx, t.unique_points() as u32, 2 * real);
 
     // Triangles: 3 corner ids (12 bytes) are the widest element.
     let dispatches = kernel::windows(ctx, n_tri, 12, kernel::GRANULE)
         .into_iter()
         .map(|w| {
             let grid = kernel::grid(ctx, w.len, WORKGROUP);
-            let p = kernel::uniform(ctx, bytemuck::cast_slice(&params(w.len, grid.2)));
+            let params = params(w.len, grid.2, points_split, 0);
+            let p = kernel::uniform(ctx, bytemuck::cast_slice(&params));
             let bg = kernel::bind(
                 ctx,
                 &tri_pipeline,
                 &[
                     (0, kernel::whole(&p)),
-                    (1, kernel::whole(&r.points)),
+                    (1, kernel::window(&r.points, points_low, 2 * real)),
+                    (9, kernel::window(&r.points, points_high, 2 * real)),
                     (2, kernel::window(&r.triangles, w, 12)),
                     (5, kernel::window(&r.triangle_value, w, real)),
                     (7, kernel::window(&flags, w, 4)),
@@ -106,30 +110,35 @@ pub fn run(ctx: &GpuContext, t: &Triangulation, r: &Resident) -> Result<Values, 
             triangle_value(t, tri as u32).0
         })?;
 
-    // Edges: 2 ids (8 bytes) are the widest element; the opposite corners are uploaded for
-    // this pass only, so that it reads no triangle at random.
-    let opposite = kernel::storage(
-        ctx,
-        "edge_opposite",
-        bytemuck::cast_slice(&t.opposite_corners()),
-    )?;
-    let dispatches = kernel::windows(ctx, n_edge, 8, kernel::GRANULE)
+    // Edges: their ends and opposite corners (4 ids, 16 bytes) are the widest element,
+    // uploaded for this pass only, so that it reads no triangle at random.
+    let corners: Vec<[u32; 4]> = t
+        .edges()
+        .iter()
+        .zip(t.opposite_corners())
+        .map(|(&[a, b], [c, d])| [a, b, c, d])
+        .collect();
+    let corners = kernel::storage(ctx, "edge_corners", bytemuck::cast_slice(&corners))?;
+    let (values_low, values_high, values_split) = kernel::halves(ctx, n_tri, real);
+    let dispatches = kernel::windows(ctx, n_edge, 16, kernel::GRANULE)
         .into_iter()
         .map(|w| {
             let grid = kernel::grid(ctx, w.len, WORKGROUP);
-            let p = kernel::uniform(ctx, bytemuck::cast_slice(&params(w.len, grid.2)));
+            let params = params(w.len, grid.2, points_split, values_split);
+            let p = kernel::uniform(ctx, bytemuck::cast_slice(&params));
             let bg = kernel::bind(
                 ctx,
                 &edge_pipeline,
                 &[
                     (0, kernel::whole(&p)),
-                    (1, kernel::whole(&r.points)),
-                    (3, kernel::window(&r.edges, w, 8)),
+                    (1, kernel::window(&r.points, points_low, 2 * real)),
+                    (9, kernel::window(&r.points, points_high, 2 * real)),
                     (4, kernel::window(&r.edge_triangles, w, 8)),
-                    (5, kernel::whole(&r.triangle_value)),
+                    (10, kernel::window(&r.triangle_value, values_low, real)),
+                    (11, kernel::window(&r.triangle_value, values_high, real)),
                     (6, kernel::window(&r.edge_value, w, real)),
                     (7, kernel::window(&flags, w, 4)),
-                    (8, kernel::window(&opposite, w, 8)),
+                    (8, kernel::window(&corners, w, 16)),
                 ],
             );
             (bg, grid)
