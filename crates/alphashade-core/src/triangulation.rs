@@ -599,31 +599,33 @@ impl Triangulation {
         let [p, q, r] = self.triangles[tri as usize];
         (p as u64 + q as u64 + r as u64 - a as u64 - b as u64) as u32
     }
-    /// [`Self::opposite_corner`] on both sides of every edge ([`NONE`] for the outer face):
-    /// what the GPU's edge thresholds read instead of the triangles, so that they walk the
-    /// edges in windows without reading triangles at random.
+    /// Every edge's ends, then [`Self::opposite_corner`] on each side ([`NONE`] for the outer
+    /// face): what the GPU's edge thresholds read instead of the triangles, so that they walk
+    /// the edges in windows without reading triangles at random.
     ///
     /// ```
     /// use alphashade_core::{triangulation::NONE, Triangulation};
     /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
-    /// let opposite = t.opposite_corners();
+    /// let corners = t.edge_corners();
     /// let diagonal = t.edge_triangles().iter().position(|s| !s.contains(&NONE)).unwrap();
-    /// let [a, b] = t.edges()[diagonal];
-    /// let mut corners = opposite[diagonal];
-    /// corners.sort();
-    /// let mut others: Vec<u32> = (0..4).filter(|v| *v != a && *v != b).collect();
-    /// others.sort();
-    /// assert_eq!(corners.to_vec(), others); // the square's two other corners
+    /// let [a, b, c, d] = corners[diagonal];
+    /// assert_eq!([a, b], t.edges()[diagonal]);
+    /// let mut all = [a, b, c, d];
+    /// all.sort();
+    /// assert_eq!(all, [0, 1, 2, 3]); // the diagonal's ends and the square's two other corners
+    /// assert!(corners.iter().all(|c| c[2] != NONE || c[3] != NONE)); // every edge has a side
     /// ```
-    pub fn opposite_corners(&self) -> Vec<[u32; 2]> {
+    pub fn edge_corners(&self) -> Vec<[u32; 4]> {
         parallel::map_indices(self.edges.len(), |e| {
-            self.edge_triangles[e].map(|tri| {
+            let [a, b] = self.edges[e];
+            let [c, d] = self.edge_triangles[e].map(|tri| {
                 if tri == NONE {
                     NONE
                 } else {
                     self.opposite_corner(e, tri)
                 }
-            })
+            });
+            [a, b, c, d]
         })
     }
     /// Number of input points, duplicates included.

@@ -88,7 +88,9 @@ pub struct RadixSort {
     make_keys: wgpu::ComputePipeline,
     count: wgpu::ComputePipeline,
     scatter: wgpu::ComputePipeline,
-    scatter_windowed: wgpu::ComputePipeline,
+    /// Compiled on the first sort whose keys take more than one window.
+    scatter_windowed: std::sync::OnceLock<wgpu::ComputePipeline>,
+    module: wgpu::ShaderModule,
 }
 
 impl RadixSort {
@@ -107,7 +109,8 @@ impl RadixSort {
             make_keys: kernel::pipeline(ctx, &module, "make_keys"),
             count: kernel::pipeline(ctx, &module, "count"),
             scatter: kernel::pipeline_with(ctx, &module, "scatter", &[("windowed", 0.0)]),
-            scatter_windowed: kernel::pipeline(ctx, &module, "scatter"),
+            scatter_windowed: std::sync::OnceLock::new(),
+            module,
         }
     }
 
@@ -285,7 +288,8 @@ impl RadixSort {
         let tiles = n.div_ceil(TILE);
         let windows = kernel::windows(ctx, n, 4, TILE);
         let scatter_pipeline = if windows.len() > 1 {
-            &self.scatter_windowed
+            self.scatter_windowed
+                .get_or_init(|| kernel::pipeline(ctx, &self.module, "scatter"))
         } else {
             &self.scatter
         };

@@ -112,13 +112,7 @@ pub fn run(ctx: &GpuContext, t: &Triangulation, r: &Resident) -> Result<Values, 
 
     // Edges: their ends and opposite corners (4 ids, 16 bytes) are the widest element,
     // uploaded for this pass only, so that it reads no triangle at random.
-    let corners: Vec<[u32; 4]> = t
-        .edges()
-        .iter()
-        .zip(t.opposite_corners())
-        .map(|(&[a, b], [c, d])| [a, b, c, d])
-        .collect();
-    let corners = kernel::storage(ctx, "edge_corners", bytemuck::cast_slice(&corners))?;
+    let corners = kernel::storage(ctx, "edge_corners", bytemuck::cast_slice(&t.edge_corners()))?;
     let (values_low, values_high, values_split) = kernel::halves(ctx, n_tri, real);
     let dispatches = kernel::windows(ctx, n_edge, 16, kernel::GRANULE)
         .into_iter()
