@@ -274,10 +274,12 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
 /// the device: no timestamp queries, so a stage includes its submit and read-back).
 struct GpuRow {
     adapter: String,
-    upload_thresholds: f64,
+    upload: f64,
+    thresholds: f64,
     sort: f64,
     classify: f64,
-    classify_compact_read: f64,
+    read_classes: f64,
+    classify_boundary: f64,
     shape: f64,
     cpu_classify: f64,
     cpu_new_alpha: f64,
@@ -291,39 +293,52 @@ fn gpu_row(
     cpu_classify: f64,
     cpu_new_alpha: f64,
 ) -> Result<GpuRow, Failure> {
-    use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    use alphashade::gpu::{thresholds, ContextOptions, GpuAlphaShape, GpuContext, Resident};
     let ctx =
         GpuContext::new(&ContextOptions::default()).map_err(|e| Failure::Backend(e.to_string()))?;
     let fail = |e: alphashade::gpu::GpuError| Failure::Internal(e.to_string());
+    let triangulation = family.triangulation();
+    // The upload and the thresholds on their own (the thresholds include compiling them
+    // and reading the values back for the CPU's refinement), then the whole build again.
     let t = Instant::now();
-    let gpu = GpuAlphaShape::new(&ctx, family.triangulation().clone()).map_err(fail)?;
-    let upload_thresholds = ms(t);
+    let resident = Resident::upload(&ctx, triangulation).map_err(fail)?;
+    ctx.wait().map_err(fail)?;
+    let upload = ms(t);
+    let t = Instant::now();
+    std::hint::black_box(thresholds::run(&ctx, triangulation, &resident).map_err(fail)?);
+    let thresholds = ms(t);
+    drop(resident);
+    let gpu = GpuAlphaShape::new(&ctx, triangulation.clone()).map_err(fail)?;
     let t = Instant::now();
     gpu.sort_on_gpu().map_err(fail)?;
     let sort = ms(t);
-    let mut c = Vec::new();
-    let mut ccr = Vec::new();
-    let mut sh = Vec::new();
+    let (mut c, mut read, mut boundary, mut sh) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     // The first dispatch compiles the pipelines: warm up once.
     gpu.regular_edge_ids(alpha, mode).map_err(fail)?;
     for _ in 0..queries.max(1) {
         let t = Instant::now();
         gpu.classify_on_gpu(alpha, mode).map_err(fail)?;
         gpu.wait().map_err(fail)?;
-        c.push(ms(t));
+        let classify = ms(t);
+        c.push(classify);
+        let t = Instant::now();
+        std::hint::black_box(gpu.classify(alpha, mode).map_err(fail)?);
+        read.push((ms(t) - classify).max(0.0));
         let t = Instant::now();
         std::hint::black_box(gpu.regular_edge_ids(alpha, mode).map_err(fail)?);
-        ccr.push(ms(t));
+        boundary.push(ms(t));
         let t = Instant::now();
         std::hint::black_box(gpu.at(alpha, mode).map_err(fail)?);
         sh.push(ms(t));
     }
     Ok(GpuRow {
         adapter: ctx.adapter_name(),
-        upload_thresholds,
+        upload,
+        thresholds,
         sort,
         classify: median(c),
-        classify_compact_read: median(ccr),
+        read_classes: median(read),
+        classify_boundary: median(boundary),
         shape: median(sh),
         cpu_classify,
         cpu_new_alpha,
@@ -338,11 +353,13 @@ fn print_gpu_table(sizes: &[usize], rows: &[GpuRow]) {
         );
     }
     println!(
-        "{:>9} {:>14} {:>8} {:>9} {:>13} {:>9} {:>12} {:>11}",
+        "{:>9} {:>8} {:>8} {:>8} {:>9} {:>11} {:>13} {:>9} {:>12} {:>11}",
         "points",
-        "upload+thresh",
+        "upload",
+        "thresh",
         "sort",
         "classify",
+        "read-class",
         "class+edges",
         "shape",
         "cpu-classify",
@@ -350,15 +367,17 @@ fn print_gpu_table(sizes: &[usize], rows: &[GpuRow]) {
     );
     for (n, r) in sizes.iter().zip(rows) {
         println!(
-            "{n:>9} {:>14.1} {:>8.1} {:>9.2} {:>13.2} {:>9.1} {:>12.2} {:>11.1}",
-            r.upload_thresholds,
+            "{n:>9} {:>8.1} {:>8.1} {:>8.1} {:>9.2} {:>11.2} {:>13.2} {:>9.1} {:>12.2} {:>11.1}",
+            r.upload,
+            r.thresholds,
             r.sort,
             r.classify,
-            r.classify_compact_read,
+            r.read_classes,
+            r.classify_boundary,
             r.shape,
             r.cpu_classify,
             r.cpu_new_alpha
         );
     }
-    println!("(class+edges = classify + compact + read back the regular edge ids: a new α for a host that needs the boundary)");
+    println!("(upload = the triangulation's buffers; thresh = the threshold kernels, their read-back and the CPU's refinement; sort = the GPU radix sort of the filtration; classify = one α's classification on the GPU; read-class = reading every class back; class+edges = the edges classified and their regular ones read back as a bitmask: a new α for a host that needs the boundary; shape = the whole shape, assembled on the CPU)");
 }

@@ -310,9 +310,20 @@ impl GpuContext {
         &self.queue
     }
 
-    /// Waits for all submitted work, failing after the context's timeout (a hung dispatch
-    /// is an error, not a hang).
-    pub(crate) fn wait(&self) -> Result<(), GpuError> {
+    /// Waits for all submitted work and queued buffer writes, failing after the context's
+    /// timeout (a hung dispatch is an error, not a hang).
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// use alphashade_gpu::{ContextOptions, GpuContext, Resident};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
+    /// let _buffers = Resident::upload(&ctx, &t).unwrap();
+    /// ctx.wait().unwrap(); // the uploads have landed
+    /// ```
+    pub fn wait(&self) -> Result<(), GpuError> {
+        // Buffer writes still queued go out with the next submission: flush them too.
+        self.queue.submit([]);
         self.device
             .poll(wgpu::PollType::Wait {
                 submission_index: None,
