@@ -473,6 +473,17 @@ fn arrays_larger_than_one_binding_are_walked_in_windows() {
             "{name}: not windowed"
         );
         assert!(8 * t.edges().len() as u64 > binding, "{name}: one window");
+        let point_bytes = if small.precision() == Precision::F64 {
+            16
+        } else {
+            8
+        };
+        let halves = t.unique_points() as u64 * point_bytes > binding;
+        assert_eq!(
+            halves,
+            n == 1800 || n == 900 && point_bytes == 16,
+            "{name}: halves"
+        );
         let (fa, fb) = (a.filtration(), b.filtration());
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!(
@@ -497,7 +508,7 @@ fn arrays_larger_than_one_binding_are_walked_in_windows() {
                     a.regular_edge_ids(alpha, mode).unwrap(),
                     "{name} r={r} {mode:?}: compaction"
                 );
-                if !force_f32 {
+                if exact_adapter(&small) {
                     assert_eq!(c, cpu.classify(alpha, mode), "{name} r={r} {mode:?}");
                     assert_eq!(b.at(alpha, mode).unwrap(), cpu.at(alpha, mode), "{name}");
                 }
@@ -514,7 +525,7 @@ fn arrays_larger_than_one_binding_are_walked_in_windows() {
                     .all(|(x, y)| x.0.to_bits() == y.0.to_bits() && x.1 == y.1),
             "{name}: orders differ"
         );
-        if !force_f32 {
+        if exact_adapter(&small) {
             assert_eq!(cpu.filtration().order().len(), ob.len(), "{name}");
             assert!(
                 cpu.filtration()

@@ -379,5 +379,5 @@ fn print_gpu_table(sizes: &[usize], rows: &[GpuRow]) {
             r.cpu_new_alpha
         );
     }
-    println!("(upload = the triangulation's buffers; thresh = the threshold kernels, their read-back and the CPU's refinement; sort = the GPU radix sort of the filtration; classify = one α's classification on the GPU; read-class = reading every class back; class+edges = the edges classified and their regular ones read back as a bitmask: a new α for a host that needs the boundary; shape = the whole shape, assembled on the CPU)");
+    println!("(upload = the triangulation's buffers; thresh = the threshold kernels, their read-back and the CPU's refinement; sort = the GPU radix sort of the filtration; classify = one α's classification on the GPU; read-class = a classification with every class read back, less classify (so noisier); class+edges = the edges classified and their regular ones read back as a bitmask: a new α for a host that needs the boundary; shape = the whole shape, assembled on the CPU)");
 }

@@ -374,7 +374,9 @@ impl GpuAlphaShape {
     /// Only the ids of the regular (boundary) edges at `alpha`, ascending: the edges'
     /// classification on the GPU, their regular ones packed into a bitmask there, and a
     /// read-back of just that (one bit an edge, expanded on the CPU: see
-    /// [`Compact::marked`](crate::compact::Compact::marked)).
+    /// [`Compact::marked`](crate::compact::Compact::marked)). The resident edge classes are
+    /// this α's afterwards; the triangle and vertex classes are left as they were (a host
+    /// that draws them calls [`Self::classify_on_gpu`] or [`Self::record_classification`]).
     ///
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};

@@ -29,7 +29,7 @@ pub const SOURCE: &str = include_str!("../shaders/classify.wgsl");
 /// let r = Resident::upload(&ctx, &t).unwrap();
 /// thresholds::run(&ctx, &t, &r).unwrap(); // the values the classes are decided from
 /// let (nt, alpha) = (t.triangles().len() as u32, Alpha::radius(1.0).unwrap());
-/// // Triangles only (the edges and vertices would need the vertex intervals uploaded too).
+/// // Triangles only (the vertices would need their intervals uploaded too).
 /// Classify::new(&ctx).run(&ctx, &r, [nt, 0, 0], alpha, Mode::Regularized).unwrap();
 /// let interior = Compact::new(&ctx).run(&ctx, &r.triangle_class, nt, Class::Interior as u32).unwrap();
 /// let cpu = AlphaShape::from_triangulation(t).classify(alpha, Mode::Regularized);

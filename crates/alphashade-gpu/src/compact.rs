@@ -248,6 +248,14 @@ impl Compact {
             return Ok(Vec::new());
         }
         let words = count.div_ceil(32);
+        // The mask is bound whole (count / 8 bytes: a billion elements a 128 MiB binding).
+        if 4 * words as u64 > ctx.max_binding_bytes() {
+            return Err(GpuError::TooLarge(format!(
+                "a mask of {count} elements needs {} bytes in one binding, the adapter allows {}",
+                4 * words as u64,
+                ctx.max_binding_bytes()
+            )));
+        }
         let mut guard = self
             .mask
             .lock()

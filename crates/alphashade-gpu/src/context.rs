@@ -63,7 +63,8 @@ pub struct ContextOptions {
     /// Bind at most this many bytes of an array at once (at least 8192; to test, on small
     /// inputs, the windows that arrays larger than one storage binding are walked in).
     /// Default: the `ALPHASHADE_MAX_BINDING_BYTES` environment variable, if set, else the
-    /// adapter's `max_storage_buffer_binding_size`.
+    /// adapter's `max_storage_buffer_binding_size`. (A host's device, through
+    /// [`GpuContext::from_device`], always uses its own limit.)
     pub max_binding_bytes: Option<u64>,
 }
 
@@ -273,7 +274,8 @@ impl GpuContext {
     /// use alphashade_gpu::{ContextOptions, GpuContext};
     /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
     /// let limit = ctx.device().limits().max_storage_buffer_binding_size;
-    /// assert_eq!(ctx.max_binding_bytes(), limit.min(ctx.device().limits().max_buffer_size));
+    /// // (lower when ALPHASHADE_MAX_BINDING_BYTES is set)
+    /// assert!(ctx.max_binding_bytes() <= limit.min(ctx.device().limits().max_buffer_size));
     /// let small = ContextOptions { max_binding_bytes: Some(1), ..Default::default() };
     /// assert_eq!(GpuContext::new(&small).unwrap().max_binding_bytes(), 8192); // the floor
     /// ```

@@ -101,8 +101,8 @@ pub(crate) fn bind(
     })
 }
 
-/// All of `buffer`, for a binding the kernel reads at random (it must fit one binding: see
-/// [`check_binding`]) or a small one (parameters, sums).
+/// All of `buffer`, for the small bindings (parameters, block and tile sums, the mask); the
+/// arrays read at random are bound in [`halves`], every other one in [`windows`].
 pub(crate) fn whole(buffer: &wgpu::Buffer) -> wgpu::BufferBinding<'_> {
     buffer.as_entire_buffer_binding()
 }

@@ -286,6 +286,15 @@ impl RadixSort {
             return Ok((keys, values));
         }
         let tiles = n.div_ceil(TILE);
+        // The tile counts are bound whole (16 words a tile: n / 16 bytes).
+        let counts_bytes = 4 * (16 * tiles as u64 + 1);
+        if counts_bytes > ctx.max_binding_bytes() {
+            return Err(GpuError::TooLarge(format!(
+                "sorting {n} keys needs {counts_bytes} bytes of tile counts in one binding, \
+                 the adapter allows {}",
+                ctx.max_binding_bytes()
+            )));
+        }
         let windows = kernel::windows(ctx, n, 4, TILE);
         let scatter_pipeline = if windows.len() > 1 {
             self.scatter_windowed

@@ -98,6 +98,8 @@ impl Resident {
         // Read at random by the kernels (by the ids in the triangles and edges), so bound
         // whole, in up to two bindings; every other array is walked in windows of one.
         kernel::check_random_access(ctx, "the coordinate array", nv, 2 * real)?;
+        // (Implied by the coordinates' check — fewer than 2 triangles a point, half the
+        // bytes each — and kept as the kernels' own precondition.)
         kernel::check_random_access(ctx, "the triangle-value array", nt, real)?;
         Ok(Resident {
             points: kernel::storage(ctx, "points", &points)?,
