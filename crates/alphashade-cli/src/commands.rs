@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use alphashade::io::read::{read_points_file, InputFormat};
-use alphashade::io::write::{write_file_atomically, JsonObject, OutputFormat};
+use alphashade::io::write::{write_betti_curve, write_file_atomically, JsonObject, OutputFormat};
 use alphashade::{topology, Alpha, AlphaShape, Mode};
 use clap::{ArgGroup, Args, ValueEnum};
 
@@ -95,11 +95,7 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
     if args.betti_curve {
         let curve = topology::betti_curve(t, f);
         return emit(&args.output, &args.input.input, |w| {
-            writeln!(w, "radius,b0,b1")?;
-            for (r, b0, b1) in &curve {
-                writeln!(w, "{r:?},{b0},{b1}")?;
-            }
-            Ok(())
+            write_betti_curve(&curve, w)
         });
     }
     let values = f.spectrum(args.mode);

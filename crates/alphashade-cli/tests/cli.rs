@@ -252,6 +252,28 @@ fn spectrum_document() {
     assert_eq!(rows[1], "0.0,3,0");
     assert_eq!(rows.len(), 6); // radius 0 and the 4 critical radii
     assert!(rows[5].ends_with(",1,0"));
+    // A curve longer than one formatting block: a row per general critical radius, each
+    // radius the same text as the spectrum's value.
+    let input = data("uniform_1e4");
+    let o = run(&["spectrum", &input, "--betti-curve", "--backend", "cpu"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let o = run(&["spectrum", &input, "--backend", "cpu"]);
+    let document = String::from_utf8(o.stdout).unwrap();
+    // The numbers' text as written (serde_json's own parsing does not round exactly).
+    let start = document.find("\"values\":[").unwrap() + "\"values\":[".len();
+    let end = start + document[start..].find(']').unwrap();
+    let values: Vec<&str> = document[start..end].split(',').collect();
+    let radii: Vec<&str> = text
+        .lines()
+        .skip(2)
+        .map(|row| row.split(',').next().unwrap())
+        .collect();
+    assert!(values.len() > 20_000);
+    assert_eq!(radii, values);
+    assert!(radii
+        .iter()
+        .all(|r| r.parse::<f64>().is_ok_and(|r| r > 0.0)));
 }
 
 #[test]

@@ -101,8 +101,10 @@ impl Triangulation {
 
     /// The strip count `new` uses: one bulk load for small sets, else at least two strips
     /// per thread and at most ~1.25M points a strip (where spade is still fast per point).
+    /// Strips pay from about 10 000 points on two cores (1e5: 4 strips ≈ 20 % faster than
+    /// one bulk load); below 50 000 the saving is a few milliseconds at most.
     fn default_strips(points: usize) -> usize {
-        if points < 200_000 {
+        if points < 50_000 {
             return 1;
         }
         (2 * parallel::threads())

@@ -155,8 +155,10 @@ fn shown(s: &str) -> String {
 /// — most of the reading time — uses every core. Errors name the first bad line of the
 /// file, as a line-by-line reader would.
 fn read_text<R: BufRead>(mut reader: R, source_name: &str) -> Result<Vec<[f64; 2]>> {
-    const BLOCK: usize = 4 << 20;
-    let in_flight = 2 * crate::parallel::threads();
+    // 1 MiB blocks, four a core at a time: a file of a few megabytes (1e5 points) is
+    // already parsed on every core.
+    const BLOCK: usize = 1 << 20;
+    let in_flight = 4 * crate::parallel::threads();
     let mut points = Vec::new();
     let mut lines_before = 0usize;
     let mut seen_data = false; // a non-comment line: no header after it
@@ -240,40 +242,48 @@ fn parse_text_block(block: &[u8]) -> TextBlock {
         first_non_number: None,
         error: None,
     };
+    // One UTF-8 check for the whole block; if it fails, the lines before the bad one are
+    // parsed (an error among them comes first) and the bad one is reported after them.
+    let (text, bad_line_follows) = match std::str::from_utf8(block) {
+        Ok(text) => (text, false),
+        Err(e) => {
+            let cut = block[..e.valid_up_to()]
+                .iter()
+                .rposition(|&b| b == b'\n')
+                .map_or(0, |end| end + 1);
+            (std::str::from_utf8(&block[..cut]).unwrap_or_default(), true)
+        }
+    };
+    // ASCII text (nearly every point file) is split byte by byte; other text by `char`.
+    let fields = if text.is_ascii() {
+        first_two_fields_ascii
+    } else {
+        first_two_fields
+    };
     let mut non_comment_lines = 0usize;
-    for raw in block.split_inclusive(|&b| b == b'\n') {
+    for line in text.split_inclusive('\n') {
         out.lines += 1;
         let line_no = out.lines;
         let fail = |out: &mut TextBlock, e: BlockError| out.error = Some((line_no, e));
-        let Ok(line) = std::str::from_utf8(raw) else {
-            fail(
-                &mut out,
-                BlockError::Parse("not UTF-8 text (is this a binary file?)".into()),
-            );
-            break;
-        };
         let line = line.trim();
         if line.is_empty() || line.starts_with('#') {
             continue;
         }
         non_comment_lines += 1;
-        let mut fields = line
-            .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
-            .filter(|f| !f.is_empty());
-        let (Some(a), Some(b)) = (fields.next(), fields.next()) else {
+        let (Some(a), Some(b)) = fields(line) else {
             let message = format!(
                 "expected two coordinates 'x y' or 'x,y', got '{}'",
                 shown(line)
             );
             fail(&mut out, BlockError::Parse(message));
-            break;
+            return out;
         };
         match (a.parse::<f64>(), b.parse::<f64>()) {
             (Ok(x), Ok(y)) => {
                 let coordinate = check_coordinate(x).and_then(|_| check_coordinate(y));
                 if let Err(e) = coordinate {
                     fail(&mut out, BlockError::Coordinate(e));
-                    break;
+                    return out;
                 }
                 out.first_data_line.get_or_insert(line_no);
                 // +0.0: -0.0 and 0.0 are one position.
@@ -286,16 +296,68 @@ fn parse_text_block(block: &[u8]) -> TextBlock {
             _ => {
                 let message = format!("'{}' is not a pair of numbers", shown(line));
                 fail(&mut out, BlockError::Parse(message));
-                break;
+                return out;
             }
         }
+    }
+    if bad_line_follows {
+        out.lines += 1;
+        out.error = Some((
+            out.lines,
+            BlockError::Parse("not UTF-8 text (is this a binary file?)".into()),
+        ));
     }
     out
 }
 
+/// Fields are separated by commas, semicolons or white space.
+fn is_separator(c: char) -> bool {
+    c == ',' || c == ';' || c.is_whitespace()
+}
+
+/// The first two fields of a line.
+fn first_two_fields(line: &str) -> (Option<&str>, Option<&str>) {
+    let mut fields = line.split(is_separator).filter(|f| !f.is_empty());
+    (fields.next(), fields.next())
+}
+
+/// [`first_two_fields`] of an ASCII line, byte by byte (the `char` splitter was most of
+/// the reading time). ASCII white space as `char::is_whitespace` has it: with `\x0B`.
+fn first_two_fields_ascii(line: &str) -> (Option<&str>, Option<&str>) {
+    const SEPARATORS: [bool; 256] = {
+        let mut table = [false; 256];
+        let mut i = 0;
+        while i < 256 {
+            table[i] = matches!(
+                i as u8,
+                b',' | b';' | b' ' | b'\t' | b'\n' | 0x0B | 0x0C | b'\r'
+            );
+            i += 1;
+        }
+        table
+    };
+    let bytes = line.as_bytes();
+    let separator = |b: u8| SEPARATORS[b as usize];
+    let mut fields = [None, None];
+    let mut i = 0;
+    for field in &mut fields {
+        while i < bytes.len() && separator(bytes[i]) {
+            i += 1;
+        }
+        let start = i;
+        while i < bytes.len() && !separator(bytes[i]) {
+            i += 1;
+        }
+        if start < i {
+            *field = Some(&line[start..i]);
+        }
+    }
+    (fields[0], fields[1])
+}
+
 /// A header names its columns: no field of it parses as a number.
 fn is_header(line: &str) -> bool {
-    line.split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+    line.split(is_separator)
         .filter(|f| !f.is_empty())
         .all(|f| f.parse::<f64>().is_err() && f.chars().any(|c| c.is_alphabetic()))
 }
@@ -591,6 +653,52 @@ mod tests {
         // A line longer than a block.
         let long = format!("{}\n0 0\n", "9".repeat(5 << 20));
         assert!(text(&long).unwrap_err().to_string().starts_with("t:1:"));
+    }
+
+    /// The ASCII splitter and the `char` one agree, separators and white space alike
+    /// (`\x0B` and `\x0C` are white space to `char::is_whitespace`).
+    #[test]
+    fn ascii_fields_equal_char_fields() {
+        for line in [
+            "1 2",
+            "1,2",
+            "1;2",
+            "1\t2",
+            "1\x0B2",
+            "1\x0C2",
+            " ,;1,,;2;3",
+            "1",
+            "",
+            ",;",
+            "1 ,",
+            "a b c",
+            "1e5\r\n-2",
+            "x,y,z",
+        ] {
+            assert_eq!(
+                first_two_fields_ascii(line),
+                first_two_fields(line),
+                "{line:?}"
+            );
+        }
+        // Non-ASCII white space separates on the `char` path (a block with it takes that path).
+        assert_eq!(
+            text("1\u{a0}2\n3\u{3000}4\n").unwrap(),
+            vec![[1.0, 2.0], [3.0, 4.0]]
+        );
+    }
+
+    /// Bytes that are not UTF-8 are reported on their line, after the lines before them
+    /// (an error among those first).
+    #[test]
+    fn non_utf8_named_on_its_line() {
+        let e = read_points(&b"1 2\n3 4\n5 \xff\n7 8\n"[..], "b", InputFormat::Text).unwrap_err();
+        assert!(e.to_string().starts_with("b:3:"), "{e}");
+        assert!(e.to_string().contains("UTF-8"), "{e}");
+        let e = read_points(&b"1 2\n3 x\n5 \xff\n"[..], "b", InputFormat::Text).unwrap_err();
+        assert!(e.to_string().starts_with("b:2:"), "{e}");
+        let e = read_points(&b"\xfe\n1 2\n"[..], "b", InputFormat::Text).unwrap_err();
+        assert!(e.to_string().starts_with("b:1:"), "{e}");
     }
 
     #[test]
