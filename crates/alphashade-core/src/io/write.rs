@@ -337,15 +337,7 @@ impl<'w, W: Write + ?Sized> JsonObject<'w, W> {
         items: &[[u32; N]],
     ) -> std::io::Result<()> {
         self.blocks(name, items, |text, item| {
-            let mut digits = itoa::Buffer::new();
-            text.push(b'[');
-            for (k, &i) in item.iter().enumerate() {
-                if k > 0 {
-                    text.push(b',');
-                }
-                text.extend_from_slice(digits.format(i).as_bytes());
-            }
-            text.push(b']');
+            push_index_tuple(text, item);
             Ok(())
         })
     }
@@ -662,6 +654,49 @@ fn write_ply<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io
     Ok(())
 }
 
+/// `[a,b,c]` appended to `text`: the digits written in place, two at a time, into room
+/// reserved for the longest tuple (copying each number's digits in, itoa's way, was a
+/// third of a shape's JSON time).
+fn push_index_tuple<const N: usize>(text: &mut Vec<u8>, tuple: &[u32; N]) {
+    const PAIRS: [u8; 200] = {
+        let mut pairs = [0u8; 200];
+        let mut i = 0;
+        while i < 100 {
+            pairs[2 * i] = b'0' + (i / 10) as u8;
+            pairs[2 * i + 1] = b'0' + (i % 10) as u8;
+            i += 1;
+        }
+        pairs
+    };
+    let start = text.len();
+    text.resize(start + N * 11 + 1, 0); // N numbers of ≤ 10 digits, N − 1 commas, brackets
+    let room = &mut text[start..];
+    room[0] = b'[';
+    let mut end = 1;
+    for (k, &index) in tuple.iter().enumerate() {
+        if k > 0 {
+            room[end] = b',';
+            end += 1;
+        }
+        end += index.checked_ilog10().unwrap_or(0) as usize + 1;
+        let (mut n, mut at) = (index, end);
+        while n >= 100 {
+            let pair = (n % 100) as usize * 2;
+            n /= 100;
+            at -= 2;
+            room[at..at + 2].copy_from_slice(&PAIRS[pair..pair + 2]);
+        }
+        if n >= 10 {
+            let pair = n as usize * 2;
+            room[at - 2..at].copy_from_slice(&PAIRS[pair..pair + 2]);
+        } else {
+            room[at - 1] = b'0' + n as u8;
+        }
+    }
+    room[end] = b']';
+    text.truncate(start + end + 1);
+}
+
 /// The Betti curve as CSV: a `radius,b0,b1` header, then one row a step, formatted in
 /// blocks side by side. A radius is written as the spectrum's JSON writes its values
 /// (serde_json's shortest round-trip digits), so the two documents' radii match as text.
@@ -760,6 +795,26 @@ pub fn write_file_atomically(
 mod tests {
     use super::*;
     use crate::{generate, Alpha, AlphaShape, Mode};
+
+    /// Index tuples are serde_json's text at every digit count's borders.
+    #[test]
+    fn index_tuples_equal_serde() {
+        let mut borders: Vec<u32> = vec![0, u32::MAX];
+        for d in 1..10 {
+            let p = 10u32.pow(d);
+            borders.extend([p - 1, p, p + 1]);
+        }
+        for &a in &borders {
+            for &b in &borders {
+                let mut text = Vec::new();
+                push_index_tuple(&mut text, &[a, b, a ^ b]);
+                push_index_tuple(&mut text, &[b, a]);
+                let expected = serde_json::to_string(&[a, b, a ^ b]).unwrap()
+                    + &serde_json::to_string(&[b, a]).unwrap();
+                assert_eq!(String::from_utf8(text).unwrap(), expected);
+            }
+        }
+    }
 
     /// The CSV's radii are serde_json's text of the same numbers, and read back exactly;
     /// more rows than one block.
