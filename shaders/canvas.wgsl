@@ -11,7 +11,9 @@ const INTERIOR = 3u;
 // Bits of a coverage pixel (cover.wgsl marks them, draw.wgsl's `composite` paints them).
 const FILL_BIT = 1u;
 const POINT_BIT = 2u;
-const SINGULAR_BIT = 4u;
+const SINGULAR_BIT = 4u; // a singular vertex
+const BOUNDARY_BIT = 8u; // a regular edge passes
+const SINGULAR_EDGE_BIT = 16u; // a singular edge passes
 
 struct View {
     // clip = position · scale + offset (positions are f32, relative to the data's centre).

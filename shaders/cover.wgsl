@@ -4,7 +4,10 @@
 // ~0.6 µs per triangle, 230 ms for the 400k triangles of 200k points); a thread testing the
 // pixel centres of its triangle's bounding box is a handful of multiply-adds. The rule is
 // the rasterizer's: a pixel belongs to a triangle when its centre does (edges inclusive, so
-// neighbours leave no cracks). draw.wgsl's `composite` paints the marked pixels.
+// neighbours leave no cracks). The boundary and singular edges are marked the same way, one
+// thread per edge stepping along its pixels: drawn as lines they cost a vertex pair for
+// every edge of the triangulation (hidden ones collapsed), which on lavapipe was more than
+// the rest of the frame's shape. draw.wgsl's `composite` paints the marked pixels.
 // The view, the class codes and the coverage bits are canvas.wgsl's (put in front).
 
 const WORKGROUP = 256u;
@@ -13,7 +16,7 @@ struct Counts {
     triangles: u32,
     vertices: u32,
     grid_width: u32, // workgroups per row of a 2-D dispatch
-    _pad: u32,
+    edges: u32,
 }
 
 @group(0) @binding(0) var<uniform> view: View;
@@ -23,6 +26,8 @@ struct Counts {
 @group(0) @binding(4) var<storage, read> vertex_class: array<u32>;
 @group(0) @binding(5) var<storage, read_write> coverage: array<atomic<u32>>;
 @group(0) @binding(6) var<uniform> counts: Counts;
+@group(0) @binding(7) var<storage, read> edges: array<u32>; // two ends an edge
+@group(0) @binding(8) var<storage, read> edge_class: array<u32>;
 
 // A vertex in pixels of the coverage buffer (y down, like the screen).
 fn pixel(v: u32) -> vec2<f32> {
@@ -79,4 +84,57 @@ fn cover_points(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation
         return;
     }
     atomicOr(&coverage[u32(p.y) * view.size.x + u32(p.x)], select(POINT_BIT, SINGULAR_BIT, singular));
+}
+
+// The part of segment a → b inside the buffer's pixel box (Liang–Barsky): the parameters
+// (t0, t1) of its ends, t0 > t1 when nothing of it is inside.
+fn clip(a: vec2<f32>, b: vec2<f32>) -> vec2<f32> {
+    let d = b - a;
+    let hi = vec2<f32>(view.size);
+    var t = vec2<f32>(0.0, 1.0);
+    for (var axis = 0u; axis < 2u; axis++) {
+        if (d[axis] == 0.0) {
+            if (a[axis] < 0.0 || a[axis] >= hi[axis]) {
+                return vec2<f32>(1.0, 0.0);
+            }
+        } else {
+            let enter = (0.0 - a[axis]) / d[axis];
+            let leave = (hi[axis] - a[axis]) / d[axis];
+            t = vec2<f32>(max(t.x, min(enter, leave)), min(t.y, max(enter, leave)));
+        }
+    }
+    return t;
+}
+
+@compute @workgroup_size(256)
+fn cover_edges(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_index) lid: u32) {
+    let e = (wid.x + wid.y * counts.grid_width) * WORKGROUP + lid;
+    if (e >= counts.edges) {
+        return;
+    }
+    let kind = edge_class[e];
+    var bit = 0u;
+    if (kind == SINGULAR) {
+        bit = SINGULAR_EDGE_BIT;
+    } else if (kind == REGULAR && (view.layers & 2u) != 0u) {
+        bit = BOUNDARY_BIT;
+    } else {
+        return;
+    }
+    let a = pixel(edges[2u * e]);
+    let b = pixel(edges[2u * e + 1u]);
+    let t = clip(a, b);
+    if (t.x > t.y) {
+        return;
+    }
+    let start = a + (b - a) * t.x;
+    let end = a + (b - a) * t.y;
+    // One step a pixel along the longer axis (a DDA), both ends included.
+    let steps = u32(ceil(max(abs(end.x - start.x), abs(end.y - start.y))));
+    let step = (end - start) / f32(max(steps, 1u));
+    let last = vec2<f32>(view.size) - 1.0;
+    for (var i = 0u; i <= steps; i++) {
+        let p = clamp(floor(start + step * f32(i)), vec2<f32>(0.0), last);
+        atomicOr(&coverage[u32(p.y) * view.size.x + u32(p.x)], bit);
+    }
 }

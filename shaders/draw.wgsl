@@ -1,16 +1,14 @@
 // draw: the α-shape drawn straight from the resident buffers (the app's paint callback).
-// The fill and the points come from cover.wgsl's per-pixel coverage (`composite`, one
-// full-screen triangle); edges are lines, by vertex pulling: no vertex buffers, each vertex
-// reads its edge, the edge's class (left by the classify kernel in the same submission) and
-// its end's position. An edge that is not drawn collapses onto one point outside the clip
-// volume, so it costs no fragments.
+// The fill, the boundary and singular edges and the points come from cover.wgsl's
+// per-pixel coverage (`composite`, one full-screen triangle). The whole triangulation
+// (grey, under the fill, off by default) is lines, by vertex pulling: no vertex buffers,
+// each vertex reads its edge and its end's position.
 // The view, the class codes and the coverage bits are canvas.wgsl's (put in front).
 
 @group(0) @binding(0) var<uniform> view: View;
 @group(0) @binding(1) var<storage, read> positions: array<vec2<f32>>;
 @group(0) @binding(2) var<storage, read> edges: array<u32>;
-@group(0) @binding(3) var<storage, read> edge_class: array<u32>;
-@group(0) @binding(4) var<storage, read> coverage: array<u32>;
+@group(0) @binding(3) var<storage, read> coverage: array<u32>;
 
 struct Out {
     @builtin(position) position: vec4<f32>,
@@ -23,10 +21,7 @@ const BOUNDARY = vec4<f32>(0.114, 0.310, 0.569, 1.0);
 const SINGULAR_COLOUR = vec4<f32>(0.851, 0.325, 0.310, 1.0);
 const MESH = vec4<f32>(0.78, 0.78, 0.78, 1.0);
 const POINT = vec4<f32>(0.2, 0.2, 0.2, 1.0);
-
-fn hidden() -> Out {
-    return Out(vec4<f32>(2.0, 2.0, 2.0, 1.0), vec4<f32>(0.0));
-}
+const WHITE = vec4<f32>(1.0);
 
 fn at(v: u32, colour: vec4<f32>) -> Out {
     return Out(vec4<f32>(positions[v] * view.scale + view.offset, 0.0, 1.0), colour);
@@ -45,42 +40,41 @@ fn composite_vertex(@builtin(vertex_index) i: u32) -> Quad {
     return Quad(vec4<f32>(uv.x * 2.0 - 1.0, 1.0 - uv.y * 2.0, 0.0, 1.0), uv);
 }
 
-// The covered pixels: singular vertices over points over the fill.
+// The covered pixels: edges over vertices over the fill, singular over regular, all over
+// the canvas' white, painted here so each pixel is shaded once — unless the triangulation
+// is shown, whose grey lines are drawn first (on a white rectangle of egui's) and show
+// through the fill.
 @fragment
 fn composite_fragment(in: Quad) -> @location(0) vec4<f32> {
     let x = min(u32(in.uv.x * f32(view.size.x)), view.size.x - 1u);
     let y = min(u32(in.uv.y * f32(view.size.y)), view.size.y - 1u);
     let bits = coverage[y * view.size.x + x];
-    if ((bits & SINGULAR_BIT) != 0u) {
-        return SINGULAR_COLOUR;
+    var colour = vec4<f32>(0.0);
+    if ((bits & SINGULAR_EDGE_BIT) != 0u) {
+        colour = SINGULAR_COLOUR;
+    } else if ((bits & BOUNDARY_BIT) != 0u) {
+        colour = BOUNDARY;
+    } else if ((bits & SINGULAR_BIT) != 0u) {
+        colour = SINGULAR_COLOUR;
+    } else if ((bits & POINT_BIT) != 0u) {
+        colour = POINT;
+    } else if ((bits & FILL_BIT) != 0u) {
+        colour = FILL;
     }
-    if ((bits & POINT_BIT) != 0u) {
-        return POINT;
+    if ((view.layers & 1u) != 0u) {
+        if (colour.a == 0.0) {
+            discard;
+        }
+        return colour;
     }
-    if ((bits & FILL_BIT) != 0u) {
-        return FILL;
-    }
-    discard;
+    return colour + (1.0 - colour.a) * WHITE; // premultiplied "over"
 }
 
-// Edges, two vertices each (a line list of 2 · edges vertices). Instance 0 draws the whole
-// triangulation in grey (under the fill), instance 1 the boundary and the singular edges.
+// Edges of the whole triangulation in grey, two vertices each (a line list of 2 · edges
+// vertices), drawn under the fill when that layer is on.
 @vertex
-fn edge_vertex(@builtin(vertex_index) i: u32, @builtin(instance_index) layer: u32) -> Out {
-    let kind = edge_class[i / 2u];
-    var colour = MESH;
-    if (layer == 0u) {
-        if ((view.layers & 1u) == 0u) {
-            return hidden();
-        }
-    } else if (kind == REGULAR && (view.layers & 2u) != 0u) {
-        colour = BOUNDARY;
-    } else if (kind == SINGULAR) {
-        colour = SINGULAR_COLOUR;
-    } else {
-        return hidden();
-    }
-    return at(edges[i], colour);
+fn edge_vertex(@builtin(vertex_index) i: u32) -> Out {
+    return at(edges[i], MESH);
 }
 
 @fragment

@@ -399,7 +399,11 @@ impl AlphaShapeApp {
     fn canvas(&mut self, ui: &mut egui::Ui) {
         let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
         let rect = response.rect;
-        painter.rect_filled(rect, 0.0, Color32::WHITE);
+        // White under the painter's drawing and under the triangulation's lines; otherwise
+        // the GPU composite paints the white itself (see `clear_color`).
+        if self.scene.is_none() || self.gpu.is_none() || self.show_triangulation {
+            painter.rect_filled(rect, 0.0, Color32::WHITE);
+        }
         let Some(data) = &self.data else {
             painter.text(
                 rect.center(),
@@ -429,9 +433,6 @@ impl AlphaShapeApp {
         }
         let view = *view;
         let pointer = response.hover_pos().map(|p| view.to_data(rect, p));
-        if let Some(pointer) = pointer {
-            pointer_label(&painter, rect, pointer);
-        }
         if let (Some(scene), Some(gpu), Ok(alpha)) =
             (&self.scene, &self.gpu, Alpha::radius(self.radius))
         {
@@ -442,7 +443,14 @@ impl AlphaShapeApp {
             };
             let ppp = ui.ctx().pixels_per_point();
             painter.add(scene.callback(&gpu.renderer, rect, ppp, view, alpha, self.mode, layers));
+            // After the callback: its composite paints every canvas pixel.
+            if let Some(pointer) = pointer {
+                pointer_label(&painter, rect, pointer);
+            }
             return;
+        }
+        if let Some(pointer) = pointer {
+            pointer_label(&painter, rect, pointer);
         }
         let t = data.family.triangulation();
         let at = |v: u32| view.to_screen(rect, t.vertex(v));
@@ -557,6 +565,14 @@ fn persistence_plot(ui: &mut egui::Ui, data: &Dataset, radius: f64) {
 }
 
 impl eframe::App for AlphaShapeApp {
+    /// White, the canvas' colour, as the frame's clear colour: the central panel is left
+    /// unfilled and the GPU composite paints the canvas' white itself, so each canvas pixel
+    /// is shaded once instead of three times (panel fill, white rectangle, composite) — on
+    /// a software rasterizer (lavapipe) that was most of an almost empty frame.
+    fn clear_color(&self, _visuals: &egui::Visuals) -> [f32; 4] {
+        Color32::WHITE.to_normalized_gamma_f32()
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.poll_loading();
         self.update_shape(ui.ctx());
@@ -613,6 +629,9 @@ impl eframe::App for AlphaShapeApp {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| self.side_panel(ui));
             });
-        egui::CentralPanel::default().show(ui, |ui| self.canvas(ui));
+        let canvas_frame = egui::Frame::central_panel(ui.style()).fill(Color32::TRANSPARENT);
+        egui::CentralPanel::default()
+            .frame(canvas_frame)
+            .show(ui, |ui| self.canvas(ui));
     }
 }

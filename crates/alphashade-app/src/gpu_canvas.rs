@@ -3,11 +3,11 @@
 //! The triangulation and its filtration are uploaded once per data set (in
 //! [`alphashade::gpu::GpuAlphaShape`], on eframe's own device); a change of α records one
 //! classification pass into egui's encoder in [`CallbackTrait::prepare`](egui_wgpu::CallbackTrait::prepare),
-//! then the coverage pass (`shaders/cover.wgsl`: interior triangles and points marked per
-//! pixel, one thread per simplex), and [`paint`](egui_wgpu::CallbackTrait::paint) composites
-//! the coverage and draws the edges from the same class buffers (`shaders/draw.wgsl`): no
-//! read-back, no re-upload, no CPU tessellation (egui's painter needs ~85 ms for 9k segments
-//! on lavapipe).
+//! then the coverage pass (`shaders/cover.wgsl`: interior triangles, boundary and singular
+//! edges and points marked per pixel, one thread per simplex), and
+//! [`paint`](egui_wgpu::CallbackTrait::paint) composites the coverage (`shaders/draw.wgsl`,
+//! with the whole triangulation as lines under it when asked): no read-back, no re-upload,
+//! no CPU tessellation (egui's painter needs ~85 ms for 9k segments on lavapipe).
 
 use std::sync::{Arc, Mutex};
 
@@ -53,10 +53,12 @@ impl Layers {
 pub struct Renderer {
     layout: wgpu::BindGroupLayout,
     composite: wgpu::RenderPipeline,
+    opaque_composite: wgpu::RenderPipeline,
     edges: wgpu::RenderPipeline,
     cover_layout: wgpu::BindGroupLayout,
     cover_triangles: wgpu::ComputePipeline,
     cover_points: wgpu::ComputePipeline,
+    cover_edges: wgpu::ComputePipeline,
 }
 
 /// A bind group layout entry for a buffer.
@@ -98,8 +100,7 @@ impl Renderer {
                 buffer_entry(0, S::VERTEX | S::FRAGMENT, Uniform),
                 buffer_entry(1, S::VERTEX, read),
                 buffer_entry(2, S::VERTEX, read),
-                buffer_entry(3, S::VERTEX, read),
-                buffer_entry(4, S::FRAGMENT, read),
+                buffer_entry(3, S::FRAGMENT, read),
             ],
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
@@ -107,7 +108,10 @@ impl Renderer {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let pipeline = |vertex: &str, fragment: &str, topology: wgpu::PrimitiveTopology| {
+        let pipeline = |vertex: &str,
+                        fragment: &str,
+                        topology: wgpu::PrimitiveTopology,
+                        blend: Option<wgpu::BlendState>| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(vertex),
                 layout: Some(&pipeline_layout),
@@ -129,7 +133,7 @@ impl Renderer {
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format,
-                        blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                        blend,
                         write_mask: wgpu::ColorWrites::ALL,
                     })],
                 }),
@@ -151,6 +155,8 @@ impl Renderer {
                 buffer_entry(4, S::COMPUTE, read),
                 buffer_entry(5, S::COMPUTE, Storage { read_only: false }),
                 buffer_entry(6, S::COMPUTE, Uniform),
+                buffer_entry(7, S::COMPUTE, read),
+                buffer_entry(8, S::COMPUTE, read),
             ],
         });
         let cover_pipeline_layout =
@@ -174,11 +180,26 @@ impl Renderer {
                 "composite_vertex",
                 "composite_fragment",
                 wgpu::PrimitiveTopology::TriangleList,
+                Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
             ),
-            edges: pipeline("edge_vertex", "fragment", wgpu::PrimitiveTopology::LineList),
+            // Without the triangulation under it the composite is opaque: no blending (a
+            // read of every canvas pixel less on a software rasterizer).
+            opaque_composite: pipeline(
+                "composite_vertex",
+                "composite_fragment",
+                wgpu::PrimitiveTopology::TriangleList,
+                None,
+            ),
+            edges: pipeline(
+                "edge_vertex",
+                "fragment",
+                wgpu::PrimitiveTopology::LineList,
+                Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+            ),
             layout,
             cover_triangles: compute("cover_triangles"),
             cover_points: compute("cover_points"),
+            cover_edges: compute("cover_edges"),
             cover_layout,
         }
     }
@@ -274,7 +295,10 @@ impl Scene {
         let coverage = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("coverage"),
             size: 4 * u64::from(size[0]) * u64::from(size[1]),
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+            // COPY_SRC: the tests read it back.
+            usage: wgpu::BufferUsages::STORAGE
+                | wgpu::BufferUsages::COPY_DST
+                | wgpu::BufferUsages::COPY_SRC,
             mapped_at_creation: false,
         });
         let r = self.shape.resident();
@@ -295,13 +319,7 @@ impl Scene {
         };
         let draw = group(
             &renderer.layout,
-            &[
-                &self.view,
-                &self.positions,
-                &r.edges,
-                &r.edge_class,
-                &coverage,
-            ],
+            &[&self.view, &self.positions, &r.edges, &coverage],
         );
         let cover = group(
             &renderer.cover_layout,
@@ -313,6 +331,8 @@ impl Scene {
                 &r.vertex_class,
                 &coverage,
                 &self.counts,
+                &r.edges,
+                &r.edge_class,
             ],
         );
         Target {
@@ -336,6 +356,22 @@ impl Scene {
         mode: Mode,
         layers: Layers,
     ) -> egui::PaintCallback {
+        let draw = self.draw(renderer, rect, pixels_per_point, view, alpha, mode, layers);
+        egui_wgpu::Callback::new_paint_callback(rect, draw)
+    }
+
+    /// One frame's draw of the shape at `alpha` into `rect` (see [`Scene::callback`]).
+    #[allow(clippy::too_many_arguments)]
+    fn draw(
+        self: &Arc<Self>,
+        renderer: &Arc<Renderer>,
+        rect: egui::Rect,
+        pixels_per_point: f32,
+        view: View,
+        alpha: Alpha,
+        mode: Mode,
+        layers: Layers,
+    ) -> Draw {
         // clip = (p − view centre) · scale · 2 / size, y up: affine in the uploaded p.
         let (w, h) = (rect.width().max(1.0) as f64, rect.height().max(1.0) as f64);
         // The coverage buffer has a pixel per screen pixel, up to 4096 a side (64 MiB, inside
@@ -351,16 +387,13 @@ impl Scene {
             layers: layers.bits(),
             pad: 0,
         };
-        egui_wgpu::Callback::new_paint_callback(
-            rect,
-            Draw {
-                scene: Arc::clone(self),
-                renderer: Arc::clone(renderer),
-                uniform,
-                alpha,
-                mode,
-            },
-        )
+        Draw {
+            scene: Arc::clone(self),
+            renderer: Arc::clone(renderer),
+            uniform,
+            alpha,
+            mode,
+        }
     }
 }
 
@@ -388,15 +421,14 @@ struct Draw {
     mode: Mode,
 }
 
-impl egui_wgpu::CallbackTrait for Draw {
-    fn prepare(
+impl Draw {
+    /// Records the classification (if α or the mode changed) and the coverage pass.
+    fn record(
         &self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        _screen: &egui_wgpu::ScreenDescriptor,
         encoder: &mut wgpu::CommandEncoder,
-        _resources: &mut egui_wgpu::CallbackResources,
-    ) -> Vec<wgpu::CommandBuffer> {
+    ) {
         let scene = &self.scene;
         queue.write_buffer(&scene.view, 0, bytemuck::bytes_of(&self.uniform));
         let mut classified = scene.classified.lock().unwrap_or_else(|e| e.into_inner());
@@ -411,12 +443,12 @@ impl egui_wgpu::CallbackTrait for Draw {
             *target = Some(scene.target(device, &self.renderer, self.uniform.size));
         }
         let Some(target) = target.as_ref() else {
-            return Vec::new();
+            return;
         };
-        let [nt, _, nv] = scene.simplices;
-        // One grid width serves both dispatches: the wider one's.
-        let width = grid(nt).0.max(grid(nv).0);
-        let counts = [nt, nv, width, 0];
+        let [nt, ne, nv] = scene.simplices;
+        // One grid width serves every dispatch: the widest one's.
+        let width = grid(nt).0.max(grid(nv).0).max(grid(ne).0);
+        let counts = [nt, nv, width, ne];
         queue.write_buffer(&scene.counts, 0, bytemuck::cast_slice(&counts));
         encoder.clear_buffer(&target.coverage, 0, None);
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
@@ -427,6 +459,7 @@ impl egui_wgpu::CallbackTrait for Draw {
         for (pipeline, count) in [
             (&self.renderer.cover_triangles, nt),
             (&self.renderer.cover_points, nv),
+            (&self.renderer.cover_edges, ne),
         ] {
             if count > 0 {
                 let groups = count.div_ceil(WORKGROUP);
@@ -434,6 +467,19 @@ impl egui_wgpu::CallbackTrait for Draw {
                 pass.dispatch_workgroups(width, groups.div_ceil(width), 1);
             }
         }
+    }
+}
+
+impl egui_wgpu::CallbackTrait for Draw {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        encoder: &mut wgpu::CommandEncoder,
+        _resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        self.record(device, queue, encoder);
         Vec::new()
     }
 
@@ -450,22 +496,45 @@ impl egui_wgpu::CallbackTrait for Draw {
         let [_, ne, _] = self.scene.simplices;
         let r = &self.renderer;
         pass.set_bind_group(0, &target.draw, &[]);
-        if ne > 0 && self.uniform.layers & 1 != 0 {
-            pass.set_pipeline(&r.edges);
-            pass.draw(0..2 * ne, 0..1); // the triangulation, under the fill
+        if self.uniform.layers & 1 != 0 {
+            if ne > 0 {
+                pass.set_pipeline(&r.edges);
+                pass.draw(0..2 * ne, 0..1); // the triangulation, under the fill
+            }
+            pass.set_pipeline(&r.composite);
+        } else {
+            pass.set_pipeline(&r.opaque_composite);
         }
-        pass.set_pipeline(&r.composite);
-        pass.draw(0..3, 0..1); // the fill and the points
-        if ne > 0 {
-            pass.set_pipeline(&r.edges);
-            pass.draw(0..2 * ne, 1..2); // boundary and singular edges
-        }
+        pass.draw(0..3, 0..1); // the white, the fill, the boundary, the points
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// canvas.wgsl's coverage bits, mirrored for the tests.
+    const BOUNDARY_BIT: u32 = 8;
+    const SINGULAR_EDGE_BIT: u32 = 16;
+
+    /// The shaders' class codes are the core's `Class` values, and the bits above theirs.
+    #[test]
+    fn shared_constants_match_the_shaders() {
+        let canvas = include_str!("../../../shaders/canvas.wgsl");
+        use alphashade::Class;
+        for (name, value) in [
+            ("SINGULAR", Class::Singular as u32),
+            ("REGULAR", Class::Regular as u32),
+            ("INTERIOR", Class::Interior as u32),
+            ("BOUNDARY_BIT", BOUNDARY_BIT),
+            ("SINGULAR_EDGE_BIT", SINGULAR_EDGE_BIT),
+        ] {
+            assert!(
+                canvas.contains(&format!("const {name} = {value}u;")),
+                "canvas.wgsl: {name} is not {value}"
+            );
+        }
+    }
 
     /// The draw and coverage shaders parse and validate (naga, as wgpu will), with every
     /// entry point the pipelines name.
@@ -485,7 +554,7 @@ mod tests {
             (
                 "cover.wgsl",
                 COVER_SOURCE,
-                &["cover_triangles", "cover_points"][..],
+                &["cover_triangles", "cover_points", "cover_edges"][..],
             ),
         ] {
             let module = naga::front::wgsl::parse_str(source)
@@ -501,6 +570,158 @@ mod tests {
                     module.entry_points.iter().any(|e| e.name == *entry),
                     "{name}: {entry}"
                 );
+            }
+        }
+    }
+
+    /// The coverage kernel on the GPU (lavapipe in CI) against the CPU classification: every
+    /// pixel it marks as a boundary (or singular) edge lies on a regular (singular) edge of
+    /// the CPU's shape, every such edge has its middle marked, and nothing is marked as a
+    /// boundary with that layer off. Edges leaving the canvas (zoomed in) are clipped.
+    #[test]
+    fn boundary_pixels_follow_the_cpu_edges() {
+        use alphashade::gpu::ContextOptions;
+        use alphashade::{AlphaShape, Class, Classification};
+        let ctx = match GpuContext::new(&ContextOptions::default()) {
+            Ok(ctx) => ctx,
+            Err(e) if std::env::var("ALPHASHADE_REQUIRE_GPU").is_ok_and(|v| v == "1") => {
+                panic!("ALPHASHADE_REQUIRE_GPU=1 but {e}")
+            }
+            Err(e) => {
+                eprintln!(
+                    "GPU test NOT RUN: {e} (set ALPHASHADE_REQUIRE_GPU=1 to make this a failure)"
+                );
+                return;
+            }
+        };
+        let points = alphashade::generate::uniform(1500, 11);
+        let family = AlphaShape::new(&points).unwrap();
+        let (t, f) = (family.triangulation(), family.filtration());
+        let shape = GpuAlphaShape::new(&ctx, t.clone()).unwrap();
+        let renderer = Arc::new(Renderer::new(&ctx, wgpu::TextureFormat::Rgba8Unorm).unwrap());
+        let scene = Arc::new(Scene::new(&ctx, Arc::new(shape)).unwrap());
+        let rect = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(203.0, 151.0));
+        let fitted = View::fit(&points, rect);
+        let zoomed = View {
+            scale: fitted.scale * 3.0,
+            ..fitted
+        };
+        let layers = |boundary| Layers {
+            triangulation: false,
+            boundary,
+            points: false,
+        };
+        for (view, radius, mode, boundary) in [
+            (fitted, 0.03, Mode::Regularized, true),
+            (zoomed, 0.03, Mode::Regularized, true),
+            (fitted, 0.018, Mode::General, true),
+            (fitted, 0.03, Mode::Regularized, false),
+        ] {
+            let alpha = Alpha::radius(radius).unwrap();
+            let draw = scene.draw(&renderer, rect, 1.0, view, alpha, mode, layers(boundary));
+            let (device, queue) = (ctx.device(), ctx.queue());
+            let mut encoder = device.create_command_encoder(&Default::default());
+            draw.record(device, queue, &mut encoder);
+            let [w, h] = draw.uniform.size;
+            let bytes = 4 * u64::from(w) * u64::from(h);
+            let staging = device.create_buffer(&wgpu::BufferDescriptor {
+                label: None,
+                size: bytes,
+                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            {
+                let target = scene.target.lock().unwrap();
+                encoder.copy_buffer_to_buffer(
+                    &target.as_ref().unwrap().coverage,
+                    0,
+                    &staging,
+                    0,
+                    bytes,
+                );
+            }
+            queue.submit([encoder.finish()]);
+            staging.map_async(wgpu::MapMode::Read, .., |r| r.unwrap());
+            ctx.wait().unwrap();
+            let coverage: Vec<u32> =
+                bytemuck::cast_slice(&staging.get_mapped_range(..).unwrap()).to_vec();
+
+            // The vertices in coverage pixels, as the kernel maps them (f64 here).
+            let u = draw.uniform;
+            let pixel = |v: u32| {
+                let p = t.vertex(v);
+                let clip = [0, 1].map(|k| {
+                    (p[k] - scene.origin[k]) * f64::from(u.scale[k]) + f64::from(u.offset[k])
+                });
+                [
+                    (clip[0] * 0.5 + 0.5) * f64::from(w),
+                    (0.5 - clip[1] * 0.5) * f64::from(h),
+                ]
+            };
+            let classes = Classification::new(t, f, alpha, mode);
+            let segments = |class: Class| -> Vec<[[f64; 2]; 2]> {
+                t.edges()
+                    .iter()
+                    .zip(&classes.edges)
+                    .filter(|&(_, &c)| c == class)
+                    .map(|(&[a, b], _)| [pixel(a), pixel(b)])
+                    .collect()
+            };
+            let near = |q: [f64; 2], [a, b]: [[f64; 2]; 2]| {
+                let (d, e) = ([b[0] - a[0], b[1] - a[1]], [q[0] - a[0], q[1] - a[1]]);
+                let s = ((e[0] * d[0] + e[1] * d[1]) / (d[0] * d[0] + d[1] * d[1]).max(1e-300))
+                    .clamp(0.0, 1.0);
+                (e[0] - s * d[0]).hypot(e[1] - s * d[1]) <= 1.5
+            };
+            let inside = |q: [f64; 2]| {
+                q[0] >= 1.0 && q[1] >= 1.0 && q[0] < f64::from(w) - 1.0 && q[1] < f64::from(h) - 1.0
+            };
+            for (bit, class, drawn) in [
+                (BOUNDARY_BIT, Class::Regular, boundary),
+                (SINGULAR_EDGE_BIT, Class::Singular, true),
+            ] {
+                let segments = segments(class);
+                let marked: Vec<[f64; 2]> = (0..w * h)
+                    .filter(|&i| coverage[i as usize] & bit != 0)
+                    .map(|i| [f64::from(i % w) + 0.5, f64::from(i / w) + 0.5])
+                    .collect();
+                if !drawn {
+                    assert!(
+                        marked.is_empty(),
+                        "{} boundary pixels with the layer off",
+                        marked.len()
+                    );
+                    continue;
+                }
+                for q in &marked {
+                    assert!(
+                        segments.iter().any(|&s| near(*q, s)),
+                        "{mode:?} r={radius}: pixel {q:?} is on no {class:?} edge"
+                    );
+                }
+                let mut checked = 0;
+                for [a, b] in &segments {
+                    let middle = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
+                    if inside(middle) {
+                        let [x, y] = middle.map(|c| c.floor() as i64);
+                        let hit = (-1..=1).any(|dy| {
+                            (-1..=1).any(|dx| {
+                                coverage[((y + dy) * i64::from(w) + x + dx) as usize] & bit != 0
+                            })
+                        });
+                        assert!(
+                            hit,
+                            "{mode:?} r={radius}: the {class:?} edge {a:?}–{b:?} is not drawn"
+                        );
+                        checked += 1;
+                    }
+                }
+                if class == Class::Regular || mode == Mode::General {
+                    assert!(
+                        checked > 20,
+                        "{mode:?} r={radius}: only {checked} {class:?} edges checked"
+                    );
+                }
             }
         }
     }
