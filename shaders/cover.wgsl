@@ -11,6 +11,8 @@
 // The view, the class codes and the coverage bits are canvas.wgsl's (put in front).
 
 const WORKGROUP = 256u;
+// Pixel coordinates up to which f32 still tells pixels apart.
+const FAR = 16777216.0;
 
 struct Counts {
     triangles: u32,
@@ -51,8 +53,8 @@ fn cover_triangles(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocat
     // Pixel centres x + 0.5 inside the bounding box, clipped to the buffer.
     let lo = max(ceil(min(a, min(b, c)) - 0.5), vec2<f32>(0.0));
     let hi = min(floor(max(a, max(b, c)) - 0.5), vec2<f32>(view.size) - 1.0);
-    if (lo.x > hi.x || lo.y > hi.y) {
-        return;
+    if (!(lo.x <= hi.x && lo.y <= hi.y)) {
+        return; // outside the canvas, or not finite (a zoom beyond f32)
     }
     let area = cross2(b - a, c - a);
     if (area == 0.0) {
@@ -123,14 +125,21 @@ fn cover_edges(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_
     }
     let a = pixel(edges[2u * e]);
     let b = pixel(edges[2u * e + 1u]);
+    // Ends beyond 2^24 pixels (a zoom where f32 has no pixel precision left) or not finite:
+    // not drawn, rather than clipped wrongly or stepped forever. (NaN fails every test.)
+    if (!(all(abs(a) <= vec2<f32>(FAR)) && all(abs(b) <= vec2<f32>(FAR)))) {
+        return;
+    }
     let t = clip(a, b);
-    if (t.x > t.y) {
+    if (!(t.x <= t.y)) {
         return;
     }
     let start = a + (b - a) * t.x;
     let end = a + (b - a) * t.y;
-    // One step a pixel along the longer axis (a DDA), both ends included.
-    let steps = u32(ceil(max(abs(end.x - start.x), abs(end.y - start.y))));
+    // One step a pixel along the longer axis (a DDA), both ends included; the clipped
+    // segment is inside the canvas, so at most its width plus height.
+    let length = ceil(max(abs(end.x - start.x), abs(end.y - start.y)));
+    let steps = u32(min(length, f32(view.size.x + view.size.y)));
     let step = (end - start) / f32(max(steps, 1u));
     let last = vec2<f32>(view.size) - 1.0;
     for (var i = 0u; i <= steps; i++) {

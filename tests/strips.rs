@@ -147,8 +147,8 @@ fn degenerate_strips() {
 
 #[test]
 fn the_default_at_a_size_that_uses_strips() {
-    // `new` cuts 200 000 points and more into strips: the same triangulation.
-    let points = generate::uniform(210_000, 11);
+    // `new` cuts 50 000 points and more into strips: the same triangulation.
+    let points = generate::uniform(60_000, 11);
     let one = Triangulation::with_strips(&points, 1).unwrap();
     let t = Triangulation::new(&points).unwrap();
     assert!(t.triangles() == one.triangles() && t.edges() == one.edges());

@@ -399,9 +399,11 @@ impl AlphaShapeApp {
     fn canvas(&mut self, ui: &mut egui::Ui) {
         let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
         let rect = response.rect;
+        let gpu_draws =
+            self.scene.is_some() && self.gpu.is_some() && Alpha::radius(self.radius).is_ok();
         // White under the painter's drawing and under the triangulation's lines; otherwise
         // the GPU composite paints the white itself (see `clear_color`).
-        if self.scene.is_none() || self.gpu.is_none() || self.show_triangulation {
+        if !gpu_draws || self.show_triangulation {
             painter.rect_filled(rect, 0.0, Color32::WHITE);
         }
         let Some(data) = &self.data else {
@@ -565,12 +567,13 @@ fn persistence_plot(ui: &mut egui::Ui, data: &Dataset, radius: f64) {
 }
 
 impl eframe::App for AlphaShapeApp {
-    /// White, the canvas' colour, as the frame's clear colour: the central panel is left
-    /// unfilled and the GPU composite paints the canvas' white itself, so each canvas pixel
-    /// is shaded once instead of three times (panel fill, white rectangle, composite) — on
-    /// a software rasterizer (lavapipe) that was most of an almost empty frame.
-    fn clear_color(&self, _visuals: &egui::Visuals) -> [f32; 4] {
-        Color32::WHITE.to_normalized_gamma_f32()
+    /// The panels' colour as the frame's clear colour: the central panel is left unfilled
+    /// (its margin shows this) and the GPU composite paints the canvas' white itself, so
+    /// each canvas pixel is shaded once instead of three times (panel fill, white
+    /// rectangle, composite) — on a software rasterizer (lavapipe) that was most of an
+    /// almost empty frame.
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {

@@ -611,12 +611,21 @@ mod tests {
             boundary,
             points: false,
         };
+        // Zoomed past f32's pixel precision (and to infinity): nothing wrong is marked, and
+        // the kernel ends (no edge is stepped billions of times).
+        let far = |factor: f64| View {
+            scale: fitted.scale * factor,
+            ..fitted
+        };
         for (view, radius, mode, boundary) in [
             (fitted, 0.03, Mode::Regularized, true),
             (zoomed, 0.03, Mode::Regularized, true),
             (fitted, 0.018, Mode::General, true),
             (fitted, 0.03, Mode::Regularized, false),
+            (far(1e9), 0.03, Mode::Regularized, true),
+            (far(1e300), 0.018, Mode::General, true),
         ] {
+            let usual = view.scale < fitted.scale * 10.0;
             let alpha = Alpha::radius(radius).unwrap();
             let draw = scene.draw(&renderer, rect, 1.0, view, alpha, mode, layers(boundary));
             let (device, queue) = (ctx.device(), ctx.queue());
@@ -716,7 +725,7 @@ mod tests {
                         checked += 1;
                     }
                 }
-                if class == Class::Regular || mode == Mode::General {
+                if usual && (class == Class::Regular || mode == Mode::General) {
                     assert!(
                         checked > 20,
                         "{mode:?} r={radius}: only {checked} {class:?} edges checked"

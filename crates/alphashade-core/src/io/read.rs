@@ -177,8 +177,10 @@ fn read_text<R: BufRead>(mut reader: R, source_name: &str) -> Result<Vec<[f64; 2
                 .map_err(|e| Error::io(source_name, e))?;
             if block.len() == before {
                 done = true;
-            } else if let Some(end) = block.iter().rposition(|&b| b == b'\n') {
-                carry = block.split_off(end + 1);
+            } else if let Some(end) = block[before..].iter().rposition(|&b| b == b'\n') {
+                // Only the bytes just read: the carry has no line end (a line longer than
+                // many blocks is scanned once, not once a block).
+                carry = block.split_off(before + end + 1);
             } else {
                 carry = std::mem::take(&mut block); // one line longer than a block
                 continue;

@@ -669,7 +669,7 @@ fn push_index_tuple<const N: usize>(text: &mut Vec<u8>, tuple: &[u32; N]) {
         pairs
     };
     let start = text.len();
-    text.resize(start + N * 11 + 1, 0); // N numbers of ≤ 10 digits, N − 1 commas, brackets
+    text.resize(start + N * 11 + 2, 0); // N numbers of ≤ 10 digits, commas, brackets
     let room = &mut text[start..];
     room[0] = b'[';
     let mut end = 1;
@@ -814,6 +814,9 @@ mod tests {
                 assert_eq!(String::from_utf8(text).unwrap(), expected);
             }
         }
+        let mut empty = Vec::new();
+        push_index_tuple::<0>(&mut empty, &[]);
+        assert_eq!(empty, b"[]");
     }
 
     /// The CSV's radii are serde_json's text of the same numbers, and read back exactly;
