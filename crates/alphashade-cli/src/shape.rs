@@ -423,12 +423,11 @@ impl Batch<'_> {
             self.progress.inc(1);
             run
         };
-        // With more α than pay for the region forest, build it before the first: the
-        // family would build it by itself only after its first ten queries (it cannot know
-        // how many are to come; here they are all known).
+        // Several α known up front share one region forest for exactly them (about one
+        // labelling's cost; then each α looks up only its boundary's regions).
         if let Family::Cpu(cpu) = &family {
-            if alphas.len() > alphashade::alpha_shape::FOREST_AFTER_QUERIES {
-                cpu.region_forest();
+            if alphas.len() > 1 {
+                cpu.prepare_regions(&alphas);
             }
         }
         // Several α of one filtration run side by side: the shape assembly is only partly

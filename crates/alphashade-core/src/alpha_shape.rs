@@ -15,7 +15,7 @@ use crate::shape::Shape;
 use crate::topology::{self, OptimalAlpha, PersistencePair};
 use crate::triangulation::Triangulation;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::OnceLock;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// The α-filtration of a point set: build once, then ask for the shape at any α.
 ///
@@ -38,6 +38,8 @@ pub struct AlphaShape {
     /// Built on demand or by the [`FOREST_AFTER_QUERIES`]th query (see [`Self::at`]).
     forest: OnceLock<RegionForest>,
     queries: AtomicUsize,
+    /// A forest for the α of [`Self::prepare_regions`] only.
+    prepared: Mutex<Option<Arc<RegionForest>>>,
 }
 
 /// The number of queries answered without a [`RegionForest`] before [`AlphaShape::at`]
@@ -80,6 +82,7 @@ impl AlphaShape {
             filtration,
             forest: OnceLock::new(),
             queries: AtomicUsize::new(0),
+            prepared: Mutex::new(None),
         }
     }
 
@@ -143,22 +146,60 @@ impl AlphaShape {
     /// assert!(family.at(alpha, Mode::Regularized).singular_edges.is_empty());
     /// ```
     ///
-    /// Regions come from the [`RegionForest`] once there is one — built by
-    /// [`Self::region_forest`], or here by the query after the first
-    /// [`FOREST_AFTER_QUERIES`] — looking up only the triangles on the boundary; before
-    /// that, every interior triangle is labelled. The shape is the same either way.
+    /// Regions come from a [`RegionForest`] when there is one that answers at `alpha` —
+    /// the whole filtration's, built by [`Self::region_forest`] or here by the query after
+    /// the first [`FOREST_AFTER_QUERIES`] that had none, or the one of
+    /// [`Self::prepare_regions`] — looking up only the triangles on the boundary; without
+    /// one, every interior triangle is labelled. The shape is the same either way.
     pub fn at(&self, alpha: Alpha, mode: Mode) -> Shape {
         let c = self.classify(alpha, mode);
-        let forest = if self.queries.fetch_add(1, Ordering::Relaxed) >= FOREST_AFTER_QUERIES {
-            Some(self.region_forest())
-        } else {
-            self.forest.get()
+        let assemble = |forest: &RegionForest| {
+            Shape::from_classification_and_forest(&self.triangulation, &c, forest, alpha, mode)
         };
-        match forest {
-            Some(forest) => {
-                Shape::from_classification_and_forest(&self.triangulation, &c, forest, alpha, mode)
-            }
-            None => Shape::from_classification(&self.triangulation, &c, alpha, mode),
+        if let Some(forest) = self.forest.get() {
+            return assemble(forest);
+        }
+        let r2 = crate::classification::finite_squared_radius(alpha);
+        let prepared = self.prepared.lock().ok().and_then(|p| p.clone());
+        if let Some(forest) = prepared.filter(|f| f.answers(r2)) {
+            return assemble(&forest);
+        }
+        if self.queries.fetch_add(1, Ordering::Relaxed) >= FOREST_AFTER_QUERIES {
+            return assemble(self.region_forest());
+        }
+        Shape::from_classification(&self.triangulation, &c, alpha, mode)
+    }
+
+    /// Makes the shapes at these α cheaper to ask for: a region forest for them alone
+    /// ([`RegionForest::at_squared_radii`], about the cost of one query's labelling, against
+    /// the whole filtration's forest at about ten), which [`Self::at`] then uses at exactly
+    /// these α — what a run that knows its α up front does. A later call replaces the set.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let points = alphashade_core::generate::annulus(3000, 0.5, 1.0, 2);
+    /// let (plain, prepared) = (AlphaShape::new(&points).unwrap(), AlphaShape::new(&points).unwrap());
+    /// let alphas: Vec<Alpha> = [0.03, 0.05, 0.1].iter().map(|&r| Alpha::radius(r).unwrap()).collect();
+    /// prepared.prepare_regions(&alphas);
+    /// for &alpha in &alphas {
+    ///     assert_eq!(prepared.at(alpha, Mode::General), plain.at(alpha, Mode::General));
+    /// }
+    /// // Another α is answered too, by labelling its regions.
+    /// let other = Alpha::radius(0.04).unwrap();
+    /// assert_eq!(prepared.at(other, Mode::Regularized), plain.at(other, Mode::Regularized));
+    /// ```
+    pub fn prepare_regions(&self, alphas: &[Alpha]) {
+        let radii: Vec<f64> = alphas
+            .iter()
+            .map(|&a| crate::classification::finite_squared_radius(a))
+            .collect();
+        let forest = RegionForest::at_squared_radii(
+            &self.triangulation,
+            self.filtration.triangle_squared(),
+            &radii,
+        );
+        if let Ok(mut prepared) = self.prepared.lock() {
+            *prepared = Some(Arc::new(forest));
         }
     }
 
@@ -352,5 +393,11 @@ impl AlphaShape {
         self.triangulation.heap_bytes()
             + self.filtration.heap_bytes()
             + self.forest.get().map_or(0, RegionForest::heap_bytes)
+            + self
+                .prepared
+                .lock()
+                .ok()
+                .and_then(|p| p.as_ref().map(|f| f.heap_bytes()))
+                .unwrap_or(0)
     }
 }

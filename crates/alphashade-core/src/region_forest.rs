@@ -30,6 +30,16 @@ pub struct RegionForest {
     /// The squared radius at which a triangle's set was linked under its parent
     /// (`+∞` for a root of the whole filtration).
     link_squared: Vec<f64>,
+    /// The squared radii it answers at, ascending (`None`: every one).
+    radii: Option<Vec<f64>>,
+}
+
+fn check_values(t: &Triangulation, triangle_squared: &[f64]) {
+    assert_eq!(
+        triangle_squared.len(),
+        t.triangles().len(),
+        "one value a triangle is needed to build a region forest"
+    );
 }
 
 impl RegionForest {
@@ -45,12 +55,8 @@ impl RegionForest {
     /// assert_eq!(forest.heap_bytes(), 12 * family.triangulation().triangles().len());
     /// ```
     pub fn new(t: &Triangulation, triangle_squared: &[f64]) -> Self {
+        check_values(t, triangle_squared);
         let n = t.triangles().len();
-        assert_eq!(
-            triangle_squared.len(),
-            n,
-            "one value a triangle is needed to build a region forest"
-        );
         // The values in order (non-negative ones order like their bits, negative ones as
         // `f64::total_cmp` has them) with every NaN last — whatever its sign bit (x86 makes
         // 0/0 a negative NaN): a triangle that is never interior must never link two
@@ -58,24 +64,120 @@ impl RegionForest {
         let key = |tri: u32| {
             let value = triangle_squared[tri as usize];
             let bits = value.to_bits();
-            let ordered = if value.is_nan() {
+            if value.is_nan() {
                 u64::MAX
             } else if bits >> 63 == 1 {
                 !bits
             } else {
                 bits | 1 << 63
-            };
-            (ordered, tri)
+            }
         };
-        let mut order: Vec<(u64, u32)> = (0..n as u32).map(key).collect();
+        let mut order: Vec<(u64, u32)> = (0..n as u32).map(|tri| (key(tri), tri)).collect();
         crate::parallel::sort_by_key(&mut order, |&k| k);
+        let order: Vec<u32> = order.into_iter().map(|(_, tri)| tri).collect();
+        Self::merge(t, &order, key, |tri| triangle_squared[tri as usize], None)
+    }
 
+    /// The forest for queries at the squared radii `squared_radii` only (each a
+    /// [`crate::classification::finite_squared_radius`]; any order, repeats allowed, NaN
+    /// ignored): the
+    /// triangles enter a radius at a time, each at the first radius it is interior at, in
+    /// id order within one — no sort, and the merging walks memory in order, so it costs
+    /// about one labelling of the regions (the whole filtration's forest: a sort and a
+    /// walk in value order). What several α known up front share.
+    ///
+    /// ```
+    /// use alphashade_core::{region_forest::RegionForest, AlphaShape};
+    /// let family = AlphaShape::new(&alphashade_core::generate::uniform(2000, 1)).unwrap();
+    /// let (t, f) = (family.triangulation(), family.filtration());
+    /// let radii = [4e-4, 1e-4];
+    /// let coarse = RegionForest::at_squared_radii(t, f.triangle_squared(), &radii);
+    /// assert!(coarse.answers(1e-4) && !coarse.answers(2e-4));
+    /// let exact = RegionForest::new(t, f.triangle_squared());
+    /// assert!(exact.answers(2e-4));
+    /// // The same regions at those radii (representatives may differ).
+    /// let inside: Vec<u32> = (0..t.triangles().len() as u32)
+    ///     .filter(|&tri| f.triangle_squared()[tri as usize] <= 1e-4)
+    ///     .collect();
+    /// for &a in &inside {
+    ///     for &b in &inside {
+    ///         let same = |forest: &RegionForest| forest.find(a, 1e-4) == forest.find(b, 1e-4);
+    ///         assert_eq!(same(&coarse), same(&exact));
+    ///     }
+    /// }
+    /// ```
+    ///
+    /// # Panics
+    /// If `triangle_squared` does not hold one value a triangle.
+    pub fn at_squared_radii(
+        t: &Triangulation,
+        triangle_squared: &[f64],
+        squared_radii: &[f64],
+    ) -> Self {
+        check_values(t, triangle_squared);
+        let mut radii: Vec<f64> = squared_radii
+            .iter()
+            .filter(|r2| !r2.is_nan())
+            .map(|r2| r2.min(f64::MAX))
+            .collect();
+        radii.sort_by(f64::total_cmp);
+        radii.dedup();
+        // A triangle's key: the index of the first radius it is interior at (`value ≤ r²`,
+        // as the classification has it; never for a value above them all, or NaN).
+        let key = |tri: u32| {
+            let value = triangle_squared[tri as usize];
+            if value.is_nan() {
+                radii.len() as u64
+            } else {
+                radii.partition_point(|&r2| r2 < value) as u64
+            }
+        };
+        let never = radii.len() as u64;
+        // A counting sort of the triangles by key, ids ascending within one.
+        let keys: Vec<u64> =
+            crate::parallel::map_indices(t.triangles().len(), |tri| key(tri as u32));
+        let mut start = vec![0usize; radii.len() + 2];
+        for &k in &keys {
+            start[k as usize + 1] += 1;
+        }
+        for i in 1..start.len() {
+            start[i] += start[i - 1];
+        }
+        let mut order = vec![0u32; start[never as usize]];
+        for (tri, &k) in keys.iter().enumerate() {
+            if k != never {
+                order[start[k as usize]] = tri as u32;
+                start[k as usize] += 1;
+            }
+        }
+        let link = |tri: u32| radii[keys[tri as usize] as usize];
+        Self::merge(
+            t,
+            &order,
+            |tri| keys[tri as usize],
+            link,
+            Some(radii.clone()),
+        )
+    }
+
+    /// The forest made by the triangles entering in `order` (ascending `(key, id)`; a
+    /// triangle of key `u64::MAX`, or left out of `order`, never enters), each united with
+    /// the neighbours that entered before it, the links keeping `link_value` of the
+    /// triangle entering.
+    fn merge(
+        t: &Triangulation,
+        order: &[u32],
+        key: impl Fn(u32) -> u64 + Sync,
+        link_value: impl Fn(u32) -> f64,
+        radii: Option<Vec<f64>>,
+    ) -> Self {
+        let n = t.triangles().len();
         let twins = t.half_edge_twins();
         let mut parent: Vec<u32> = (0..n as u32).collect();
         let mut link_squared = vec![f64::INFINITY; n];
-        // The sets being merged — `[parent, size]` side by side (the visits are in value
-        // order, all over memory: one cache line a visit), path halving — whose roots are
-        // the forest's.
+        // The sets being merged — `[parent, size]` side by side (the visits are in entry
+        // order, all over memory when that is the values': one cache line a visit), path
+        // halving — whose roots are the forest's.
         let mut sets: Vec<[u32; 2]> = (0..n as u32).map(|tri| [tri, 1]).collect();
         let find = |sets: &mut [[u32; 2]], mut x: u32| {
             while sets[x as usize][0] != x {
@@ -87,24 +189,29 @@ impl RegionForest {
         };
         // Which neighbours each triangle meets when it enters (those that entered before
         // it): found in triangle order, side by side — neighbours are near in memory — so
-        // the merging below, a chain of dependent loads in value order, reads one entry a
+        // the merging below, a chain of dependent loads in entry order, reads one entry a
         // triangle.
+        let entered = |tri: u32| (key(tri), tri);
         let meets: Vec<[u32; 3]> = crate::parallel::map_indices(n, |tri| {
-            let entered = key(tri as u32);
+            let me = entered(tri as u32);
             let mut met = [NONE; 3];
             for (k, &h) in twins[3 * tri..3 * tri + 3].iter().enumerate() {
-                if h != NONE && key(h / 3) < entered {
+                if h != NONE && entered(h / 3) < me {
                     met[k] = h / 3;
                 }
             }
             met
         });
-        for &(_, tri) in &order {
+        for &tri in order {
+            if key(tri) == u64::MAX {
+                continue; // NaN: never enters
+            }
+            let mut root = tri; // a triangle entering is a set of its own
             for other in meets[tri as usize] {
                 if other == NONE {
                     continue;
                 }
-                let (mut a, mut b) = (find(&mut sets, tri), find(&mut sets, other));
+                let (mut a, mut b) = (root, find(&mut sets, other));
                 if a == b {
                     continue;
                 }
@@ -115,12 +222,24 @@ impl RegionForest {
                 sets[b as usize][0] = a;
                 sets[a as usize][1] += sets[b as usize][1];
                 parent[b as usize] = a;
-                link_squared[b as usize] = triangle_squared[tri as usize];
+                link_squared[b as usize] = link_value(tri);
+                root = a;
             }
         }
         RegionForest {
             parent,
             link_squared,
+            radii,
+        }
+    }
+
+    /// Whether [`Self::find`] answers at squared radius `r2`: at any for the whole
+    /// filtration's forest, at its own radii only for [`Self::at_squared_radii`]'.
+    pub fn answers(&self, r2: f64) -> bool {
+        let r2 = r2.min(f64::MAX);
+        match &self.radii {
+            None => true,
+            Some(radii) => radii.binary_search_by(|x| x.total_cmp(&r2)).is_ok(),
         }
     }
 
@@ -160,7 +279,9 @@ impl RegionForest {
     /// assert_eq!(RegionForest::new(&t, &[0.5]).heap_bytes(), 12);
     /// ```
     pub fn heap_bytes(&self) -> usize {
-        self.parent.capacity() * 4 + self.link_squared.capacity() * 8
+        self.parent.capacity() * 4
+            + self.link_squared.capacity() * 8
+            + self.radii.as_ref().map_or(0, |r| r.capacity() * 8)
     }
 }
 
@@ -208,8 +329,12 @@ mod tests {
             })
             .collect();
         let forest = RegionForest::new(&t, &values);
-        for r2 in [-1.0, 0.0, 10.0, 50.0, 100.0, f64::MAX, f64::INFINITY] {
+        let radii = [-1.0, 0.0, 10.0, 50.0, 100.0, f64::MAX, f64::INFINITY];
+        let coarse = RegionForest::at_squared_radii(&t, &values, &radii);
+        for r2 in radii {
             check(&t, &values, &forest, r2.min(f64::MAX));
+            assert!(coarse.answers(r2));
+            check(&t, &values, &coarse, r2.min(f64::MAX));
         }
     }
 
@@ -231,16 +356,26 @@ mod tests {
             let (t, f) = (family.triangulation(), family.filtration());
             let forest = RegionForest::new(t, f.triangle_squared());
             let spectrum = family.spectrum(Mode::Regularized);
+            let mut radii = Vec::new();
             for k in (0..spectrum.len()).step_by(spectrum.len().div_ceil(30).max(1)) {
                 for radius in [spectrum[k], spectrum[k] * (1.0 - 1e-9)] {
-                    check(
-                        t,
-                        f.triangle_squared(),
-                        &forest,
-                        Alpha::radius(radius).unwrap().squared_radius(),
-                    );
+                    let r2 = Alpha::radius(radius).unwrap().squared_radius();
+                    check(t, f.triangle_squared(), &forest, r2);
+                    radii.push(r2);
                 }
             }
+            // The forest for just those radii (given out of order, one twice): the same
+            // regions at each of them, and no answer between them.
+            radii.reverse();
+            radii.push(radii[3]);
+            let coarse = RegionForest::at_squared_radii(t, f.triangle_squared(), &radii);
+            for &r2 in &radii {
+                assert!(coarse.answers(r2));
+                check(t, f.triangle_squared(), &coarse, r2);
+            }
+            assert!(
+                !coarse.answers(radii[0] * 2.0) && !coarse.answers((radii[1] + radii[2]) / 2.0)
+            );
         }
     }
 }

@@ -316,8 +316,15 @@ impl<'w, W: Write + ?Sized> JsonObject<'w, W> {
     /// assert_eq!(a, b);
     /// ```
     pub fn array<T: Serialize + Sync>(&mut self, name: &str, items: &[T]) -> std::io::Result<()> {
-        self.blocks(name, items, |text, item| {
-            serde_json::to_writer(text, item).map_err(std::io::Error::from)
+        self.blocks(name, items, |block| {
+            let mut text = Vec::with_capacity(block.len() * 32);
+            for (i, item) in block.iter().enumerate() {
+                if i > 0 {
+                    text.push(b',');
+                }
+                serde_json::to_writer(&mut text, item)?;
+            }
+            Ok(text)
         })
     }
 
@@ -336,44 +343,30 @@ impl<'w, W: Write + ?Sized> JsonObject<'w, W> {
         name: &str,
         items: &[[u32; N]],
     ) -> std::io::Result<()> {
-        self.blocks(name, items, |text, item| {
-            push_index_tuple(text, item);
-            Ok(())
-        })
-    }
-
-    /// A list field, its items formatted by `format` in blocks side by side (with the
-    /// `parallel` feature) and written in order. A few blocks per core are in flight, so
-    /// memory stays bounded whatever the list's length.
-    fn blocks<T: Sync>(
-        &mut self,
-        name: &str,
-        items: &[T],
-        format: impl Fn(&mut Vec<u8>, &T) -> std::io::Result<()> + Sync + Send,
-    ) -> std::io::Result<()> {
-        self.key(name)?;
-        self.out.write_all(b"[")?;
-        const BLOCK: usize = 1 << 13;
-        const IN_FLIGHT: usize = 16;
-        let block_text = |block: &[T]| -> std::io::Result<Vec<u8>> {
-            let mut text = Vec::with_capacity(block.len() * 32);
+        self.blocks(name, items, |block| {
+            let mut text = Vec::with_capacity(block.len() * (N * 8 + 3));
             for (i, item) in block.iter().enumerate() {
                 if i > 0 {
                     text.push(b',');
                 }
-                format(&mut text, item)?;
+                push_index_tuple(&mut text, item);
             }
             Ok(text)
-        };
-        for (k, group) in items.chunks(BLOCK * IN_FLIGHT).enumerate() {
-            let texts = crate::parallel::map_chunks(group, BLOCK, block_text);
-            for (i, text) in texts.into_iter().enumerate() {
-                if k > 0 || i > 0 {
-                    self.out.write_all(b",")?;
-                }
-                self.out.write_all(&text?)?;
-            }
-        }
+        })
+    }
+
+    /// A list field, its items formatted a block at a time by `block_text` (the items
+    /// comma-separated), the blocks side by side (with the `parallel` feature) and written
+    /// in order, commas between them.
+    fn blocks<T: Sync>(
+        &mut self,
+        name: &str,
+        items: &[T],
+        block_text: impl Fn(&[T]) -> std::io::Result<Vec<u8>> + Sync + Send,
+    ) -> std::io::Result<()> {
+        self.key(name)?;
+        self.out.write_all(b"[")?;
+        write_in_blocks(&mut *self.out, items, b",", block_text)?;
         self.out.write_all(b"]")
     }
 
@@ -654,6 +647,30 @@ fn write_ply<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io
     Ok(())
 }
 
+/// Writes `items` as the texts `block_text` makes of them, blocks of a few thousand items
+/// formatted side by side (with the `parallel` feature) and written in order with
+/// `separator` between them; a few blocks per core are in flight, so memory stays bounded
+/// whatever the list's length.
+fn write_in_blocks<T: Sync, W: Write + ?Sized>(
+    out: &mut W,
+    items: &[T],
+    separator: &[u8],
+    block_text: impl Fn(&[T]) -> std::io::Result<Vec<u8>> + Sync + Send,
+) -> std::io::Result<()> {
+    const BLOCK: usize = 1 << 13;
+    const IN_FLIGHT: usize = 16;
+    for (k, group) in items.chunks(BLOCK * IN_FLIGHT).enumerate() {
+        let texts = crate::parallel::map_chunks(group, BLOCK, &block_text);
+        for (i, text) in texts.into_iter().enumerate() {
+            if k > 0 || i > 0 {
+                out.write_all(separator)?;
+            }
+            out.write_all(&text?)?;
+        }
+    }
+    Ok(())
+}
+
 /// `[a,b,c]` appended to `text`: the digits written in place, two at a time, into room
 /// reserved for the longest tuple (copying each number's digits in, itoa's way, was a
 /// third of a shape's JSON time).
@@ -712,9 +729,7 @@ pub fn write_betti_curve<W: Write + ?Sized>(
     out: &mut W,
 ) -> std::io::Result<()> {
     out.write_all(b"radius,b0,b1\n")?;
-    const BLOCK: usize = 1 << 13;
-    const IN_FLIGHT: usize = 16;
-    let block_text = |rows: &[(f64, usize, usize)]| {
+    write_in_blocks(out, curve, b"", |rows| {
         let mut text = Vec::with_capacity(rows.len() * 32);
         let (mut radius, mut count) = (zmij::Buffer::new(), itoa::Buffer::new());
         for &(r, b0, b1) in rows {
@@ -725,14 +740,8 @@ pub fn write_betti_curve<W: Write + ?Sized>(
             text.extend_from_slice(count.format(b1).as_bytes());
             text.push(b'\n');
         }
-        text
-    };
-    for group in curve.chunks(BLOCK * IN_FLIGHT) {
-        for text in crate::parallel::map_chunks(group, BLOCK, block_text) {
-            out.write_all(&text)?;
-        }
-    }
-    Ok(())
+        Ok(text)
+    })
 }
 
 /// Writes a file through a temporary file in the same directory and a rename, so a reader
