@@ -17,7 +17,7 @@ use alphashade::{Alpha, Mode, Shape};
 use eframe::egui::{self, Color32, Sense, Stroke};
 
 use crate::dataset::{step, Dataset, Example, Source};
-use crate::gpu_canvas::{Layers, Renderer, Scene};
+use crate::gpu_canvas::{Frame, Layers, Renderer, Scene};
 use crate::script::{Script, Step};
 use crate::view::View;
 
@@ -438,13 +438,19 @@ impl AlphaShapeApp {
         if let (Some(scene), Some(gpu), Ok(alpha)) =
             (&self.scene, &self.gpu, Alpha::radius(self.radius))
         {
-            let layers = Layers {
-                triangulation: self.show_triangulation,
-                boundary: self.show_boundary,
-                points: self.show_points,
+            let frame = Frame {
+                rect,
+                pixels_per_point: ui.ctx().pixels_per_point(),
+                view,
+                alpha,
+                mode: self.mode,
+                layers: Layers {
+                    triangulation: self.show_triangulation,
+                    boundary: self.show_boundary,
+                    points: self.show_points,
+                },
             };
-            let ppp = ui.ctx().pixels_per_point();
-            painter.add(scene.callback(&gpu.renderer, rect, ppp, view, alpha, self.mode, layers));
+            painter.add(scene.callback(&gpu.renderer, &frame));
             // After the callback: its composite paints every canvas pixel.
             if let Some(pointer) = pointer {
                 pointer_label(&painter, rect, pointer);

@@ -49,6 +49,18 @@ impl Layers {
     }
 }
 
+/// What one frame of the canvas shows: the shape at `alpha` in `mode` with `layers`, as
+/// `view` sees the data, in `rect` (egui points; `pixels_per_point` as egui has it).
+#[derive(Debug, Clone, Copy)]
+pub struct Frame {
+    pub rect: egui::Rect,
+    pub pixels_per_point: f32,
+    pub view: View,
+    pub alpha: Alpha,
+    pub mode: Mode,
+    pub layers: Layers,
+}
+
 /// The pipelines, compiled once for eframe's device and target format.
 pub struct Renderer {
     layout: wgpu::BindGroupLayout,
@@ -343,35 +355,26 @@ impl Scene {
         }
     }
 
-    /// The paint callback that classifies at `alpha` (if the buffers hold another α) and
-    /// draws the shape into `rect` (`pixels_per_point` as egui has it) as `view` shows it.
-    #[allow(clippy::too_many_arguments)]
+    /// The paint callback that classifies at the frame's α (if the buffers hold another α
+    /// or mode) and draws the shape into its rectangle as its view shows it.
     pub fn callback(
         self: &Arc<Self>,
         renderer: &Arc<Renderer>,
-        rect: egui::Rect,
-        pixels_per_point: f32,
-        view: View,
-        alpha: Alpha,
-        mode: Mode,
-        layers: Layers,
+        frame: &Frame,
     ) -> egui::PaintCallback {
-        let draw = self.draw(renderer, rect, pixels_per_point, view, alpha, mode, layers);
-        egui_wgpu::Callback::new_paint_callback(rect, draw)
+        egui_wgpu::Callback::new_paint_callback(frame.rect, self.draw(renderer, frame))
     }
 
-    /// One frame's draw of the shape at `alpha` into `rect` (see [`Scene::callback`]).
-    #[allow(clippy::too_many_arguments)]
-    fn draw(
-        self: &Arc<Self>,
-        renderer: &Arc<Renderer>,
-        rect: egui::Rect,
-        pixels_per_point: f32,
-        view: View,
-        alpha: Alpha,
-        mode: Mode,
-        layers: Layers,
-    ) -> Draw {
+    /// One frame's draw (see [`Scene::callback`]).
+    fn draw(self: &Arc<Self>, renderer: &Arc<Renderer>, frame: &Frame) -> Draw {
+        let Frame {
+            rect,
+            pixels_per_point,
+            view,
+            alpha,
+            mode,
+            layers,
+        } = *frame;
         // clip = (p − view centre) · scale · 2 / size, y up: affine in the uploaded p.
         let (w, h) = (rect.width().max(1.0) as f64, rect.height().max(1.0) as f64);
         // The coverage buffer has a pixel per screen pixel, up to 4096 a side (64 MiB, inside
@@ -627,7 +630,15 @@ mod tests {
         ] {
             let usual = view.scale < fitted.scale * 10.0;
             let alpha = Alpha::radius(radius).unwrap();
-            let draw = scene.draw(&renderer, rect, 1.0, view, alpha, mode, layers(boundary));
+            let frame = Frame {
+                rect,
+                pixels_per_point: 1.0,
+                view,
+                alpha,
+                mode,
+                layers: layers(boundary),
+            };
+            let draw = scene.draw(&renderer, &frame);
             let (device, queue) = (ctx.device(), ctx.queue());
             let mut encoder = device.create_command_encoder(&Default::default());
             draw.record(device, queue, &mut encoder);
