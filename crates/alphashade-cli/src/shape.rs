@@ -338,6 +338,12 @@ fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
 
+/// The number of α of one input from which a run builds a region forest for them
+/// (`AlphaShape::prepare_regions`). At 1M points it costs 125–150 ms and saves each
+/// shape 20–45 ms (its wall time alone, or its CPU time beside another): it pays from
+/// about four to six α; 8 α measured 0.94× the time without it.
+const PREPARE_FROM_ALPHAS: usize = 5;
+
 /// What every input's work shares.
 struct Batch<'a> {
     args: &'a ShapeArgs,
@@ -423,10 +429,14 @@ impl Batch<'_> {
             self.progress.inc(1);
             run
         };
-        // Several α known up front share one region forest for exactly them (about one
-        // labelling's cost; then each α looks up only its boundary's regions).
+        // Several α known up front share one region forest for exactly them (about three
+        // labellings' cost; then each α looks up only its boundary's regions) — the shapes
+        // the area filter or the mesh options change are labelled anyway.
         if let Family::Cpu(cpu) = &family {
-            if alphas.len() > 1 {
+            if alphas.len() >= PREPARE_FROM_ALPHAS
+                && self.filter.is_identity()
+                && self.mesh.is_identity()
+            {
                 cpu.prepare_regions(&alphas);
             }
         }

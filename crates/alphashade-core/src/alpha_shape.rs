@@ -15,7 +15,7 @@ use crate::shape::Shape;
 use crate::topology::{self, OptimalAlpha, PersistencePair};
 use crate::triangulation::Triangulation;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock, PoisonError};
 
 /// The α-filtration of a point set: build once, then ask for the shape at any α.
 ///
@@ -160,7 +160,11 @@ impl AlphaShape {
             return assemble(forest);
         }
         let r2 = crate::classification::finite_squared_radius(alpha);
-        let prepared = self.prepared.lock().ok().and_then(|p| p.clone());
+        let prepared = self
+            .prepared
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .clone();
         if let Some(forest) = prepared.filter(|f| f.answers(r2)) {
             return assemble(&forest);
         }
@@ -171,12 +175,14 @@ impl AlphaShape {
     }
 
     /// Makes the shapes at these α cheaper to ask for: a region forest for them alone
-    /// ([`RegionForest::at_squared_radii`], about the cost of one query's labelling, against
-    /// the whole filtration's forest at about ten), which [`Self::at`] then uses at exactly
-    /// these α — what a run that knows its α up front does. A later call replaces the set.
+    /// ([`RegionForest::at_squared_radii`], about three queries' labelling, against about
+    /// ten for the whole filtration's forest), which [`Self::at`] then uses at exactly these
+    /// α — what a run that knows its α up front does (it pays from a handful of α). A later
+    /// call replaces the set (none: no prepared forest); with the whole filtration's forest
+    /// built already, nothing is needed.
     ///
     /// ```
-    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// use alphashade_core::{alpha_shape::FOREST_AFTER_QUERIES, Alpha, AlphaShape, Mode};
     /// let points = alphashade_core::generate::annulus(3000, 0.5, 1.0, 2);
     /// let (plain, prepared) = (AlphaShape::new(&points).unwrap(), AlphaShape::new(&points).unwrap());
     /// let alphas: Vec<Alpha> = [0.03, 0.05, 0.1].iter().map(|&r| Alpha::radius(r).unwrap()).collect();
@@ -184,23 +190,32 @@ impl AlphaShape {
     /// for &alpha in &alphas {
     ///     assert_eq!(prepared.at(alpha, Mode::General), plain.at(alpha, Mode::General));
     /// }
+    /// // Asked again and again at those α: the same shapes, from that forest — the whole
+    /// // filtration's (12 bytes a triangle) is never built.
+    /// let held = prepared.heap_bytes();
+    /// for _ in 0..FOREST_AFTER_QUERIES {
+    ///     for &alpha in &alphas {
+    ///         assert_eq!(prepared.at(alpha, Mode::General), plain.at(alpha, Mode::General));
+    ///     }
+    /// }
+    /// assert_eq!(prepared.heap_bytes(), held);
     /// // Another α is answered too, by labelling its regions.
     /// let other = Alpha::radius(0.04).unwrap();
     /// assert_eq!(prepared.at(other, Mode::Regularized), plain.at(other, Mode::Regularized));
     /// ```
     pub fn prepare_regions(&self, alphas: &[Alpha]) {
-        let radii: Vec<f64> = alphas
-            .iter()
-            .map(|&a| crate::classification::finite_squared_radius(a))
-            .collect();
-        let forest = RegionForest::at_squared_radii(
-            &self.triangulation,
-            self.filtration.triangle_squared(),
-            &radii,
-        );
-        if let Ok(mut prepared) = self.prepared.lock() {
-            *prepared = Some(Arc::new(forest));
-        }
+        let forest = (!alphas.is_empty() && self.forest.get().is_none()).then(|| {
+            let radii: Vec<f64> = alphas
+                .iter()
+                .map(|&a| crate::classification::finite_squared_radius(a))
+                .collect();
+            Arc::new(RegionForest::at_squared_radii(
+                &self.triangulation,
+                self.filtration.triangle_squared(),
+                &radii,
+            ))
+        });
+        *self.prepared.lock().unwrap_or_else(PoisonError::into_inner) = forest;
     }
 
     /// The merge forest of the triangles (built on first use): what makes a query at a
@@ -216,6 +231,8 @@ impl AlphaShape {
     /// ```
     pub fn region_forest(&self) -> &RegionForest {
         self.forest.get_or_init(|| {
+            // It answers at every α: a prepared forest is of no more use.
+            *self.prepared.lock().unwrap_or_else(PoisonError::into_inner) = None;
             RegionForest::new(&self.triangulation, self.filtration.triangle_squared())
         })
     }
@@ -396,8 +413,8 @@ impl AlphaShape {
             + self
                 .prepared
                 .lock()
-                .ok()
-                .and_then(|p| p.as_ref().map(|f| f.heap_bytes()))
-                .unwrap_or(0)
+                .unwrap_or_else(PoisonError::into_inner)
+                .as_ref()
+                .map_or(0, |f| f.heap_bytes())
     }
 }

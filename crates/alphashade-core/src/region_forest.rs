@@ -9,10 +9,16 @@
 //! it was made. Values only grow while the forest is built, so they never decrease up a
 //! path to the root: the region of an interior triangle at α is the first node on its path
 //! whose link is above α² (or the root). Paths are at most log₂(triangles) links long.
+//!
+//! A forest for a few α known up front ([`RegionForest::at_squared_radii`]) is the same
+//! with coarser steps: the triangles enter a radius at a time (each at the first of those
+//! radii it is interior at), every link of a step keeps that step's radius, and it answers
+//! at exactly those radii.
 
 use crate::triangulation::{Triangulation, NONE};
 
-/// The merge forest of the triangles over the whole filtration (12 bytes a triangle).
+/// The merge forest of the triangles, over the whole filtration or for a few radii
+/// (12 bytes a triangle).
 ///
 /// ```
 /// use alphashade_core::{region_forest::RegionForest, AlphaShape};
@@ -28,7 +34,7 @@ use crate::triangulation::{Triangulation, NONE};
 pub struct RegionForest {
     parent: Vec<u32>,
     /// The squared radius at which a triangle's set was linked under its parent
-    /// (`+∞` for a root of the whole filtration).
+    /// (`+∞` for a root).
     link_squared: Vec<f64>,
     /// The squared radii it answers at, ascending (`None`: every one).
     radii: Option<Vec<f64>>,
@@ -82,9 +88,10 @@ impl RegionForest {
     /// [`crate::classification::finite_squared_radius`]; any order, repeats allowed, NaN
     /// ignored): the
     /// triangles enter a radius at a time, each at the first radius it is interior at, in
-    /// id order within one — no sort, and the merging walks memory in order, so it costs
-    /// about one labelling of the regions (the whole filtration's forest: a sort and a
-    /// walk in value order). What several α known up front share.
+    /// id order within one — no sort, and the merging walks memory in order: about three
+    /// labellings of the regions (at 1M points and 8 radii, 125–150 ms), the whole
+    /// filtration's forest about ten (a sort, then a walk in value order). What several α
+    /// known up front share.
     ///
     /// ```
     /// use alphashade_core::{region_forest::RegionForest, AlphaShape};
@@ -99,6 +106,7 @@ impl RegionForest {
     /// let inside: Vec<u32> = (0..t.triangles().len() as u32)
     ///     .filter(|&tri| f.triangle_squared()[tri as usize] <= 1e-4)
     ///     .collect();
+    /// assert!(!inside.is_empty());
     /// for &a in &inside {
     ///     for &b in &inside {
     ///         let same = |forest: &RegionForest| forest.find(a, 1e-4) == forest.find(b, 1e-4);
@@ -118,7 +126,7 @@ impl RegionForest {
         let mut radii: Vec<f64> = squared_radii
             .iter()
             .filter(|r2| !r2.is_nan())
-            .map(|r2| r2.min(f64::MAX))
+            .map(|r2| r2.min(f64::MAX) + 0.0) // −0 as 0: one radius, found by `answers`
             .collect();
         radii.sort_by(f64::total_cmp);
         radii.dedup();
@@ -127,14 +135,14 @@ impl RegionForest {
         let key = |tri: u32| {
             let value = triangle_squared[tri as usize];
             if value.is_nan() {
-                radii.len() as u64
+                radii.len() as u32
             } else {
-                radii.partition_point(|&r2| r2 < value) as u64
+                radii.partition_point(|&r2| r2 < value) as u32
             }
         };
-        let never = radii.len() as u64;
+        let never = radii.len() as u32;
         // A counting sort of the triangles by key, ids ascending within one.
-        let keys: Vec<u64> =
+        let keys: Vec<u32> =
             crate::parallel::map_indices(t.triangles().len(), |tri| key(tri as u32));
         let mut start = vec![0usize; radii.len() + 2];
         for &k in &keys {
@@ -154,16 +162,17 @@ impl RegionForest {
         Self::merge(
             t,
             &order,
-            |tri| keys[tri as usize],
+            |tri| u64::from(keys[tri as usize]),
             link,
             Some(radii.clone()),
         )
     }
 
-    /// The forest made by the triangles entering in `order` (ascending `(key, id)`; a
-    /// triangle of key `u64::MAX`, or left out of `order`, never enters), each united with
-    /// the neighbours that entered before it, the links keeping `link_value` of the
-    /// triangle entering.
+    /// The forest made by the triangles entering in `order`, each united with the
+    /// neighbours that entered before it, the links keeping `link_value` of the triangle
+    /// entering. `order` must be exactly the triangles in ascending `(key, id)` whose key is
+    /// below every left-out triangle's (a left-out triangle, or one of key `u64::MAX`, never
+    /// enters): "entered before" is decided from the keys.
     fn merge(
         t: &Triangulation,
         order: &[u32],
@@ -172,6 +181,9 @@ impl RegionForest {
         radii: Option<Vec<f64>>,
     ) -> Self {
         let n = t.triangles().len();
+        debug_assert!(order
+            .windows(2)
+            .all(|w| (key(w[0]), w[0]) < (key(w[1]), w[1])));
         let twins = t.half_edge_twins();
         let mut parent: Vec<u32> = (0..n as u32).collect();
         let mut link_squared = vec![f64::INFINITY; n];
@@ -236,7 +248,7 @@ impl RegionForest {
     /// Whether [`Self::find`] answers at squared radius `r2`: at any for the whole
     /// filtration's forest, at its own radii only for [`Self::at_squared_radii`]'.
     pub fn answers(&self, r2: f64) -> bool {
-        let r2 = r2.min(f64::MAX);
+        let r2 = r2.min(f64::MAX) + 0.0; // −0 is 0, as the radii were stored
         match &self.radii {
             None => true,
             Some(radii) => radii.binary_search_by(|x| x.total_cmp(&r2)).is_ok(),
@@ -245,7 +257,9 @@ impl RegionForest {
 
     /// The representative of the region of triangle `tri` at squared radius `r2` (`r2`
     /// above `f64::MAX` counts as `f64::MAX`, as in the classification, so triangles of
-    /// value `+∞` are never joined); `tri` must be interior at `r2` (its value ≤ `r2`). Two
+    /// value `+∞` are never joined); `tri` must be interior at `r2` (its value ≤ `r2`), and
+    /// the forest must answer at `r2` ([`Self::answers`]: a forest for a few radii gives
+    /// wrong regions between them). Two
     /// interior triangles are in one region at `r2` exactly when their representatives are
     /// equal.
     ///
@@ -329,7 +343,7 @@ mod tests {
             })
             .collect();
         let forest = RegionForest::new(&t, &values);
-        let radii = [-1.0, 0.0, 10.0, 50.0, 100.0, f64::MAX, f64::INFINITY];
+        let radii = [-1.0, -0.0, 0.0, 10.0, 50.0, 100.0, f64::MAX, f64::INFINITY];
         let coarse = RegionForest::at_squared_radii(&t, &values, &radii);
         for r2 in radii {
             check(&t, &values, &forest, r2.min(f64::MAX));

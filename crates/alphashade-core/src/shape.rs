@@ -148,6 +148,10 @@ impl Shape {
         forest: Option<&RegionForest>,
     ) -> Shape {
         let r2 = finite_squared_radius(alpha);
+        debug_assert!(
+            forest.is_none_or(|f| f.answers(r2)),
+            "a forest for other radii"
+        );
         let reps = t.vertex_input();
         let rep = |v: u32| reps[v as usize];
         let interior = |tri: usize| c.triangles[tri] == Class::Interior;
