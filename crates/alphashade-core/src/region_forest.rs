@@ -78,7 +78,11 @@ impl RegionForest {
                 bits | 1 << 63
             }
         };
-        let mut order: Vec<(u64, u32)> = (0..n as u32).map(|tri| (key(tri), tri)).collect();
+        // NaN triangles never enter: left out.
+        let mut order: Vec<(u64, u32)> = (0..n as u32)
+            .map(|tri| (key(tri), tri))
+            .filter(|&(k, _)| k != u64::MAX)
+            .collect();
         crate::parallel::sort_by_key(&mut order, |&k| k);
         let order: Vec<u32> = order.into_iter().map(|(_, tri)| tri).collect();
         Self::merge(t, &order, key, |tri| triangle_squared[tri as usize], None)
@@ -132,15 +136,15 @@ impl RegionForest {
         radii.dedup();
         // A triangle's key: the index of the first radius it is interior at (`value ≤ r²`,
         // as the classification has it; never for a value above them all, or NaN).
+        let never = radii.len() as u32;
         let key = |tri: u32| {
             let value = triangle_squared[tri as usize];
             if value.is_nan() {
-                radii.len() as u32
+                never
             } else {
                 radii.partition_point(|&r2| r2 < value) as u32
             }
         };
-        let never = radii.len() as u32;
         // A counting sort of the triangles by key, ids ascending within one.
         let keys: Vec<u32> =
             crate::parallel::map_indices(t.triangles().len(), |tri| key(tri as u32));
@@ -171,8 +175,8 @@ impl RegionForest {
     /// The forest made by the triangles entering in `order`, each united with the
     /// neighbours that entered before it, the links keeping `link_value` of the triangle
     /// entering. `order` must be exactly the triangles in ascending `(key, id)` whose key is
-    /// below every left-out triangle's (a left-out triangle, or one of key `u64::MAX`, never
-    /// enters): "entered before" is decided from the keys.
+    /// below every left-out triangle's (a left-out triangle never enters): "entered before"
+    /// is decided from the keys.
     fn merge(
         t: &Triangulation,
         order: &[u32],
@@ -215,9 +219,6 @@ impl RegionForest {
             met
         });
         for &tri in order {
-            if key(tri) == u64::MAX {
-                continue; // NaN: never enters
-            }
             let mut root = tri; // a triangle entering is a set of its own
             for other in meets[tri as usize] {
                 if other == NONE {

@@ -316,15 +316,8 @@ impl<'w, W: Write + ?Sized> JsonObject<'w, W> {
     /// assert_eq!(a, b);
     /// ```
     pub fn array<T: Serialize + Sync>(&mut self, name: &str, items: &[T]) -> std::io::Result<()> {
-        self.blocks(name, items, |block| {
-            let mut text = Vec::with_capacity(block.len() * 32);
-            for (i, item) in block.iter().enumerate() {
-                if i > 0 {
-                    text.push(b',');
-                }
-                serde_json::to_writer(&mut text, item)?;
-            }
-            Ok(text)
+        self.blocks(name, items, |text, item| {
+            serde_json::to_writer(text, item).map_err(std::io::Error::from)
         })
     }
 
@@ -343,30 +336,32 @@ impl<'w, W: Write + ?Sized> JsonObject<'w, W> {
         name: &str,
         items: &[[u32; N]],
     ) -> std::io::Result<()> {
-        self.blocks(name, items, |block| {
-            let mut text = Vec::with_capacity(block.len() * (N * 8 + 3));
-            for (i, item) in block.iter().enumerate() {
-                if i > 0 {
-                    text.push(b',');
-                }
-                push_index_tuple(&mut text, item);
-            }
-            Ok(text)
+        self.blocks(name, items, |text, item| {
+            push_index_tuple(text, item);
+            Ok(())
         })
     }
 
-    /// A list field, its items formatted a block at a time by `block_text` (the items
-    /// comma-separated), the blocks side by side (with the `parallel` feature) and written
-    /// in order, commas between them.
+    /// A list field, its items formatted by `format`, comma-separated, in blocks side by
+    /// side (with the `parallel` feature) and written in order ([`write_in_blocks`]).
     fn blocks<T: Sync>(
         &mut self,
         name: &str,
         items: &[T],
-        block_text: impl Fn(&[T]) -> std::io::Result<Vec<u8>> + Sync + Send,
+        format: impl Fn(&mut Vec<u8>, &T) -> std::io::Result<()> + Sync + Send,
     ) -> std::io::Result<()> {
         self.key(name)?;
         self.out.write_all(b"[")?;
-        write_in_blocks(&mut *self.out, items, b",", block_text)?;
+        write_in_blocks(&mut *self.out, items, b",", |block| {
+            let mut text = Vec::with_capacity(block.len() * 32);
+            for (i, item) in block.iter().enumerate() {
+                if i > 0 {
+                    text.push(b',');
+                }
+                format(&mut text, item)?;
+            }
+            Ok(text)
+        })?;
         self.out.write_all(b"]")
     }
 
