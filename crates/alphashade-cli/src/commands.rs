@@ -98,14 +98,14 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
             write_betti_curve(&curve, w)
         });
     }
-    let values = f.spectrum(args.mode);
     let adapter = family.adapter();
     // The CLI.md document, field by field: millions of values and pairs, formatted on
-    // every core, no intermediate JSON tree. The values go out while the persistence
-    // sweeps run (they leave a core idle part of the time).
+    // every core, no intermediate JSON tree. The values are found and go out while the
+    // persistence sweeps run (they leave a core idle part of the time).
     emit(&args.output, &args.input.input, |w| {
         std::thread::scope(|scope| {
             let sweeps = scope.spawn(|| topology::persistence_and_optimal(t, f));
+            let values = f.spectrum(args.mode);
             let mut json = JsonObject::new(&mut *w)?;
             json.field("mode", args.mode.name())?;
             json.field("backend", family.backend())?;

@@ -74,8 +74,13 @@ impl Filtration {
         let triangle_values = triangle_values(t);
         let refined_triangles = triangle_values.iter().filter(|v| v.1).count();
         let triangle_squared: Vec<f64> = triangle_values.into_iter().map(|v| v.0).collect();
-        let edge_squared = edge_values(t, &triangle_squared);
-        Self::from_values(t, triangle_squared, edge_squared, refined_triangles)
+        // The vertex intervals (one pass, in order) beside the edges' values (split over
+        // the threads): both read only the triangles' values.
+        let (edge_squared, intervals) = crate::parallel::join(
+            || edge_values(t, &triangle_squared),
+            || vertex_intervals(t, &triangle_squared),
+        );
+        Self::with_intervals(triangle_squared, edge_squared, intervals, refined_triangles)
     }
 
     /// A filtration from values computed elsewhere (the GPU `thresholds` kernel): the vertex
@@ -98,7 +103,16 @@ impl Filtration {
         edge_squared: Vec<f64>,
         refined_triangles: usize,
     ) -> Self {
-        let (first, last) = vertex_intervals(t, &triangle_squared);
+        let intervals = vertex_intervals(t, &triangle_squared);
+        Self::with_intervals(triangle_squared, edge_squared, intervals, refined_triangles)
+    }
+
+    fn with_intervals(
+        triangle_squared: Vec<f64>,
+        edge_squared: Vec<f64>,
+        (first, last): (Vec<f64>, Vec<f64>),
+        refined_triangles: usize,
+    ) -> Self {
         Filtration {
             triangle_squared,
             edge_squared,
@@ -191,34 +205,20 @@ impl Filtration {
     /// ```
     pub fn order(&self) -> &[(f64, Simplex)] {
         self.order.get_or_init(|| {
-            let mut order: Vec<(f64, Simplex)> =
-                Vec::with_capacity(self.edge_squared.len() + self.triangle_squared.len());
-            order.extend(
-                self.edge_squared
-                    .iter()
-                    .enumerate()
-                    .map(|(e, &v)| (v, Simplex::Edge(e as u32))),
-            );
-            order.extend(
-                self.triangle_squared
-                    .iter()
-                    .enumerate()
-                    .map(|(t, &v)| (v, Simplex::Triangle(t as u32))),
-            );
+            let edges = self.edge_squared.len();
+            let mut order =
+                crate::parallel::map_indices(edges + self.triangle_squared.len(), |i| {
+                    match i.checked_sub(edges) {
+                        None => (self.edge_squared[i], Simplex::Edge(i as u32)),
+                        Some(t) => (self.triangle_squared[t], Simplex::Triangle(t as u32)),
+                    }
+                });
             // Values are non-negative: their bit patterns sort like the numbers. Sorted by
-            // value alone (one integer compare), then the rare runs of equal values by
-            // simplex.
+            // value alone (one integer compare), then the rare runs of equal values (found
+            // side by side) by simplex.
             crate::parallel::sort_by_key(&mut order, |&(v, _)| v.to_bits());
-            let mut begin = 0;
-            while begin < order.len() {
-                let mut end = begin + 1;
-                while end < order.len() && order[end].0 == order[begin].0 {
-                    end += 1;
-                }
-                if end - begin > 1 {
-                    order[begin..end].sort_unstable_by_key(|&(_, s)| s);
-                }
-                begin = end;
+            for run in equal_runs(&order) {
+                order[run].sort_unstable_by_key(|&(_, s)| s);
             }
             order
         })
@@ -321,6 +321,31 @@ impl Filtration {
             * 8
             + self.order.get().map_or(0, |o| o.capacity() * 16)
     }
+}
+
+/// The runs of two or more equal values in the sorted `order`, as index ranges: looked for
+/// in pieces side by side, each run by the piece it starts in.
+fn equal_runs(order: &[(f64, Simplex)]) -> Vec<std::ops::Range<usize>> {
+    const PIECE: usize = 1 << 16;
+    let same = |i: usize| order[i].0 == order[i - 1].0;
+    crate::parallel::map_indices(order.len().div_ceil(PIECE), |p| {
+        let mut runs = Vec::new();
+        let mut i = (p * PIECE).max(1);
+        let end = order.len().min((p + 1) * PIECE);
+        while i < end {
+            if same(i) && (i == 1 || !same(i - 1)) {
+                let begin = i - 1;
+                while i < order.len() && same(i) {
+                    i += 1;
+                }
+                runs.push(begin..i);
+            } else {
+                i += 1;
+            }
+        }
+        runs
+    })
+    .concat()
 }
 
 /// The squared circumradius of triangle `tri`, and whether it needed the exact determinant.
@@ -487,5 +512,41 @@ mod tests {
             .unwrap();
         assert_eq!(f.edge_squared()[e], f.triangle_squared()[0]);
         assert!(f.edge_squared()[e] > 1.0);
+    }
+
+    /// The runs of equal values are found whole wherever the pieces cut them: at the start,
+    /// across one and several piece borders, at the end; against a plain scan.
+    #[test]
+    fn equal_runs_across_piece_borders() {
+        let piece = 1 << 16;
+        let mut values: Vec<f64> = (0..3 * piece + 10).map(|i| i as f64).collect();
+        let mut tie = |range: std::ops::Range<usize>| {
+            let v = values[range.start];
+            values[range].iter_mut().for_each(|x| *x = v);
+        };
+        tie(0..3);
+        tie(piece - 2..2 * piece + 5); // over one border, a whole piece and another border
+        tie(2 * piece + 9..2 * piece + 11);
+        tie(3 * piece - 1..3 * piece + 1);
+        tie(3 * piece + 7..3 * piece + 10);
+        let order: Vec<(f64, Simplex)> = values
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| (v, Simplex::Edge(i as u32)))
+            .collect();
+        let mut expected = Vec::new();
+        let mut begin = 0;
+        while begin < order.len() {
+            let mut end = begin + 1;
+            while end < order.len() && order[end].0 == order[begin].0 {
+                end += 1;
+            }
+            if end - begin > 1 {
+                expected.push(begin..end);
+            }
+            begin = end;
+        }
+        assert_eq!(expected.len(), 5);
+        assert_eq!(equal_runs(&order), expected);
     }
 }

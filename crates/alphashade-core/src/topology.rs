@@ -290,41 +290,37 @@ fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<Per
     out
 }
 
-/// The dual union-find of [`holes`]: a set's parent, size and eldest member (with its
-/// value) side by side in one node, so a union touches one cache line per root — the sweep
-/// visits triangles in value order, which is random in memory, and separate arrays cost
-/// four misses where one will do.
-struct DualSets {
-    nodes: Vec<DualNode>,
+/// The dual union-find of [`holes`]: each set's root is its eldest member (largest value,
+/// then id; the outer face is the eldest of all), so a node is just its parent — four
+/// bytes, where a size and an eldest beside it made the random walks of the sweep touch
+/// six times the memory. (Linking by age instead of size still keeps the finds short with
+/// path halving: O(log n) amortized at worst.)
+struct DualSets<'a> {
+    parent: Vec<u32>,
+    top: &'a [f64],
 }
 
-#[derive(Clone, Copy)]
-struct DualNode {
-    parent: u32,
-    size: u32,
-    /// The eldest member of the set (valid at a root) and its value.
-    eldest: u32,
-    eldest_top: f64,
-}
-
-impl DualSets {
+impl<'a> DualSets<'a> {
     /// One set per triangle (valued `top`) and one for the outer face (+∞).
-    fn new(top: &[f64]) -> Self {
-        let node = |i: usize, value: f64| DualNode {
-            parent: i as u32,
-            size: 1,
-            eldest: i as u32,
-            eldest_top: value,
-        };
-        let mut nodes: Vec<DualNode> = top.iter().enumerate().map(|(i, &v)| node(i, v)).collect();
-        nodes.push(node(top.len(), f64::INFINITY));
-        DualSets { nodes }
+    fn new(top: &'a [f64]) -> Self {
+        DualSets {
+            parent: (0..=top.len() as u32).collect(),
+            top,
+        }
+    }
+
+    /// `(value, id)` of node `x`: the outer face (the last node) is +∞.
+    fn age(&self, x: u32) -> (f64, u32) {
+        (
+            self.top.get(x as usize).copied().unwrap_or(f64::INFINITY),
+            x,
+        )
     }
 
     fn find(&mut self, mut x: u32) -> u32 {
-        while self.nodes[x as usize].parent != x {
-            let grand = self.nodes[self.nodes[x as usize].parent as usize].parent;
-            self.nodes[x as usize].parent = grand;
+        while self.parent[x as usize] != x {
+            let grand = self.parent[self.parent[x as usize] as usize];
+            self.parent[x as usize] = grand;
             x = grand;
         }
         x
@@ -337,23 +333,10 @@ impl DualSets {
         if ra == rb {
             return None;
         }
-        let (na, nb) = (self.nodes[ra as usize], self.nodes[rb as usize]);
-        let (elder, younger) = if (na.eldest_top, na.eldest) >= (nb.eldest_top, nb.eldest) {
-            (na, nb)
-        } else {
-            (nb, na)
-        };
-        let (root, child) = if na.size >= nb.size {
-            (ra, rb)
-        } else {
-            (rb, ra)
-        };
-        self.nodes[child as usize].parent = root;
-        let r = &mut self.nodes[root as usize];
-        r.size = na.size + nb.size;
-        r.eldest = elder.eldest;
-        r.eldest_top = elder.eldest_top;
-        Some(younger.eldest_top)
+        let (aa, ab) = (self.age(ra), self.age(rb));
+        let (elder, younger) = if aa >= ab { (aa, ab) } else { (ab, aa) };
+        self.parent[younger.1 as usize] = elder.1;
+        Some(younger.0)
     }
 }
 

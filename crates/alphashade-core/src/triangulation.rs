@@ -247,8 +247,8 @@ impl Triangulation {
     }
 
     /// The flattened triangulation in its canonical order (see [`Self::canonical_order`]),
-    /// edges and adjacency from the triangles alone: half-edge `a → b` of a triangle is
-    /// matched with `b → a` among `b`'s outgoing half-edges.
+    /// edges and adjacency from the triangles alone (each edge found under its smaller end,
+    /// see below).
     ///
     /// Vertices are renumbered first, along a Hilbert curve, and the triangles sorted, so
     /// that every pass from here on — this one, the filtration, classification, regions,
@@ -270,58 +270,71 @@ impl Triangulation {
         let n = vertices.len();
         let corner = |h: usize| triangles[h / 3][h % 3];
         let next = |h: usize| triangles[h / 3][(h % 3 + 1) % 3];
-        // Outgoing half-edges grouped by their start (a counting sort).
+        // Every half-edge grouped under its edge's smaller end (a counting sort), as
+        // `(larger end, half-edge)`: each vertex's group, sorted, lists its edges to larger
+        // ends in the canonical order, each with its one or two half-edges — so the edges
+        // come out numbered canonically, with no search for twins and no later sort.
+        let owner = |h: usize| corner(h).min(next(h));
         let mut start = vec![0u32; n + 1];
-        for tri in &triangles {
-            for &v in tri {
-                start[v as usize + 1] += 1;
-            }
+        for h in 0..3 * triangles.len() {
+            start[owner(h) as usize + 1] += 1;
         }
         for v in 0..n {
             start[v + 1] += start[v];
         }
-        let mut cursor = start.clone();
-        // (end, half-edge) of each outgoing half-edge: the twin search reads only these.
-        let mut outgoing = vec![[0u32; 2]; 3 * triangles.len()];
-        for h in 0..outgoing.len() {
-            let from = corner(h) as usize;
-            outgoing[cursor[from] as usize] = [next(h), h as u32];
-            cursor[from] += 1;
+        let mut owned = vec![0u64; 3 * triangles.len()];
+        {
+            let mut cursor = start.clone();
+            for h in 0..owned.len() {
+                let slot = &mut cursor[owner(h) as usize];
+                owned[*slot as usize] = (u64::from(corner(h).max(next(h))) << 32) | h as u64;
+                *slot += 1;
+            }
         }
-        drop(cursor);
-        let twin = |h: usize| -> u32 {
-            let (from, to) = (corner(h), next(h) as usize);
-            outgoing[start[to] as usize..start[to + 1] as usize]
-                .iter()
-                .find(|o| o[0] == from)
-                .map_or(NONE, |o| o[1])
-        };
-        let twins: Vec<u32> = parallel::map_indices(3 * triangles.len(), twin);
-        drop(outgoing);
-        drop(start);
-
-        // One edge per hull half-edge and per inner pair, in half-edge order (close to the
-        // canonical order already): a hull edge runs along its triangle, an inner one from
-        // its smaller end.
         let mut triangle_edges = vec![[NONE; 3]; triangles.len()];
+        let mut twins = vec![NONE; 3 * triangles.len()];
         let mut edges = Vec::with_capacity(n + triangles.len());
         let mut edge_triangles = Vec::with_capacity(n + triangles.len());
-        for (h, &o) in twins.iter().enumerate() {
-            let (a, b) = (corner(h), next(h));
-            if o != NONE && a > b {
-                continue; // stored by its twin, from the smaller end
-            }
-            let e = edges.len() as u32;
-            edges.push([a, b]);
-            triangle_edges[h / 3][h % 3] = e;
-            if o != NONE {
-                edge_triangles.push([(h / 3) as u32, o / 3]);
-                triangle_edges[o as usize / 3][o as usize % 3] = e;
-            } else {
-                edge_triangles.push([(h / 3) as u32, NONE]);
+        for a in 0..n {
+            let group = &mut owned[start[a] as usize..start[a + 1] as usize];
+            group.sort_unstable();
+            let mut i = 0;
+            while i < group.len() {
+                let h = (group[i] & 0xffff_ffff) as usize;
+                let e = edges.len() as u32;
+                triangle_edges[h / 3][h % 3] = e;
+                let paired = group.get(i + 1).is_some_and(|&g| g >> 32 == group[i] >> 32);
+                if paired {
+                    // An inner edge, from its smaller end: the triangle of `a → b` first.
+                    let o = (group[i + 1] & 0xffff_ffff) as usize;
+                    triangle_edges[o / 3][o % 3] = e;
+                    (twins[h], twins[o]) = (o as u32, h as u32);
+                    let (left, right) = if corner(h) == a as u32 {
+                        (h, o)
+                    } else {
+                        (o, h)
+                    };
+                    edges.push([corner(left), next(left)]);
+                    edge_triangles.push([(left / 3) as u32, (right / 3) as u32]);
+                    i += 2;
+                } else {
+                    // A hull edge, along its triangle.
+                    edges.push([corner(h), next(h)]);
+                    edge_triangles.push([(h / 3) as u32, NONE]);
+                    i += 1;
+                }
             }
         }
-        let mut t = Triangulation {
+        drop(owned);
+        drop(start);
+        debug_assert!(
+            edges.windows(2).all(|w| {
+                let key = |[a, b]: [u32; 2]| (a.min(b), a.max(b));
+                key(w[0]) < key(w[1])
+            }),
+            "edges in the canonical order"
+        );
+        Triangulation {
             vertices,
             vertex_input,
             triangles,
@@ -334,9 +347,7 @@ impl Triangulation {
             twins: twins.into(),
             input_triangles: Default::default(),
             triangle_areas: Default::default(),
-        };
-        t.order_edges();
-        t
+        }
     }
 
     /// Makes the triangulation unique where the Delaunay condition alone leaves a choice
