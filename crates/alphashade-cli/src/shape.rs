@@ -6,12 +6,14 @@
 use std::collections::HashSet;
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
+use std::sync::{mpsc, Mutex};
 use std::time::{Duration, Instant};
 
 use alphashade::area_filter::AreaFilter;
 use alphashade::io::read::{read_points_file, InputFormat};
-use alphashade::io::write::{write_file_atomically, write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::write::{
+    stage_file, write_file_atomically, write_shape, OutputFormat, ShapeDocument, StagedFile,
+};
 use alphashade::{topology, Alpha, MeshOptions, Mode};
 use clap::{ArgGroup, Args};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -356,6 +358,46 @@ struct Batch<'a> {
     inputs: Vec<PathBuf>,
     written: Mutex<HashSet<PathBuf>>,
     progress: ProgressBar,
+    /// Where the outputs of a directory go to be committed (see [`Finisher`]).
+    finisher: mpsc::SyncSender<StagedFile>,
+}
+
+/// Commits the staged outputs of a batch — each one's fsync, then its rename over an
+/// earlier run's file — on a thread of its own, so the threads making shapes never wait
+/// on the disk (at 1M points an output's fsync waits ~20 ms, and the rename frees the old
+/// file's blocks). [`Finisher::failures`] waits for the last one and names those that
+/// failed. At most [`Finisher::BEHIND`] outputs wait (each holds an open file); a shape
+/// finished beyond that waits for room.
+struct Finisher {
+    thread: std::thread::JoinHandle<Vec<(PathBuf, alphashade::Error)>>,
+}
+
+impl Finisher {
+    const BEHIND: usize = 32;
+
+    fn start() -> (Finisher, mpsc::SyncSender<StagedFile>) {
+        let (sender, staged) = mpsc::sync_channel::<StagedFile>(Self::BEHIND);
+        let thread = std::thread::spawn(move || {
+            staged
+                .into_iter()
+                .filter_map(|file| {
+                    let path = file.path().to_path_buf();
+                    file.commit().err().map(|e| (path, e))
+                })
+                .collect()
+        });
+        (Finisher { thread }, sender)
+    }
+
+    /// Once every sender is gone: the outputs that could not be committed.
+    fn failures(self) -> Vec<(PathBuf, alphashade::Error)> {
+        self.thread.join().unwrap_or_else(|_| {
+            vec![(
+                PathBuf::new(),
+                alphashade::Error::Usage("the thread committing the outputs failed".into()),
+            )]
+        })
+    }
 }
 
 impl Batch<'_> {
@@ -506,7 +548,12 @@ impl Batch<'_> {
                         path.display()
                     )));
                 }
-                write_file_atomically(&path, &self.inputs, |w| write_shape(&doc, self.format, w))?;
+                let staged =
+                    stage_file(&path, &self.inputs, |w| write_shape(&doc, self.format, w))?;
+                // Committed by the finisher; a failure there is put on this run at the end.
+                if let Err(mpsc::SendError(staged)) = self.finisher.send(staged) {
+                    staged.commit()?;
+                }
                 run.output = Some(path.display().to_string());
             }
         }
@@ -574,6 +621,7 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
         }
     }
     let engine = Engine::new(args.backend, args.quiet)?;
+    let (finisher, sender) = Finisher::start();
     let batch = Batch {
         args: &args,
         engine,
@@ -585,6 +633,7 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
         written: Mutex::new(HashSet::new()),
         progress: progress_bar(units as u64, args.quiet),
         inputs,
+        finisher: sender,
     };
     let runs: Vec<Run> = if args.jobs == 1 || batch.inputs.len() == 1 {
         batch
@@ -609,9 +658,39 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
         .flatten()
         .collect()
     };
-    batch.progress.finish_and_clear();
+    let Batch {
+        progress,
+        inputs,
+        finisher: sender,
+        ..
+    } = batch;
+    drop(sender);
+    let mut runs = runs;
+    for (path, error) in finisher.failures() {
+        let shown = path.display().to_string();
+        let failure = Failure::from(error);
+        match runs
+            .iter_mut()
+            .find(|r| r.output.as_deref() == Some(shown.as_str()))
+        {
+            Some(run) => {
+                run.error = Some(failure.message().to_string());
+                run.failure = Some(failure);
+                run.output = None;
+            }
+            None => runs.push(Run {
+                input: shown,
+                mode: args.mode.name(),
+                error: Some(failure.message().to_string()),
+                failure: Some(failure),
+                ..Default::default()
+            }),
+        }
+    }
+    progress.finish_and_clear();
+    let batch_inputs = inputs;
     if let Some(summary) = &args.summary {
-        write_summary(summary, &runs, &batch.inputs)?;
+        write_summary(summary, &runs, &batch_inputs)?;
     }
     let failed: Vec<&Run> = runs.iter().filter(|r| r.failure.is_some()).collect();
     if units == 1 && runs.len() == 1 {
@@ -722,6 +801,30 @@ mod tests {
             render_name("{stem}_r{radius}_{index}.{ext}", "pts", a, 3, "svg"),
             "pts_r0.25_3.svg"
         );
+    }
+
+    /// The finisher commits what it is sent, and names what it could not commit (here: the
+    /// directory is gone by then, so the rename fails) without losing the others.
+    #[test]
+    fn finisher_commits_and_names_failures() {
+        let root = std::env::temp_dir().join(format!("alphashade-finisher-{}", std::process::id()));
+        let (kept, gone) = (root.join("kept"), root.join("gone"));
+        std::fs::create_dir_all(&kept).unwrap();
+        std::fs::create_dir_all(&gone).unwrap();
+        let (finisher, sender) = Finisher::start();
+        let lost = stage_file(&gone.join("b.json"), &[], |w| w.write_all(b"b")).unwrap();
+        std::fs::remove_dir_all(&gone).unwrap();
+        sender.send(lost).unwrap();
+        let fine = stage_file(&kept.join("a.json"), &[], |w| w.write_all(b"a")).unwrap();
+        sender.send(fine).unwrap();
+        drop(sender);
+        let failures = finisher.failures();
+        assert_eq!(failures.len(), 1);
+        assert_eq!(failures[0].0, gone.join("b.json"));
+        assert!(failures[0].1.to_string().contains("b.json"));
+        assert_eq!(std::fs::read_to_string(kept.join("a.json")).unwrap(), "a");
+        assert_eq!(std::fs::read_dir(&kept).unwrap().count(), 1); // no temporary file left
+        std::fs::remove_dir_all(&root).unwrap();
     }
 
     #[test]

@@ -255,10 +255,29 @@ pub fn polygons_by_region(
     // two chunks may still trace one ring at the same time, so each ring is keyed by its
     // smallest half-edge and kept once. Which chunk traces a ring changes nothing: rings
     // come out in their canonical form.
-    use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
+    use std::sync::atomic::{AtomicU32, AtomicU64, Ordering::Relaxed};
     let visited: Vec<AtomicU64> = (0..(3 * t.triangles().len()).div_ceil(64))
         .map(|_| AtomicU64::new(0))
         .collect();
+    // The boundary half-edge leaving each vertex, or PINCH where several do: at a vertex
+    // with one, it is the only way on, and one load replaces the turn through the
+    // complement (two dependent loads a triangle).
+    const PINCH: u32 = NONE - 1;
+    let leaving: Vec<AtomicU32> = (0..t.unique_points())
+        .map(|_| AtomicU32::new(NONE))
+        .collect();
+    crate::parallel::map_chunks(boundary, 1 << 14, |chunk| {
+        for &h in chunk {
+            let v = &leaving[he.tail(h) as usize];
+            if v.compare_exchange(NONE, h, Relaxed, Relaxed).is_err() {
+                v.store(PINCH, Relaxed);
+            }
+        }
+    });
+    let successor = |h: u32| match leaving[he.head(h) as usize].load(Relaxed) {
+        PINCH => next_boundary(h),
+        next => next,
+    };
     let seen = |h: u32| (visited[(h / 64) as usize].load(Relaxed) >> (h % 64)) & 1 == 1;
     let mark = |h: u32| {
         visited[(h / 64) as usize].fetch_or(1 << (h % 64), Relaxed);
@@ -292,7 +311,7 @@ pub fn polygons_by_region(
                 } else if v == corner[0] && clockwise_of(v, he.head(h), corner[1]) {
                     corner[1] = he.head(h); // a ring through one vertex twice
                 }
-                h = next_boundary(h);
+                h = successor(h);
                 if h == h0 {
                     break;
                 }
@@ -323,7 +342,12 @@ pub fn polygons_by_region(
         rings_of[ring.region as usize].push(ring);
     }
 
-    let assemble = |(region, rings): (usize, Vec<Ring>)| -> (Polygon, u32) {
+    let assemble = |(region, mut rings): (usize, Vec<Ring>)| -> (Polygon, u32) {
+        if rings.len() == 1 {
+            let exterior = rings.pop().map(|r| r.indices).unwrap_or_default();
+            let holes = Vec::new();
+            return (Polygon { exterior, holes }, region as u32);
+        }
         let outer = exterior_ring(t, &rings);
         let mut holes: Vec<Vec<u32>> = rings.into_iter().map(|r| r.indices).collect();
         let exterior = holes.swap_remove(outer);
