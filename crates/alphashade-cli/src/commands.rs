@@ -110,19 +110,11 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
             json.field("mode", args.mode.name())?;
             json.field("backend", family.backend())?;
             json.field("adapter", &adapter.as_deref())?;
-            json.array("values", &values)?;
+            json.numbers("values", &values)?;
             let (pairs, optimal) = sweeps
                 .join()
                 .map_err(|_| std::io::Error::other("the persistence sweep failed"))?;
-            let persistence: Vec<PairDocument> = pairs
-                .iter()
-                .map(|p| PairDocument {
-                    dim: p.dimension,
-                    birth: p.birth,
-                    death: p.death,
-                })
-                .collect();
-            json.array("persistence", &persistence)?;
+            json.persistence("persistence", &pairs)?;
             json.field(
                 "optimal",
                 &OptimalDocument {
@@ -134,13 +126,6 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
             w.write_all(b"\n")
         })
     })
-}
-
-#[derive(serde::Serialize)]
-struct PairDocument {
-    dim: usize,
-    birth: f64,
-    death: Option<f64>,
 }
 
 #[derive(serde::Serialize)]

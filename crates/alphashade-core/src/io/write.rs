@@ -11,6 +11,7 @@ use crate::classification::Mode;
 use crate::error::{Error, Result};
 use crate::polygons::Polygon;
 use crate::shape::Shape;
+use crate::topology::PersistencePair;
 use crate::triangulation::Triangulation;
 
 use super::picture::{hex, View, FILL, OUTLINE, POINT, SINGULAR};
@@ -318,6 +319,69 @@ impl<'w, W: Write + ?Sized> JsonObject<'w, W> {
     pub fn array<T: Serialize + Sync>(&mut self, name: &str, items: &[T]) -> std::io::Result<()> {
         self.blocks(name, items, |text, item| {
             serde_json::to_writer(text, item).map_err(std::io::Error::from)
+        })
+    }
+
+    /// [`JsonObject::array`] for numbers, each written as serde_json writes it (zmij's
+    /// shortest digits, `null` when not finite) without a serializer a number: the same
+    /// bytes.
+    ///
+    /// ```
+    /// let values: Vec<f64> = [0.0, -0.0, 1.5, 1e-300, f64::MAX, f64::NAN, f64::INFINITY]
+    ///     .into_iter()
+    ///     .cycle()
+    ///     .take(50_000)
+    ///     .enumerate()
+    ///     .map(|(i, v)| v / (1 + i % 7) as f64)
+    ///     .collect();
+    /// let (mut a, mut b) = (Vec::new(), Vec::new());
+    /// alphashade_core::io::write::JsonObject::new(&mut a).unwrap().numbers("v", &values).unwrap();
+    /// alphashade_core::io::write::JsonObject::new(&mut b).unwrap().field("v", &values).unwrap();
+    /// assert_eq!(a, b);
+    /// ```
+    pub fn numbers(&mut self, name: &str, values: &[f64]) -> std::io::Result<()> {
+        self.blocks(name, values, |text, &v| {
+            push_number(text, v);
+            Ok(())
+        })
+    }
+
+    /// The persistence pairs as CLI.md has them, `{"dim":…,"birth":…,"death":…}` (`death`
+    /// `null` when infinite), written directly: the same bytes as serde_json's.
+    ///
+    /// ```
+    /// use alphashade_core::{io::write::JsonObject, PersistencePair};
+    /// let pairs: Vec<PersistencePair> = (0..30_000)
+    ///     .map(|i| PersistencePair {
+    ///         dimension: i % 2,
+    ///         birth: i as f64 / 3.0,
+    ///         death: (i % 5 != 0).then(|| i as f64 / 2.0),
+    ///     })
+    ///     .collect();
+    /// #[derive(serde::Serialize)]
+    /// struct Pair { dim: usize, birth: f64, death: Option<f64> }
+    /// let documents: Vec<Pair> = pairs
+    ///     .iter()
+    ///     .map(|p| Pair { dim: p.dimension, birth: p.birth, death: p.death })
+    ///     .collect();
+    /// let (mut a, mut b) = (Vec::new(), Vec::new());
+    /// JsonObject::new(&mut a).unwrap().persistence("p", &pairs).unwrap();
+    /// JsonObject::new(&mut b).unwrap().field("p", &documents).unwrap();
+    /// assert_eq!(a, b);
+    /// ```
+    pub fn persistence(&mut self, name: &str, pairs: &[PersistencePair]) -> std::io::Result<()> {
+        self.blocks(name, pairs, |text, p| {
+            text.extend_from_slice(b"{\"dim\":");
+            text.extend_from_slice(itoa::Buffer::new().format(p.dimension).as_bytes());
+            text.extend_from_slice(b",\"birth\":");
+            push_number(text, p.birth);
+            text.extend_from_slice(b",\"death\":");
+            match p.death {
+                Some(death) => push_number(text, death),
+                None => text.extend_from_slice(b"null"),
+            }
+            text.push(b'}');
+            Ok(())
         })
     }
 
@@ -664,6 +728,17 @@ fn write_in_blocks<T: Sync, W: Write + ?Sized>(
         }
     }
     Ok(())
+}
+
+/// `v` appended to `text` as serde_json writes an `f64`: zmij's shortest digits, or `null`
+/// when it is not finite.
+#[inline]
+fn push_number(text: &mut Vec<u8>, v: f64) {
+    if v.is_finite() {
+        text.extend_from_slice(zmij::Buffer::new().format_finite(v).as_bytes());
+    } else {
+        text.extend_from_slice(b"null");
+    }
 }
 
 /// `[a,b,c]` appended to `text`: the digits written in place, two at a time, into room
