@@ -330,6 +330,8 @@ struct Run {
     read_ms: Option<f64>,
     build_ms: Option<f64>,
     shape_ms: Option<f64>,
+    /// Formatting and writing the output; a directory's outputs are made durable and
+    /// renamed into place after that, by the finisher.
     write_ms: Option<f64>,
     error: Option<String>,
     #[serde(skip)]
@@ -363,13 +365,14 @@ struct Batch<'a> {
 }
 
 /// Commits the staged outputs of a batch — each one's fsync, then its rename over an
-/// earlier run's file — on a thread of its own, so the threads making shapes never wait
-/// on the disk (at 1M points an output's fsync waits ~20 ms, and the rename frees the old
-/// file's blocks). [`Finisher::failures`] waits for the last one and names those that
-/// failed. At most [`Finisher::BEHIND`] outputs wait (each holds an open file); a shape
-/// finished beyond that waits for room.
+/// earlier run's file — on a thread of its own, so the threads making shapes do not wait
+/// for each output to reach the disk (at 1M points an output's fsync waits ~20 ms, and the
+/// rename frees the old file's blocks). [`Finisher::failures`] waits for the last one and
+/// names those that failed. At most [`Finisher::BEHIND`] outputs wait (each holds an open
+/// file); a shape finished beyond that waits for room. Dropped without `failures` (a
+/// panic unwinding), it still waits for the outputs sent, so none is left half-done.
 struct Finisher {
-    thread: std::thread::JoinHandle<Vec<(PathBuf, alphashade::Error)>>,
+    thread: Option<std::thread::JoinHandle<Vec<(PathBuf, alphashade::Error)>>>,
 }
 
 impl Finisher {
@@ -386,17 +389,26 @@ impl Finisher {
                 })
                 .collect()
         });
+        let thread = Some(thread);
         (Finisher { thread }, sender)
     }
 
     /// Once every sender is gone: the outputs that could not be committed.
-    fn failures(self) -> Vec<(PathBuf, alphashade::Error)> {
-        self.thread.join().unwrap_or_else(|_| {
-            vec![(
-                PathBuf::new(),
-                alphashade::Error::Usage("the thread committing the outputs failed".into()),
-            )]
-        })
+    fn failures(mut self) -> Result<Vec<(PathBuf, alphashade::Error)>, Failure> {
+        match self.thread.take().map(|t| t.join()) {
+            Some(Ok(failures)) => Ok(failures),
+            _ => Err(Failure::Internal(
+                "the thread committing the outputs failed".into(),
+            )),
+        }
+    }
+}
+
+impl Drop for Finisher {
+    fn drop(&mut self) {
+        if let Some(thread) = self.thread.take() {
+            let _ = thread.join();
+        }
     }
 }
 
@@ -666,7 +678,7 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
     } = batch;
     drop(sender);
     let mut runs = runs;
-    for (path, error) in finisher.failures() {
+    for (path, error) in finisher.failures()? {
         let shown = path.display().to_string();
         let failure = Failure::from(error);
         match runs
@@ -818,7 +830,7 @@ mod tests {
         let fine = stage_file(&kept.join("a.json"), &[], |w| w.write_all(b"a")).unwrap();
         sender.send(fine).unwrap();
         drop(sender);
-        let failures = finisher.failures();
+        let failures = finisher.failures().unwrap();
         assert_eq!(failures.len(), 1);
         assert_eq!(failures[0].0, gone.join("b.json"));
         assert!(failures[0].1.to_string().contains("b.json"));

@@ -324,7 +324,8 @@ impl Filtration {
 }
 
 /// The runs of two or more equal values in the sorted `order`, as index ranges: looked for
-/// in pieces side by side, each run by the piece it starts in.
+/// in pieces side by side, each run by the piece that holds its second element (and
+/// followed past the piece's end).
 fn equal_runs(order: &[(f64, Simplex)]) -> Vec<std::ops::Range<usize>> {
     const PIECE: usize = 1 << 16;
     let same = |i: usize| order[i].0 == order[i - 1].0;

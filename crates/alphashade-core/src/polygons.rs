@@ -154,9 +154,9 @@ pub fn half_edge_of(t: &Triangulation, tri: u32, e: u32) -> u32 {
     3 * tri + k as u32
 }
 
-/// The polygons of every region, traced from the boundary half-edges (one per regular edge,
-/// in the interior triangle, see [`half_edge_of`]); sorted by exterior ring, holes sorted,
-/// each ring starting at its smallest index.
+/// The polygons of every region, traced from the boundary half-edges — all of them, one
+/// per regular edge, in the interior triangle (see [`half_edge_of`]); sorted by exterior
+/// ring, holes sorted, each ring starting at its smallest index.
 ///
 /// ```
 /// use alphashade_core::polygons::{half_edge_of, polygons, polygons_by_region, regions};
@@ -275,7 +275,7 @@ pub fn polygons_by_region(
         }
     });
     let successor = |h: u32| match leaving[he.head(h) as usize].load(Relaxed) {
-        PINCH => next_boundary(h),
+        NONE | PINCH => next_boundary(h), // (NONE only for a boundary given incomplete)
         next => next,
     };
     let seen = |h: u32| (visited[(h / 64) as usize].load(Relaxed) >> (h % 64)) & 1 == 1;
@@ -312,7 +312,9 @@ pub fn polygons_by_region(
                     corner[1] = he.head(h); // a ring through one vertex twice
                 }
                 h = successor(h);
-                if h == h0 {
+                // (A ring is never longer than the whole boundary: the bound only stops a
+                // boundary given incomplete from tracing for ever.)
+                if h == h0 || tails.len() > boundary.len() {
                     break;
                 }
             }
@@ -430,4 +432,43 @@ fn exterior_ring(t: &Triangulation, rings: &[Ring]) -> usize {
         };
     }
     best.map_or(0, |(i, _)| i)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{generate, Alpha, AlphaShape, Class, Mode};
+
+    /// Given only part of the boundary (against the contract), the tracing still ends and
+    /// does not panic, whatever rings come out; given all of it, the shape's polygons.
+    #[test]
+    fn an_incomplete_boundary_ends() {
+        let family = AlphaShape::new(&generate::uniform(3000, 4)).unwrap();
+        let (t, alpha) = (family.triangulation(), Alpha::radius(0.012).unwrap());
+        let c = family.classify(alpha, Mode::Regularized);
+        let interior: Vec<bool> = c.triangles.iter().map(|&k| k == Class::Interior).collect();
+        let (region, n) = regions(t, &interior);
+        let boundary: Vec<u32> = (0..t.edges().len() as u32)
+            .filter(|&e| c.edges[e as usize] == Class::Regular)
+            .map(|e| {
+                let [l, r] = t.edge_triangles()[e as usize];
+                half_edge_of(
+                    t,
+                    if l != NONE && interior[l as usize] {
+                        l
+                    } else {
+                        r
+                    },
+                    e,
+                )
+            })
+            .collect();
+        let shape = family.at(alpha, Mode::Regularized);
+        assert!(shape.regions > 1 && shape.holes() > 0);
+        assert_eq!(polygons(t, &region, n, &boundary), shape.polygons);
+        for keep in [2, 3, 7] {
+            let part: Vec<u32> = boundary.iter().copied().step_by(keep).collect();
+            let _ = polygons(t, &region, n, &part);
+        }
+    }
 }

@@ -258,9 +258,9 @@ fn components(t: &Triangulation, order: &[(f64, Simplex)]) -> Vec<PersistencePai
 
 /// The H1 pairs: the backward sweep over the edges, on the dual (see [`persistence`]).
 fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<PersistencePair> {
-    // Dual sets: nodes are the triangles plus the outer face (index T). Each set knows its
-    // eldest member in reverse time (largest value, then id; the outer face is the eldest of
-    // all); sets are linked by size, so the trees stay shallow.
+    // Dual sets: nodes are the triangles plus the outer face (index T), each set rooted at
+    // its eldest member in reverse time (largest value, then id; the outer face is the
+    // eldest of all).
     let mut out = Vec::new();
     let outer = t.triangles().len() as u32;
     let mut dual = DualSets::new(f.triangle_squared());

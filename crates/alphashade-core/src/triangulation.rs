@@ -180,12 +180,15 @@ impl Triangulation {
     }
 
     /// Whether the triangles tile the convex hull once, with every vertex used: every edge
-    /// has at most two sides, and Euler's formula for a triangulated disk,
-    /// `T = 2V − 2 − H` (`H` hull edges), holds.
+    /// appears once (the edges strictly in the canonical order) with its sides running
+    /// opposite ways, and Euler's formula for a triangulated disk, `T = 2V − 2 − H` (`H`
+    /// hull edges), holds.
     fn is_whole(t: &Self) -> bool {
         let hull = t.edge_triangles.iter().filter(|s| s[1] == NONE).count();
+        let key = |[a, b]: [u32; 2]| (a.min(b), a.max(b));
         t.triangles.len() + 2 + hull == 2 * t.vertices.len()
             && t.edges.len() == t.triangles.len() + t.vertices.len() - 1
+            && t.edges.windows(2).all(|w| key(w[0]) < key(w[1]))
     }
 
     /// The 1-D (or 0-D) triangulation of points that all lie on one line (exactly), or
@@ -303,7 +306,13 @@ impl Triangulation {
                 let h = (group[i] & 0xffff_ffff) as usize;
                 let e = edges.len() as u32;
                 triangle_edges[h / 3][h % 3] = e;
-                let paired = group.get(i + 1).is_some_and(|&g| g >> 32 == group[i] >> 32);
+                // Two half-edges of one edge, running opposite ways. (Anything else — only
+                // a broken stitch of strips — leaves a repeated edge, which `is_whole`
+                // rejects.)
+                let paired = group.get(i + 1).is_some_and(|&g| {
+                    let o = (g & 0xffff_ffff) as usize;
+                    g >> 32 == group[i] >> 32 && corner(o) != corner(h)
+                });
                 if paired {
                     // An inner edge, from its smaller end: the triangle of `a → b` first.
                     let o = (group[i + 1] & 0xffff_ffff) as usize;
@@ -327,13 +336,6 @@ impl Triangulation {
         }
         drop(owned);
         drop(start);
-        debug_assert!(
-            edges.windows(2).all(|w| {
-                let key = |[a, b]: [u32; 2]| (a.min(b), a.max(b));
-                key(w[0]) < key(w[1])
-            }),
-            "edges in the canonical order"
-        );
         Triangulation {
             vertices,
             vertex_input,
@@ -1095,6 +1097,24 @@ fn merge_duplicates(points: &[[f64; 2]], vertex_input: &mut [u32]) -> Vec<Vec<u3
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A stitch that came out wrong (one triangle clockwise, so two half-edges run the same
+    /// way along one edge) is not taken for a triangulation: `build` then falls back to one
+    /// bulk load.
+    #[test]
+    fn a_wrong_stitch_is_not_whole() {
+        let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let raw = |second: [u32; 3]| strips::Raw {
+            vertices: points.to_vec(),
+            vertex_input: vec![0, 1, 2, 3],
+            triangles: vec![[0, 1, 2], second],
+        };
+        let good = Triangulation::from_raw(raw([0, 2, 3]), &points);
+        assert!(Triangulation::is_whole(&good));
+        assert_eq!(good.edges().len(), 5);
+        let flipped = Triangulation::from_raw(raw([0, 3, 2]), &points);
+        assert!(!Triangulation::is_whole(&flipped));
+    }
 
     #[test]
     fn square_has_two_triangles_five_edges() {

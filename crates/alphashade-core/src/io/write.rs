@@ -839,7 +839,7 @@ pub fn write_file_atomically(
 /// The first half of [`write_file_atomically`]: the checks, and the whole text written to a
 /// temporary file beside `path` — which is left as it was until [`StagedFile::commit`].
 /// A batch hands its staged outputs to a thread of its own to commit, so the threads making
-/// shapes never wait on the disk.
+/// shapes do not wait for each output to reach the disk.
 ///
 /// ```
 /// use alphashade_core::io::write::stage_file;
