@@ -647,7 +647,7 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
         inputs,
         finisher: sender,
     };
-    let runs: Vec<Run> = if args.jobs == 1 || batch.inputs.len() == 1 {
+    let mut runs: Vec<Run> = if args.jobs == 1 || batch.inputs.len() == 1 {
         batch
             .inputs
             .iter()
@@ -677,7 +677,6 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
         ..
     } = batch;
     drop(sender);
-    let mut runs = runs;
     for (path, error) in finisher.failures()? {
         let shown = path.display().to_string();
         let failure = Failure::from(error);
@@ -700,9 +699,8 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
         }
     }
     progress.finish_and_clear();
-    let batch_inputs = inputs;
     if let Some(summary) = &args.summary {
-        write_summary(summary, &runs, &batch_inputs)?;
+        write_summary(summary, &runs, &inputs)?;
     }
     let failed: Vec<&Run> = runs.iter().filter(|r| r.failure.is_some()).collect();
     if units == 1 && runs.len() == 1 {

@@ -7,7 +7,7 @@
 use spade::{HasPosition, Point2};
 
 use crate::error::{Error, Result};
-use crate::parallel::{self, join};
+use crate::parallel;
 
 mod strips;
 
@@ -174,7 +174,6 @@ impl Triangulation {
         };
         if t.resolve_cocircular() {
             t.canonical_order();
-            t.twins = Default::default();
         }
         Ok(t)
     }
@@ -270,72 +269,7 @@ impl Triangulation {
         } else {
             Vec::new()
         };
-        let n = vertices.len();
-        let corner = |h: usize| triangles[h / 3][h % 3];
-        let next = |h: usize| triangles[h / 3][(h % 3 + 1) % 3];
-        // Every half-edge grouped under its edge's smaller end (a counting sort), as
-        // `(larger end, half-edge)`: each vertex's group, sorted, lists its edges to larger
-        // ends in the canonical order, each with its one or two half-edges — so the edges
-        // come out numbered canonically, with no search for twins and no later sort.
-        let owner = |h: usize| corner(h).min(next(h));
-        let mut start = vec![0u32; n + 1];
-        for h in 0..3 * triangles.len() {
-            start[owner(h) as usize + 1] += 1;
-        }
-        for v in 0..n {
-            start[v + 1] += start[v];
-        }
-        let mut owned = vec![0u64; 3 * triangles.len()];
-        {
-            let mut cursor = start.clone();
-            for h in 0..owned.len() {
-                let slot = &mut cursor[owner(h) as usize];
-                owned[*slot as usize] = (u64::from(corner(h).max(next(h))) << 32) | h as u64;
-                *slot += 1;
-            }
-        }
-        let mut triangle_edges = vec![[NONE; 3]; triangles.len()];
-        let mut twins = vec![NONE; 3 * triangles.len()];
-        let mut edges = Vec::with_capacity(n + triangles.len());
-        let mut edge_triangles = Vec::with_capacity(n + triangles.len());
-        for a in 0..n {
-            let group = &mut owned[start[a] as usize..start[a + 1] as usize];
-            group.sort_unstable();
-            let mut i = 0;
-            while i < group.len() {
-                let h = (group[i] & 0xffff_ffff) as usize;
-                let e = edges.len() as u32;
-                triangle_edges[h / 3][h % 3] = e;
-                // Two half-edges of one edge, running opposite ways. (Anything else — only
-                // a broken stitch of strips — leaves a repeated edge, which `is_whole`
-                // rejects.)
-                let paired = group.get(i + 1).is_some_and(|&g| {
-                    let o = (g & 0xffff_ffff) as usize;
-                    g >> 32 == group[i] >> 32 && corner(o) != corner(h)
-                });
-                if paired {
-                    // An inner edge, from its smaller end: the triangle of `a → b` first.
-                    let o = (group[i + 1] & 0xffff_ffff) as usize;
-                    triangle_edges[o / 3][o % 3] = e;
-                    (twins[h], twins[o]) = (o as u32, h as u32);
-                    let (left, right) = if corner(h) == a as u32 {
-                        (h, o)
-                    } else {
-                        (o, h)
-                    };
-                    edges.push([corner(left), next(left)]);
-                    edge_triangles.push([(left / 3) as u32, (right / 3) as u32]);
-                    i += 2;
-                } else {
-                    // A hull edge, along its triangle.
-                    edges.push([corner(h), next(h)]);
-                    edge_triangles.push([(h / 3) as u32, NONE]);
-                    i += 1;
-                }
-            }
-        }
-        drop(owned);
-        drop(start);
+        let (triangle_edges, edges, edge_triangles, twins) = edges_of(vertices.len(), &triangles);
         Triangulation {
             vertices,
             vertex_input,
@@ -403,73 +337,30 @@ impl Triangulation {
     /// smaller then larger end — an order that depends on the vertex numbering alone, not on
     /// the triangulator's internals. Within each item the same: a triangle starts at its
     /// smallest corner, an inner edge runs from its smaller end (the triangle on its left
-    /// first), a hull edge along its triangle.
+    /// first), a hull edge along its triangle. The edges are made again from the sorted
+    /// triangles, as [`Self::from_raw`] makes them.
     fn canonical_order(&mut self) {
         let n = self.vertices.len();
-        let rotated = |t: &[u32; 3]| (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
+        let rotated = |t: &[u32; 3]| {
+            let k = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
+            [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
+        };
         let triangles = &self.triangles;
-        let (tri_old, tri_new) = order_by(
+        let (tri_old, _) = order_by(
             n,
             &parallel::map_indices(triangles.len(), |t| {
-                let (tri, k) = (triangles[t], rotated(&triangles[t]));
-                [tri[k], tri[(k + 1) % 3]]
+                let [a, b, _] = rotated(&triangles[t]);
+                [a, b]
             }),
         );
-        let (triangles, triangle_edges) = join(
-            || {
-                parallel::map_indices(tri_old.len(), |new| {
-                    let mut t = self.triangles[tri_old[new] as usize];
-                    let k = rotated(&t);
-                    t.rotate_left(k);
-                    t
-                })
-            },
-            || {
-                parallel::map_indices(tri_old.len(), |new| {
-                    let old = tri_old[new] as usize;
-                    let mut e = self.triangle_edges[old];
-                    e.rotate_left(rotated(&self.triangles[old]));
-                    e
-                })
-            },
-        );
-        self.triangles = triangles;
+        self.triangles = parallel::map_indices(tri_old.len(), |new| {
+            rotated(&triangles[tri_old[new] as usize])
+        });
+        let (triangle_edges, edges, edge_triangles, twins) = edges_of(n, &self.triangles);
         self.triangle_edges = triangle_edges;
-        for sides in &mut self.edge_triangles {
-            *sides = sides.map(|t| if t == NONE { NONE } else { tri_new[t as usize] });
-        }
-        for (e, sides) in self.edges.iter_mut().zip(&mut self.edge_triangles) {
-            if sides[0] == NONE || (sides[1] != NONE && e[0] > e[1]) {
-                e.swap(0, 1);
-                sides.swap(0, 1);
-            }
-        }
-        self.order_edges();
-    }
-
-    /// Sorts the edges by smaller then larger end (see [`Self::canonical_order`]).
-    fn order_edges(&mut self) {
-        let edges = &self.edges;
-        let (edge_old, edge_new) = order_by(
-            self.vertices.len(),
-            &parallel::map_indices(edges.len(), |e| {
-                let [a, b] = edges[e];
-                [a.min(b), a.max(b)]
-            }),
-        );
-        let (edges, edge_triangles) = join(
-            || parallel::map_indices(edge_old.len(), |new| self.edges[edge_old[new] as usize]),
-            || {
-                parallel::map_indices(edge_old.len(), |new| {
-                    self.edge_triangles[edge_old[new] as usize]
-                })
-            },
-        );
         self.edges = edges;
         self.edge_triangles = edge_triangles;
-        for es in &mut self.triangle_edges {
-            *es = es.map(|e| edge_new[e as usize]);
-        }
+        self.twins = twins.into();
     }
 
     /// The two triangles beside interior edge `e`: `t0 = (a, b, c)` and `t1 = (b, a, d)`,
@@ -821,6 +712,83 @@ impl Triangulation {
             + self.input_triangles.get().map_or(0, |t| t.capacity() * 12)
             + self.triangle_areas.get().map_or(0, |t| t.capacity() * 8)
     }
+}
+
+/// The edges of counter-clockwise `triangles` over `vertices` vertices, numbered in the
+/// canonical order (by smaller then larger end), as `(triangle_edges, edges,
+/// edge_triangles, twins)` of [`Triangulation`]: an inner edge runs from its smaller end
+/// with the triangle on its left first, a hull edge along its triangle.
+///
+/// Every half-edge is grouped under its edge's smaller end (a counting sort), as
+/// `(larger end, half-edge)`: each vertex's group, sorted, lists its edges to larger ends in
+/// the canonical order, each with its one or two half-edges — so the edges come out
+/// numbered canonically, with no search for twins and no later sort.
+#[allow(clippy::type_complexity)]
+fn edges_of(
+    vertices: usize,
+    triangles: &[[u32; 3]],
+) -> (Vec<[u32; 3]>, Vec<[u32; 2]>, Vec<[u32; 2]>, Vec<u32>) {
+    let corner = |h: usize| triangles[h / 3][h % 3];
+    let next = |h: usize| triangles[h / 3][(h % 3 + 1) % 3];
+    let owner = |h: usize| corner(h).min(next(h));
+    let half_edges = 3 * triangles.len();
+    let mut start = vec![0u32; vertices + 1];
+    for h in 0..half_edges {
+        start[owner(h) as usize + 1] += 1;
+    }
+    for v in 0..vertices {
+        start[v + 1] += start[v];
+    }
+    let mut owned = vec![0u64; half_edges];
+    let mut cursor = start.clone();
+    for h in 0..half_edges {
+        let slot = &mut cursor[owner(h) as usize];
+        owned[*slot as usize] = (u64::from(corner(h).max(next(h))) << 32) | h as u64;
+        *slot += 1;
+    }
+    drop(cursor);
+    let mut triangle_edges = vec![[NONE; 3]; triangles.len()];
+    let mut twins = vec![NONE; half_edges];
+    let mut edges = Vec::with_capacity(vertices + triangles.len());
+    let mut edge_triangles = Vec::with_capacity(vertices + triangles.len());
+    let larger = |g: u64| g >> 32;
+    let half_edge = |g: u64| (g & 0xffff_ffff) as usize;
+    for a in 0..vertices {
+        let group = &mut owned[start[a] as usize..start[a + 1] as usize];
+        group.sort_unstable();
+        let mut i = 0;
+        while i < group.len() {
+            let (end, h) = (larger(group[i]), half_edge(group[i]));
+            let e = edges.len() as u32;
+            triangle_edges[h / 3][h % 3] = e;
+            // The other half-edge of this edge, running the opposite way. (Anything else —
+            // only a broken stitch of strips — leaves a repeated edge, which `is_whole`
+            // rejects.)
+            let twin = group
+                .get(i + 1)
+                .filter(|&&g| larger(g) == end && corner(half_edge(g)) != corner(h))
+                .map(|&g| half_edge(g));
+            if let Some(o) = twin {
+                // An inner edge, from its smaller end: the triangle of `a → b` first.
+                triangle_edges[o / 3][o % 3] = e;
+                (twins[h], twins[o]) = (o as u32, h as u32);
+                let (left, right) = if corner(h) == a as u32 {
+                    (h, o)
+                } else {
+                    (o, h)
+                };
+                edges.push([corner(left), next(left)]);
+                edge_triangles.push([(left / 3) as u32, (right / 3) as u32]);
+                i += 2;
+            } else {
+                // A hull edge, along its triangle.
+                edges.push([corner(h), next(h)]);
+                edge_triangles.push([(h / 3) as u32, NONE]);
+                i += 1;
+            }
+        }
+    }
+    (triangle_edges, edges, edge_triangles, twins)
 }
 
 /// Renumbers vertices along a Hilbert curve (ties by position, so the order depends on the
