@@ -12,7 +12,8 @@ use std::time::{Duration, Instant};
 use alphashade::area_filter::AreaFilter;
 use alphashade::io::read::{read_points_file, InputFormat};
 use alphashade::io::write::{
-    stage_file, write_file_atomically, write_shape, OutputFormat, ShapeDocument, StagedFile,
+    stage_file, write_file_atomically, write_json_sharing, write_shape, OutputFormat,
+    ShapeDocument, StagedFile, TriangleText,
 };
 use alphashade::{topology, Alpha, MeshOptions, Mode};
 use clap::{ArgGroup, Args};
@@ -342,10 +343,13 @@ fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
 
-/// The number of α of one input from which a run builds a region forest for them
-/// (`AlphaShape::prepare_regions`). At 1M points it costs 125–150 ms and saves each
-/// shape 20–45 ms (its wall time alone, or its CPU time beside another): it pays from
-/// about four to six α; 8 α measured 0.94× the time without it.
+/// The number of α of one input from which a run prepares for them
+/// (`AlphaShape::prepare_regions_beside`: every simplex's step among them and a region
+/// forest for exactly them, built beside the first shapes; with JSON output, the triangles'
+/// text formatted once). At 1M points that is ~110 ms of one core for the forest, ~15 ms
+/// for the steps and ~90 ms of CPU for the text, and each shape then skips most of its
+/// classification, its region labelling and its triangles' formatting: it pays from a
+/// handful of α.
 const PREPARE_FROM_ALPHAS: usize = 5;
 
 /// What every input's work shares.
@@ -461,7 +465,7 @@ impl Batch<'_> {
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_else(|| "points".into())
         };
-        let one = |(index, &alpha): (usize, &Alpha)| {
+        let one = |(index, &alpha): (usize, &Alpha), shared: Option<&TriangleText>| {
             self.progress
                 .set_message(format!("{name}: radius {}", alpha.radius_value()));
             let mut run = Run {
@@ -474,31 +478,51 @@ impl Batch<'_> {
                 build_ms: Some(build_ms),
                 ..Default::default()
             };
-            if let Err(failure) =
-                self.one_alpha(&family, &points, input, &stem, alpha, index, &mut run)
-            {
+            if let Err(failure) = self.one_alpha(
+                &family,
+                &points,
+                input,
+                &stem,
+                (alpha, index),
+                shared,
+                &mut run,
+            ) {
                 run.error = Some(failure.message().to_string());
                 run.failure = Some(failure);
             }
             self.progress.inc(1);
             run
         };
-        // Several α known up front share one region forest for exactly them (about three
-        // labellings' cost; then each α looks up only its boundary's regions) — the shapes
-        // the area filter or the mesh options change are labelled anyway.
-        if let Family::Cpu(cpu) = &family {
-            if alphas.len() >= PREPARE_FROM_ALPHAS
-                && self.filter.is_identity()
-                && self.mesh.is_identity()
-            {
-                cpu.prepare_regions(&alphas);
-            }
-        }
         // Several α of one filtration run side by side: the shape assembly is only partly
         // parallel and the writers not at all, so this keeps both cores busy. (In input
         // order in the summary, whatever finishes first.)
         use rayon::prelude::*;
-        alphas.par_iter().enumerate().map(one).collect()
+        let shapes = |shared: Option<&TriangleText>| {
+            alphas
+                .par_iter()
+                .enumerate()
+                .map(|item| one(item, shared))
+                .collect()
+        };
+        // Several α known up front share their simplices' steps and one region forest for
+        // exactly them (about three labellings' cost; then each α looks up only its
+        // boundary's regions), the forest built beside the first shapes, and the
+        // triangles' JSON, formatted once — the shapes the area filter or the mesh options
+        // change are labelled and written anyway.
+        match &family {
+            Family::Cpu(cpu)
+                if alphas.len() >= PREPARE_FROM_ALPHAS
+                    && self.filter.is_identity()
+                    && self.mesh.is_identity() =>
+            {
+                cpu.prepare_regions_beside(&alphas, || {
+                    let text = (self.format == OutputFormat::Json)
+                        .then(|| TriangleText::new(cpu.triangulation()));
+                    shapes(text.as_ref())
+                })
+            }
+            _ => shapes(None),
+        }
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -508,8 +532,8 @@ impl Batch<'_> {
         points: &[[f64; 2]],
         input: &Path,
         stem: &str,
-        alpha: Alpha,
-        index: usize,
+        (alpha, index): (Alpha, usize),
+        shared: Option<&TriangleText>,
         run: &mut Run,
     ) -> Result<(), Failure> {
         let start = Instant::now();
@@ -531,12 +555,19 @@ impl Batch<'_> {
             backend: family.backend(),
             adapter: adapter.as_deref(),
         };
+        // The triangles copied from the run's shared text where there is one for this α.
+        let sharing = match (shared, family) {
+            (Some(text), Family::Cpu(cpu)) => cpu.prepared_interior(alpha).map(|f| (text, f)),
+            _ => None,
+        };
+        let write = |w: &mut dyn Write| match &sharing {
+            Some((text, in_shape)) => write_json_sharing(&doc, text, in_shape, w),
+            None => write_shape(&doc, self.format, w),
+        };
         let start = Instant::now();
         match &self.destination {
             Destination::Single(output) => {
-                emit(output, &input.to_path_buf(), |w| {
-                    write_shape(&doc, self.format, w)
-                })?;
+                emit(output, &input.to_path_buf(), write)?;
                 run.output = output.as_ref().map(|p| p.display().to_string());
             }
             Destination::Directory(dir) => {
@@ -560,8 +591,7 @@ impl Batch<'_> {
                         path.display()
                     )));
                 }
-                let staged =
-                    stage_file(&path, &self.inputs, |w| write_shape(&doc, self.format, w))?;
+                let staged = stage_file(&path, &self.inputs, write)?;
                 // Committed by the finisher; a failure there is put on this run at the end.
                 if let Err(mpsc::SendError(staged)) = self.finisher.send(staged) {
                     staged.commit()?;

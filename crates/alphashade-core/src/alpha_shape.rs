@@ -10,6 +10,7 @@ use crate::error::Result;
 use crate::filtration::Filtration;
 use crate::mesh::Mesh;
 use crate::mesh_options::MeshOptions;
+use crate::radius_steps::RadiusSteps;
 use crate::region_forest::RegionForest;
 use crate::shape::Shape;
 use crate::topology::{self, OptimalAlpha, PersistencePair};
@@ -38,8 +39,19 @@ pub struct AlphaShape {
     /// Built on demand or by the [`FOREST_AFTER_QUERIES`]th query (see [`Self::at`]).
     forest: OnceLock<RegionForest>,
     queries: AtomicUsize,
-    /// A forest for the α of [`Self::prepare_regions`] only.
-    prepared: Mutex<Option<Arc<RegionForest>>>,
+    /// What [`Self::prepare_regions`] made for its α.
+    prepared: Mutex<Option<Prepared>>,
+}
+
+/// The steps of the simplices at the α of [`AlphaShape::prepare_regions`], and, unless
+/// the whole filtration's forest was built, the region forest for exactly those α (once
+/// built: see [`AlphaShape::prepare_regions_beside`]).
+#[derive(Debug, Clone)]
+struct Prepared {
+    steps: Arc<RadiusSteps>,
+    forest: Option<Arc<RegionForest>>,
+    /// The forest is being built: a query meanwhile labels its regions, uncounted.
+    forest_pending: bool,
 }
 
 /// The number of queries answered without a [`RegionForest`] before [`AlphaShape::at`]
@@ -129,8 +141,35 @@ impl AlphaShape {
     /// assert_eq!(count(&c.edges, Class::Interior), 4); // the spokes to the centre
     /// assert_eq!(count(&c.vertices, Class::Interior), 1); // the centre
     /// ```
+    ///
+    /// At an α of [`Self::prepare_regions`] the classes come from its steps (the same
+    /// classes, a few times faster).
     pub fn classify(&self, alpha: Alpha, mode: Mode) -> Classification {
-        Classification::new(&self.triangulation, &self.filtration, alpha, mode)
+        self.classes(self.prepared_step(alpha).as_ref(), alpha, mode)
+    }
+
+    /// What [`Self::prepare_regions`] made, if `alpha` is one of its α, with its step.
+    fn prepared_step(&self, alpha: Alpha) -> Option<(Prepared, usize)> {
+        let prepared = self
+            .prepared
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .clone()?;
+        let step = prepared.steps.step_of(alpha.squared_radius())?;
+        Some((prepared, step))
+    }
+
+    /// [`Self::classify`] with what [`Self::prepared_step`] found.
+    fn classes(
+        &self,
+        prepared: Option<&(Prepared, usize)>,
+        alpha: Alpha,
+        mode: Mode,
+    ) -> Classification {
+        match prepared {
+            Some((prepared, step)) => prepared.steps.classify(*step, mode),
+            None => Classification::new(&self.triangulation, &self.filtration, alpha, mode),
+        }
     }
 
     /// The α-shape at `alpha` in `mode`.
@@ -152,21 +191,21 @@ impl AlphaShape {
     /// [`Self::prepare_regions`] — looking up only the triangles on the boundary; without
     /// one, every interior triangle is labelled. The shape is the same either way.
     pub fn at(&self, alpha: Alpha, mode: Mode) -> Shape {
-        let c = self.classify(alpha, mode);
+        let prepared = self.prepared_step(alpha);
+        let c = self.classes(prepared.as_ref(), alpha, mode);
         let assemble = |forest: &RegionForest| {
             Shape::from_classification_and_forest(&self.triangulation, &c, forest, alpha, mode)
         };
         if let Some(forest) = self.forest.get() {
             return assemble(forest);
         }
-        let r2 = crate::classification::finite_squared_radius(alpha);
-        let prepared = self
-            .prepared
-            .lock()
-            .unwrap_or_else(PoisonError::into_inner)
-            .clone();
-        if let Some(forest) = prepared.filter(|f| f.answers(r2)) {
-            return assemble(&forest);
+        if let Some((prepared, _)) = &prepared {
+            if let Some(forest) = &prepared.forest {
+                return assemble(forest);
+            }
+            if prepared.forest_pending {
+                return Shape::from_classification(&self.triangulation, &c, alpha, mode);
+            }
         }
         if self.queries.fetch_add(1, Ordering::Relaxed) >= FOREST_AFTER_QUERIES {
             return assemble(self.region_forest());
@@ -174,12 +213,14 @@ impl AlphaShape {
         Shape::from_classification(&self.triangulation, &c, alpha, mode)
     }
 
-    /// Makes the shapes at these α cheaper to ask for: a region forest for them alone
-    /// ([`RegionForest::at_squared_radii`], about three queries' labelling, against about
-    /// ten for the whole filtration's forest), which [`Self::at`] then uses at exactly these
-    /// α — what a run that knows its α up front does (it pays from a handful of α). A later
-    /// call replaces the set (none: no prepared forest); with the whole filtration's forest
-    /// built already, nothing is needed.
+    /// Makes the shapes at these α cheaper to ask for: the step of every simplex among them
+    /// ([`RadiusSteps`]: each α's classes are then a comparison of small integers) and a
+    /// region forest for them alone ([`RegionForest::at_squared_radii`], about three
+    /// queries' labelling, against about ten for the whole filtration's forest), which
+    /// [`Self::classify`] and [`Self::at`] then use at exactly these α — what a run that
+    /// knows its α up front does (it pays from a handful of α). A later call replaces the
+    /// set (none, or more than [`RadiusSteps::MAX_RADII`] distinct α: nothing prepared);
+    /// with the whole filtration's forest built already, only the steps are made.
     ///
     /// ```
     /// use alphashade_core::{alpha_shape::FOREST_AFTER_QUERIES, Alpha, AlphaShape, Mode};
@@ -204,18 +245,87 @@ impl AlphaShape {
     /// assert_eq!(prepared.at(other, Mode::Regularized), plain.at(other, Mode::Regularized));
     /// ```
     pub fn prepare_regions(&self, alphas: &[Alpha]) {
-        let forest = (!alphas.is_empty() && self.forest.get().is_none()).then(|| {
-            let radii: Vec<f64> = alphas
-                .iter()
-                .map(|&a| crate::classification::finite_squared_radius(a))
-                .collect();
-            Arc::new(RegionForest::at_squared_radii(
+        self.prepare_regions_beside(alphas, || ());
+    }
+
+    /// [`Self::prepare_regions`], the region forest built side by side with `work` (whose
+    /// result is returned): the forest's merge is one long chain on one core, and the
+    /// shapes `work` asks for meanwhile — the classes from the steps, made first — label
+    /// their own regions. What a batch of several α does; the shapes are the same either
+    /// way.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let points = alphashade_core::generate::clusters(4000, 4, 0.05, 3);
+    /// let (plain, prepared) = (AlphaShape::new(&points).unwrap(), AlphaShape::new(&points).unwrap());
+    /// let alphas: Vec<Alpha> = [0.01, 0.02, 0.04].iter().map(|&r| Alpha::radius(r).unwrap()).collect();
+    /// let shapes = prepared.prepare_regions_beside(&alphas, || {
+    ///     alphas.iter().map(|&a| prepared.at(a, Mode::Regularized)).collect::<Vec<_>>()
+    /// });
+    /// for (shape, &alpha) in shapes.iter().zip(&alphas) {
+    ///     assert_eq!(*shape, plain.at(alpha, Mode::Regularized));
+    ///     assert_eq!(prepared.at(alpha, Mode::Regularized), *shape); // from the forest now
+    /// }
+    /// ```
+    pub fn prepare_regions_beside<R: Send>(
+        &self,
+        alphas: &[Alpha],
+        work: impl FnOnce() -> R + Send,
+    ) -> R {
+        let radii: Vec<f64> = alphas
+            .iter()
+            .map(|&a| crate::classification::finite_squared_radius(a))
+            .collect();
+        let steps = RadiusSteps::new(&self.triangulation, &self.filtration, &radii)
+            .filter(|steps| !steps.squared_radii().is_empty())
+            .map(Arc::new);
+        let wanted = steps.is_some() && self.forest.get().is_none();
+        *self.prepared.lock().unwrap_or_else(PoisonError::into_inner) =
+            steps.as_ref().map(|steps| Prepared {
+                steps: Arc::clone(steps),
+                forest: None,
+                forest_pending: wanted,
+            });
+        let Some(steps) = steps.filter(|_| wanted) else {
+            return work();
+        };
+        let build = || {
+            let forest = RegionForest::from_steps(
                 &self.triangulation,
-                self.filtration.triangle_squared(),
-                &radii,
-            ))
-        });
-        *self.prepared.lock().unwrap_or_else(PoisonError::into_inner) = forest;
+                steps.squared_radii(),
+                steps.triangle_steps(),
+            );
+            // Kept unless the set was replaced, or the whole forest came, meanwhile.
+            let mut prepared = self.prepared.lock().unwrap_or_else(PoisonError::into_inner);
+            if let Some(p) = prepared.as_mut() {
+                if Arc::ptr_eq(&p.steps, &steps) && p.forest_pending {
+                    p.forest = Some(Arc::new(forest));
+                    p.forest_pending = false;
+                }
+            }
+        };
+        crate::parallel::join(build, work).1
+    }
+
+    /// Which triangles (by id) the shape at `alpha` has — its interior ones, in both
+    /// modes — for an α of [`Self::prepare_regions`] (`None` for any other): a look-up in
+    /// the prepared steps, what [`crate::io::write::write_json_sharing`] needs.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let family = AlphaShape::new(&alphashade_core::generate::uniform(1000, 3)).unwrap();
+    /// let alpha = Alpha::radius(0.03).unwrap();
+    /// assert!(family.prepared_interior(alpha).is_none());
+    /// family.prepare_regions(&[alpha]);
+    /// let in_shape = family.prepared_interior(alpha).unwrap();
+    /// let inputs = family.triangulation().input_triangles();
+    /// let chosen: Vec<[u32; 3]> = (0..inputs.len()).filter(|&tri| in_shape(tri)).map(|tri| inputs[tri]).collect();
+    /// assert_eq!(chosen, family.at(alpha, Mode::General).triangles);
+    /// ```
+    pub fn prepared_interior(&self, alpha: Alpha) -> Option<impl Fn(usize) -> bool + Send + Sync> {
+        let (prepared, step) = self.prepared_step(alpha)?;
+        let steps = prepared.steps;
+        Some(move |tri: usize| usize::from(steps.triangle_steps()[tri]) <= step)
     }
 
     /// The merge forest of the triangles (built on first use): what makes a query at a
@@ -231,8 +341,15 @@ impl AlphaShape {
     /// ```
     pub fn region_forest(&self) -> &RegionForest {
         self.forest.get_or_init(|| {
-            // It answers at every α: a prepared forest is of no more use.
-            *self.prepared.lock().unwrap_or_else(PoisonError::into_inner) = None;
+            // It answers at every α: a prepared forest is of no more use (its steps are).
+            if let Some(p) = self
+                .prepared
+                .lock()
+                .unwrap_or_else(PoisonError::into_inner)
+                .as_mut()
+            {
+                (p.forest, p.forest_pending) = (None, false);
+            }
             RegionForest::new(&self.triangulation, self.filtration.triangle_squared())
         })
     }
@@ -415,6 +532,79 @@ impl AlphaShape {
                 .lock()
                 .unwrap_or_else(PoisonError::into_inner)
                 .as_ref()
-                .map_or(0, |f| f.heap_bytes())
+                .map_or(0, |p| {
+                    p.steps.heap_bytes() + p.forest.as_ref().map_or(0, |f| f.heap_bytes())
+                })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generate;
+
+    fn prepared_of(family: &AlphaShape) -> Option<Prepared> {
+        family.prepared.lock().unwrap().clone()
+    }
+
+    /// Queries made while the prepared forest is built label their regions and do not count
+    /// towards the whole filtration's forest (more of them than would build it); every
+    /// shape is the unprepared one's, and the prepared forest is there afterwards.
+    #[test]
+    fn queries_beside_the_forest() {
+        let points = generate::clusters(3000, 5, 0.04, 2);
+        let (plain, prepared) = (
+            AlphaShape::new(&points).unwrap(),
+            AlphaShape::new(&points).unwrap(),
+        );
+        let alphas: Vec<Alpha> = (1..=6)
+            .map(|k| Alpha::radius(0.004 * k as f64).unwrap())
+            .collect();
+        let asked = || {
+            (0..FOREST_AFTER_QUERIES)
+                .flat_map(|_| alphas.iter())
+                .map(|&a| (a, prepared.at(a, Mode::General)))
+                .collect::<Vec<_>>()
+        };
+        for (alpha, shape) in prepared.prepare_regions_beside(&alphas, asked) {
+            assert_eq!(shape, plain.at(alpha, Mode::General));
+        }
+        assert!(prepared.forest.get().is_none());
+        let p = prepared_of(&prepared).unwrap();
+        assert!(p.forest.is_some() && !p.forest_pending);
+        assert_eq!(p.steps.squared_radii().len(), alphas.len());
+    }
+
+    /// The whole filtration's forest asked for while the prepared one is built: the
+    /// prepared forest is dropped (the steps stay), and shapes still match.
+    #[test]
+    fn the_whole_forest_replaces_a_pending_one() {
+        let points = generate::uniform(2000, 8);
+        let (plain, prepared) = (
+            AlphaShape::new(&points).unwrap(),
+            AlphaShape::new(&points).unwrap(),
+        );
+        let alphas: Vec<Alpha> = [0.02, 0.03]
+            .iter()
+            .map(|&r| Alpha::radius(r).unwrap())
+            .collect();
+        prepared.prepare_regions_beside(&alphas, || {
+            prepared.region_forest();
+        });
+        let p = prepared_of(&prepared).unwrap();
+        assert!(p.forest.is_none() && !p.forest_pending);
+        for &alpha in &alphas {
+            assert_eq!(
+                prepared.at(alpha, Mode::Regularized),
+                plain.at(alpha, Mode::Regularized)
+            );
+            assert_eq!(
+                prepared.classify(alpha, Mode::General),
+                plain.classify(alpha, Mode::General)
+            );
+        }
+        // Nothing to prepare: nothing kept.
+        prepared.prepare_regions(&[]);
+        assert!(prepared_of(&prepared).is_none());
     }
 }

@@ -40,6 +40,7 @@ pub mod mesh_options;
 mod parallel;
 pub mod polygons;
 pub mod query;
+pub mod radius_steps;
 pub mod region_forest;
 pub mod shape;
 pub mod topology;

@@ -87,6 +87,23 @@ pub(crate) fn map_chunks_mut<T: Send, U: Send>(
     items.chunks_mut(chunk).enumerate().map(f).collect()
 }
 
+/// `f` over consecutive mutable pieces of `items` of the given `lengths` (which must not
+/// add up to more than `items.len()`), each with its index, results in order.
+pub(crate) fn map_pieces_mut<T: Send, U: Send>(
+    items: &mut [T],
+    lengths: &[usize],
+    f: impl Fn((usize, &mut [T])) -> U + Sync + Send,
+) -> Vec<U> {
+    let mut pieces = Vec::with_capacity(lengths.len());
+    let mut rest = items;
+    for &len in lengths {
+        let (piece, tail) = rest.split_at_mut(len);
+        pieces.push(piece);
+        rest = tail;
+    }
+    map_items(pieces.into_iter().enumerate().collect(), f)
+}
+
 /// Sorts `items` by `key` (unstable).
 pub(crate) fn sort_by_key<T: Send, K: Ord>(items: &mut [T], key: impl Fn(&T) -> K + Sync + Send) {
     #[cfg(feature = "parallel")]

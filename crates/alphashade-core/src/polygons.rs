@@ -279,8 +279,12 @@ pub fn polygons_by_region(
         next => next,
     };
     let seen = |h: u32| (visited[(h / 64) as usize].load(Relaxed) >> (h % 64)) & 1 == 1;
+    // A load and a store, not a read-modify-write (which costs a locked instruction a
+    // step): a bit another chunk set in the same word at the same moment may be lost, and
+    // then its ring is traced twice — which the keys already allow for.
     let mark = |h: u32| {
-        visited[(h / 64) as usize].fetch_or(1 << (h % 64), Relaxed);
+        let word = &visited[(h / 64) as usize];
+        word.store(word.load(Relaxed) | 1 << (h % 64), Relaxed);
     };
     let reps = t.vertex_input();
     let lex_less = |a: u32, b: u32| {

@@ -15,6 +15,7 @@
 //! radii it is interior at), every link of a step keeps that step's radius, and it answers
 //! at exactly those radii.
 
+use crate::radius_steps::{distinct_radii, first_index, triangle_steps, RadiusSteps};
 use crate::triangulation::{Triangulation, NONE};
 
 /// The merge forest of the triangles, over the whole filtration or for a few radii
@@ -127,46 +128,51 @@ impl RegionForest {
         squared_radii: &[f64],
     ) -> Self {
         check_values(t, triangle_squared);
-        let mut radii: Vec<f64> = squared_radii
-            .iter()
-            .filter(|r2| !r2.is_nan())
-            .map(|r2| r2.min(f64::MAX) + 0.0) // −0 as 0: one radius, found by `answers`
-            .collect();
-        radii.sort_by(f64::total_cmp);
-        radii.dedup();
-        // A triangle's key: the index of the first radius it is interior at (`value ≤ r²`,
-        // as the classification has it; never for a value above them all, or NaN).
-        let never = radii.len() as u32;
-        let key = |tri: u32| {
-            let value = triangle_squared[tri as usize];
-            if value.is_nan() {
-                never
-            } else {
-                radii.partition_point(|&r2| r2 < value) as u32
-            }
-        };
+        let radii = distinct_radii(squared_radii);
+        if radii.len() <= RadiusSteps::MAX_RADII {
+            return Self::from_steps(t, &radii, &triangle_steps(&radii, triangle_squared));
+        }
+        // More radii than steps hold: the same keys, in full.
+        let keys: Vec<u32> = crate::parallel::map_indices(t.triangles().len(), |tri| {
+            let value = triangle_squared[tri];
+            first_index(&radii, |r2| value <= r2) as u32
+        });
+        Self::from_keys(t, radii, |tri| keys[tri as usize])
+    }
+
+    /// [`Self::at_squared_radii`] from the first step each triangle is interior at among
+    /// `radii` (ascending, distinct; `radii.len()`: never) — those of a
+    /// [`RadiusSteps`].
+    pub(crate) fn from_steps(t: &Triangulation, radii: &[f64], steps: &[u8]) -> Self {
+        assert_eq!(steps.len(), t.triangles().len(), "one step a triangle");
+        Self::from_keys(t, radii.to_vec(), |tri| u32::from(steps[tri as usize]))
+    }
+
+    /// The forest for `radii` (ascending, distinct) where triangle `tri` is first interior
+    /// at the radius of index `key(tri)` (`radii.len()`: at none).
+    fn from_keys(t: &Triangulation, radii: Vec<f64>, key: impl Fn(u32) -> u32 + Sync) -> Self {
         // A counting sort of the triangles by key, ids ascending within one.
-        let keys: Vec<u32> =
-            crate::parallel::map_indices(t.triangles().len(), |tri| key(tri as u32));
+        let (n, never) = (t.triangles().len(), radii.len() as u32);
         let mut start = vec![0usize; radii.len() + 2];
-        for &k in &keys {
-            start[k as usize + 1] += 1;
+        for tri in 0..n as u32 {
+            start[key(tri) as usize + 1] += 1;
         }
         for i in 1..start.len() {
             start[i] += start[i - 1];
         }
         let mut order = vec![0u32; start[never as usize]];
-        for (tri, &k) in keys.iter().enumerate() {
+        for tri in 0..n as u32 {
+            let k = key(tri);
             if k != never {
-                order[start[k as usize]] = tri as u32;
+                order[start[k as usize]] = tri;
                 start[k as usize] += 1;
             }
         }
-        let link = |tri: u32| radii[keys[tri as usize] as usize];
+        let link = |tri: u32| radii[key(tri) as usize];
         Self::merge(
             t,
             &order,
-            |tri| u64::from(keys[tri as usize]),
+            |tri| u64::from(key(tri)),
             link,
             Some(radii.clone()),
         )
@@ -350,6 +356,24 @@ mod tests {
             check(&t, &values, &forest, r2.min(f64::MAX));
             assert!(coarse.answers(r2));
             check(&t, &values, &coarse, r2.min(f64::MAX));
+        }
+    }
+
+    /// More radii than a step holds: the keys are kept in full, with the same regions.
+    #[test]
+    fn more_radii_than_steps() {
+        let points = generate::uniform(400, 9);
+        let family = AlphaShape::new(&points).unwrap();
+        let (t, f) = (family.triangulation(), family.filtration());
+        let values = f.triangle_squared();
+        let top = values.iter().copied().fold(0.0, f64::max);
+        let many: Vec<f64> = (0..=RadiusSteps::MAX_RADII)
+            .map(|i| top * i as f64 / RadiusSteps::MAX_RADII as f64)
+            .collect();
+        let forest = RegionForest::at_squared_radii(t, values, &many);
+        for &r2 in many.iter().step_by(4099).chain([&top]) {
+            assert!(forest.answers(r2));
+            check(t, values, &forest, r2);
         }
     }
 

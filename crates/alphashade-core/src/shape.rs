@@ -156,20 +156,31 @@ impl Shape {
         let rep = |v: u32| reps[v as usize];
         let interior = |tri: usize| c.triangles[tri] == Class::Interior;
 
-        // Interior triangles (input indices, rotated to start at the smallest) and their area.
+        // Interior triangles (input indices, rotated to start at the smallest) and their area,
+        // each chunk's counted first so that all are written in place, in order.
         let (inputs, areas) = (t.input_triangles(), t.triangle_areas());
-        let triangle_chunks = || {
-            chunked(t.triangles().len(), |range| {
-                let mut list = Vec::with_capacity(range.len());
+        let triangle_list = || {
+            let counts = chunked(t.triangles().len(), |range| {
+                range.filter(|&tri| interior(tri)).count()
+            });
+            let mut list = vec![[0u32; 3]; counts.iter().sum()];
+            let sums = crate::parallel::map_pieces_mut(&mut list, &counts, |(k, piece)| {
                 let mut area = CompensatedSum::default();
-                for tri in range {
-                    if interior(tri) {
-                        area.add(areas[tri]);
-                        list.push(inputs[tri]);
+                let range = k * CHUNK..((k + 1) * CHUNK).min(t.triangles().len());
+                let mut slots = piece.iter_mut();
+                for tri in range.filter(|&tri| interior(tri)) {
+                    area.add(areas[tri]);
+                    if let Some(slot) = slots.next() {
+                        *slot = inputs[tri];
                     }
                 }
-                (list, area)
-            })
+                area
+            });
+            let mut area = CompensatedSum::default();
+            for sum in sums {
+                area.add(sum.value());
+            }
+            (list, area)
         };
         // Regular edges (interior on the left), their half-edges, singular edges, perimeter.
         let edge_chunks = || {
@@ -230,15 +241,14 @@ impl Shape {
             singular
         };
 
-        let (((triangle_chunks, edge_chunks), labelled), singular_vertices) = join(
-            || join(|| join(triangle_chunks, edge_chunks), regions_of),
+        let ((((triangles, area), edge_chunks), labelled), singular_vertices) = join(
+            || join(|| join(triangle_list, edge_chunks), regions_of),
             singular_vertices,
         );
 
-        // What the rings need is gathered first; the output lists are gathered beside the
-        // regions, rings and Betti numbers (copying 1.7M triangles at 1M points is a few
-        // milliseconds one core need not wait for).
-        let interior_triangles: usize = triangle_chunks.iter().map(|c| c.0.len()).sum();
+        // What the rings need is gathered first; the edge lists are gathered beside the
+        // regions, rings and Betti numbers.
+        let interior_triangles = triangles.len();
         let gather = |part: fn(&EdgeLists) -> &Vec<u32>| -> Vec<u32> {
             let mut all = Vec::with_capacity(edge_chunks.iter().map(|c| part(c).len()).sum());
             for chunk in &edge_chunks {
@@ -249,19 +259,13 @@ impl Shape {
         let boundary = gather(|c| &c.boundary);
         let representatives = gather(|c| &c.representatives);
         let lists = || {
-            let mut triangles = Vec::with_capacity(interior_triangles);
-            let mut area = CompensatedSum::default();
-            for (list, a) in &triangle_chunks {
-                triangles.extend_from_slice(list);
-                area.add(a.value());
-            }
             let mut edges = EdgeLists::default();
             for chunk in &edge_chunks {
                 edges.regular.extend_from_slice(&chunk.regular);
                 edges.singular.extend_from_slice(&chunk.singular);
                 edges.perimeter.add(chunk.perimeter.value());
             }
-            (triangles, area, edges)
+            edges
         };
         let rings = || {
             let (region, regions) = match labelled {
@@ -277,7 +281,7 @@ impl Shape {
             );
             (polygons, betti, regions)
         };
-        let ((triangles, area, edges), (polygons, betti, regions)) = join(lists, rings);
+        let (edges, (polygons, betti, regions)) = join(lists, rings);
 
         Shape {
             alpha,

@@ -221,9 +221,63 @@ pub fn write_shape<W: Write + ?Sized>(
 /// assert!(json.contains(r#""area":1.0"#) && json.contains(r#""betti":[1,0]"#));
 /// ```
 pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
-    // The fields of `ShapeJson`, in its order, with the long lists formatted in parallel:
-    // byte for byte what serde_json writes for the struct (a test checks), at a fraction of
-    // the time for millions of triangles.
+    write_json_fields(doc, out, |json| {
+        json.index_array("triangles", &doc.shape.triangles)
+    })
+}
+
+/// [`write_json`] with the shape's triangle list copied from `text`, the triangles of the
+/// shape's triangulation formatted once — `in_shape(tri)` says, by triangle id, which are
+/// the shape's (its interior triangles: [`crate::AlphaShape::prepared_interior`]). The
+/// same bytes, at a fraction of the time, for several shapes of one filtration. An error
+/// (some bytes written) when `in_shape` does not hold as many triangles as the shape.
+///
+/// ```
+/// use alphashade_core::io::write::{write_json, write_json_sharing, ShapeDocument, TriangleText};
+/// use alphashade_core::{Alpha, AlphaShape, Mode};
+/// let points = alphashade_core::generate::uniform(5000, 2);
+/// let family = AlphaShape::new(&points).unwrap();
+/// let t = family.triangulation();
+/// let text = TriangleText::new(t);
+/// let alphas = [Alpha::radius(0.01).unwrap(), Alpha::radius(0.02).unwrap()];
+/// family.prepare_regions(&alphas);
+/// for alpha in alphas {
+///     let shape = family.at(alpha, Mode::Regularized);
+///     let doc = ShapeDocument::cpu(&shape, &points, t);
+///     let in_shape = family.prepared_interior(alpha).unwrap();
+///     let (mut plain, mut shared) = (Vec::new(), Vec::new());
+///     write_json(&doc, &mut plain).unwrap();
+///     write_json_sharing(&doc, &text, &in_shape, &mut shared).unwrap();
+///     assert_eq!(plain, shared);
+/// }
+/// ```
+pub fn write_json_sharing<W: Write + ?Sized>(
+    doc: &ShapeDocument<'_>,
+    text: &TriangleText,
+    in_shape: &(impl Fn(usize) -> bool + Sync),
+    out: &mut W,
+) -> std::io::Result<()> {
+    write_json_fields(doc, out, |json| {
+        json.key("triangles")?;
+        let written = text.write_list(&mut *json.out, in_shape)?;
+        if written != doc.shape.triangles.len() {
+            return Err(std::io::Error::other(format!(
+                "{written} triangles in the shared text's selection, {} in the shape",
+                doc.shape.triangles.len()
+            )));
+        }
+        Ok(())
+    })
+}
+
+/// The fields of `ShapeJson`, in its order, with the long lists formatted in parallel:
+/// byte for byte what serde_json writes for the struct (a test checks), at a fraction of
+/// the time for millions of triangles; the triangles' field written by `triangles`.
+fn write_json_fields<W: Write + ?Sized>(
+    doc: &ShapeDocument<'_>,
+    out: &mut W,
+    triangles: impl FnOnce(&mut JsonObject<'_, W>) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     let s = doc.shape;
     let alpha = AlphaJson {
         radius: s.alpha.radius_value(),
@@ -237,7 +291,7 @@ pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> st
     json.field("input_points", &doc.points.len())?;
     json.field("unique_points", &doc.unique_points)?;
     json.array("duplicates", doc.duplicates)?;
-    json.index_array("triangles", &s.triangles)?;
+    triangles(&mut json)?;
     json.index_array("regular_edges", &s.regular_edges)?;
     json.index_array("singular_edges", &s.singular_edges)?;
     json.array("singular_vertices", &s.singular_vertices)?;
@@ -249,6 +303,91 @@ pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> st
     json.field("betti", &s.betti)?;
     json.end()?;
     out.write_all(b"\n")
+}
+
+/// Every triangle's JSON tuple (`[a,b,c]`: its input indices as [`Shape::triangles`] has
+/// them), formatted once for a triangulation — what the JSON of several shapes of one
+/// filtration shares ([`write_json_sharing`]): each copies the runs of its triangles
+/// instead of formatting them.
+/// About 30 bytes a triangle.
+#[derive(Debug, Clone)]
+pub struct TriangleText {
+    blocks: Vec<TextBlock>,
+}
+
+/// The tuples of [`TEXT_BLOCK`] consecutive triangles, each followed by a comma, and where
+/// each ends (past its comma).
+#[derive(Debug, Clone)]
+struct TextBlock {
+    text: Vec<u8>,
+    ends: Vec<u32>,
+}
+
+/// Triangles a [`TextBlock`] holds.
+const TEXT_BLOCK: usize = 1 << 14;
+
+impl TriangleText {
+    /// The tuples of every triangle of `t`, by triangle id.
+    pub fn new(t: &Triangulation) -> Self {
+        let blocks = crate::parallel::map_chunks(t.input_triangles(), TEXT_BLOCK, |chunk| {
+            let mut text = Vec::with_capacity(chunk.len() * 26);
+            let ends = chunk
+                .iter()
+                .map(|tri| {
+                    push_index_tuple(&mut text, tri);
+                    text.push(b',');
+                    text.len() as u32
+                })
+                .collect();
+            TextBlock { text, ends }
+        });
+        TriangleText { blocks }
+    }
+
+    /// Heap memory held, in bytes.
+    pub fn heap_bytes(&self) -> usize {
+        self.blocks
+            .iter()
+            .map(|b| b.text.capacity() + 4 * b.ends.capacity())
+            .sum()
+    }
+
+    /// `[`, the tuples of the triangles `in_shape` holds, in id order and comma-separated,
+    /// `]` to `out`, each run of consecutive ones in one write; how many. (One shape's
+    /// list on one core: the shapes that share a text are written side by side.)
+    fn write_list<W: Write + ?Sized>(
+        &self,
+        out: &mut W,
+        in_shape: &(impl Fn(usize) -> bool + Sync),
+    ) -> std::io::Result<usize> {
+        out.write_all(b"[")?;
+        let mut written = 0;
+        for (k, block) in self.blocks.iter().enumerate() {
+            let base = k * TEXT_BLOCK;
+            let mut i = 0;
+            while i < block.ends.len() {
+                if !in_shape(base + i) {
+                    i += 1;
+                    continue;
+                }
+                let first = i;
+                while i < block.ends.len() && in_shape(base + i) {
+                    i += 1;
+                }
+                // Each tuple is followed by its comma: the run's last one goes, and the
+                // comma comes before every run but the first.
+                let from = if first == 0 { 0 } else { block.ends[first - 1] } as usize;
+                let to = block.ends[i - 1] as usize - 1;
+                if written > 0 {
+                    out.write_all(b",")?;
+                }
+                out.write_all(&block.text[from..to])?;
+                written += i - first;
+            }
+        }
+        out.write_all(b"]")?;
+        Ok(written)
+    }
 }
 
 /// A JSON object written field by field, compact, as serde_json writes a struct — with
@@ -1040,5 +1179,50 @@ mod tests {
                 theirs.len()
             );
         }
+    }
+
+    /// The shared triangle text gives the same bytes as formatting, for selections that
+    /// start, end and break at block borders (more triangles than a block), none, all and
+    /// every other one; a selection of another size than the shape's is an error.
+    #[test]
+    fn shared_triangles_are_the_formatted_ones() {
+        let points = generate::uniform(20_000, 6);
+        let family = AlphaShape::new(&points).unwrap();
+        let t = family.triangulation();
+        let text = TriangleText::new(t);
+        let n = t.triangles().len();
+        assert!(n > 2 * TEXT_BLOCK);
+        let selections: Vec<Box<dyn Fn(usize) -> bool + Sync>> = vec![
+            Box::new(|_| false),
+            Box::new(|_| true),
+            Box::new(|tri| tri % 2 == 1),
+            Box::new(|tri| tri < TEXT_BLOCK),
+            Box::new(move |tri| tri + 1 == n || tri == TEXT_BLOCK || tri + 1 == TEXT_BLOCK),
+            Box::new(|tri| (tri / 7) % 3 != 0),
+        ];
+        let shape = family.at(Alpha::radius(0.01).unwrap(), Mode::Regularized);
+        for in_shape in &selections {
+            let triangles: Vec<[u32; 3]> = (0..n)
+                .filter(|&tri| in_shape(tri))
+                .map(|tri| t.input_triangles()[tri])
+                .collect();
+            let chosen = Shape {
+                triangles,
+                ..shape.clone()
+            };
+            let doc = ShapeDocument::cpu(&chosen, &points, t);
+            let (mut plain, mut shared) = (Vec::new(), Vec::new());
+            write_json(&doc, &mut plain).unwrap();
+            write_json_sharing(&doc, &text, in_shape, &mut shared).unwrap();
+            assert!(
+                plain == shared,
+                "{} against {} bytes",
+                shared.len(),
+                plain.len()
+            );
+        }
+        let doc = ShapeDocument::cpu(&shape, &points, t);
+        let wrong = write_json_sharing(&doc, &text, &|tri: usize| tri < 5, &mut Vec::new());
+        assert!(wrong.unwrap_err().to_string().contains("triangles"));
     }
 }

@@ -1,0 +1,313 @@
+//! The filtration cut at a few radii known up front: every simplex keeps the index of the
+//! first of those radii at which it is in (its *step*), so the class of every simplex at
+//! one of them is a comparison of small integers — a pass over 7 bytes a triangle instead
+//! of the values, the edges' sides and their triangles' classes. What several α of one run
+//! share, with the [`crate::region_forest::RegionForest`] built from the same steps.
+//!
+//! A step is found by bisecting the radii with the very comparison
+//! [`crate::classification`] makes at one radius (that comparison is monotone in the
+//! radius), so the class at a step is exactly the class at its radius — NaN and `+∞`
+//! included.
+
+use crate::classification::{Class, Classification, Mode};
+use crate::filtration::Filtration;
+use crate::triangulation::{Triangulation, NONE};
+
+/// The squared radii a set of steps (or a forest) answers at: `squared_radii` with NaN
+/// left out, `+∞` as `f64::MAX` (as [`crate::classification::finite_squared_radius`]
+/// has it), −0 as 0, ascending, each once.
+pub(crate) fn distinct_radii(squared_radii: &[f64]) -> Vec<f64> {
+    let mut radii: Vec<f64> = squared_radii
+        .iter()
+        .filter(|r2| !r2.is_nan())
+        .map(|r2| r2.min(f64::MAX) + 0.0)
+        .collect();
+    radii.sort_by(f64::total_cmp);
+    radii.dedup();
+    radii
+}
+
+/// The first index of `radii` (ascending) at which `is_in` holds — `radii.len()` when at
+/// none; `is_in` must hold at every radius above one where it holds.
+#[inline]
+pub(crate) fn first_index(radii: &[f64], is_in: impl Fn(f64) -> bool) -> usize {
+    radii.partition_point(|&r2| !is_in(r2))
+}
+
+/// [`first_index`] as a step (`radii` no longer than [`RadiusSteps::MAX_RADII`]).
+#[inline]
+fn first_step(radii: &[f64], is_in: impl Fn(f64) -> bool) -> u8 {
+    first_index(radii, is_in) as u8
+}
+
+/// The step of every simplex of a filtration at a few squared radii (7 bytes a triangle).
+///
+/// ```
+/// use alphashade_core::{radius_steps::RadiusSteps, Alpha, AlphaShape, Mode};
+/// let family = AlphaShape::new(&alphashade_core::generate::uniform(3000, 1)).unwrap();
+/// let (t, f) = (family.triangulation(), family.filtration());
+/// let radii = [0.02, 0.01, 0.03]; // any order
+/// let squared: Vec<f64> = radii.iter().map(|r| r * r).collect();
+/// let steps = RadiusSteps::new(t, f, &squared).unwrap();
+/// assert_eq!(steps.squared_radii().len(), 3); // ascending
+/// assert!(steps.squared_radii().windows(2).all(|w| w[0] < w[1]));
+/// for r in radii {
+///     let alpha = Alpha::radius(r).unwrap();
+///     let step = steps.step_of(alpha.squared_radius()).unwrap();
+///     for mode in [Mode::General, Mode::Regularized] {
+///         assert_eq!(steps.classify(step, mode), family.classify(alpha, mode));
+///     }
+/// }
+/// assert_eq!(steps.step_of(2e-4), None); // between the radii: no answer
+/// ```
+#[derive(Debug, Clone)]
+pub struct RadiusSteps {
+    squared_radii: Vec<f64>,
+    /// By triangle: the first step it is interior at.
+    triangle: Vec<u8>,
+    /// By edge: the first step with an interior triangle on one side, with interior
+    /// triangles on both, and with its own value in (singular in GENERAL mode).
+    edge_one: Vec<u8>,
+    edge_both: Vec<u8>,
+    edge_own: Vec<u8>,
+    /// By vertex: the first step it has an interior triangle, and the first it has only
+    /// interior triangles (off the hull).
+    vertex_some: Vec<u8>,
+    vertex_all: Vec<u8>,
+}
+
+/// Simplices classified a chunk at a time, each chunk's loop over plain arrays.
+const CHUNK: usize = 1 << 16;
+
+/// `class(i)` for every `i` below `len`, in chunks side by side.
+fn classes(len: usize, class: impl Fn(usize) -> Class + Sync + Send) -> Vec<Class> {
+    let mut out = vec![Class::Exterior; len];
+    crate::parallel::map_chunks_mut(&mut out, CHUNK, |(k, piece)| {
+        for (i, slot) in (k * CHUNK..).zip(piece.iter_mut()) {
+            *slot = class(i);
+        }
+    });
+    out
+}
+
+impl RadiusSteps {
+    /// The most radii a set of steps holds.
+    pub const MAX_RADII: usize = u8::MAX as usize - 1;
+
+    /// The steps of `t`'s simplices (with their values `f`) at `squared_radii` (any order,
+    /// repeats allowed, NaN ignored; see [`Self::squared_radii`]); `None` with more than
+    /// [`Self::MAX_RADII`] distinct ones.
+    ///
+    /// # Panics
+    /// If `f` is not `t`'s filtration (not one value a simplex).
+    pub fn new(t: &Triangulation, f: &Filtration, squared_radii: &[f64]) -> Option<Self> {
+        let radii = distinct_radii(squared_radii);
+        if radii.len() > Self::MAX_RADII {
+            return None;
+        }
+        assert_eq!(f.triangle_squared().len(), t.triangles().len());
+        assert_eq!(f.edge_squared().len(), t.edges().len());
+        let triangle = triangle_steps(&radii, f.triangle_squared());
+        let never = radii.len() as u8;
+        let step = |side: u32| {
+            if side == NONE {
+                never
+            } else {
+                triangle[side as usize]
+            }
+        };
+        let (edge_triangles, edge_squared) = (t.edge_triangles(), f.edge_squared());
+        let (first, last) = (
+            f.vertex_first_triangle_squared(),
+            f.vertex_last_triangle_squared(),
+        );
+        // As `classify_vertex` decides: in from `first ≤ r²` (never at +∞), all in from
+        // `last ≤ r²` (never at +∞: on the hull).
+        let from = |value: f64| move |r2: f64| !(value > r2 || value == f64::INFINITY);
+        let edge = || {
+            crate::parallel::map_indices(edge_squared.len(), |e| {
+                let [a, b] = edge_triangles[e].map(step);
+                let value = edge_squared[e];
+                [a.min(b), a.max(b), first_step(&radii, |r2| value <= r2)]
+            })
+        };
+        let vertex = || {
+            crate::parallel::map_indices(first.len(), |v| {
+                [
+                    first_step(&radii, from(first[v])),
+                    first_step(&radii, from(last[v])),
+                ]
+            })
+        };
+        let (edge, vertex): (Vec<[u8; 3]>, Vec<[u8; 2]>) = crate::parallel::join(edge, vertex);
+        Some(RadiusSteps {
+            squared_radii: radii,
+            triangle,
+            edge_one: edge.iter().map(|e| e[0]).collect(),
+            edge_both: edge.iter().map(|e| e[1]).collect(),
+            edge_own: edge.iter().map(|e| e[2]).collect(),
+            vertex_some: vertex.iter().map(|v| v[0]).collect(),
+            vertex_all: vertex.iter().map(|v| v[1]).collect(),
+        })
+    }
+
+    /// The squared radii answered at, ascending and distinct (`+∞` as `f64::MAX`, −0 as 0).
+    pub fn squared_radii(&self) -> &[f64] {
+        &self.squared_radii
+    }
+
+    /// The step of the squared radius `r2` (`+∞` counts as `f64::MAX`), if it is one of them.
+    pub fn step_of(&self, r2: f64) -> Option<usize> {
+        let r2 = r2.min(f64::MAX) + 0.0;
+        self.squared_radii
+            .binary_search_by(|x| x.total_cmp(&r2))
+            .ok()
+    }
+
+    /// The first step each triangle is interior at ([`Self::squared_radii`]`.len()`: never).
+    pub fn triangle_steps(&self) -> &[u8] {
+        &self.triangle
+    }
+
+    /// The class of every simplex at step `step` in `mode`: [`Classification::new`] at
+    /// that step's radius.
+    ///
+    /// # Panics
+    /// If `step` is not below the number of radii.
+    pub fn classify(&self, step: usize, mode: Mode) -> Classification {
+        assert!(step < self.squared_radii.len(), "no such step");
+        let s = step as u8;
+        let general = mode == Mode::General;
+        let triangles = || {
+            classes(self.triangle.len(), |tri| {
+                if self.triangle[tri] <= s {
+                    Class::Interior
+                } else {
+                    Class::Exterior
+                }
+            })
+        };
+        let edges = || {
+            classes(self.edge_one.len(), |e| {
+                if self.edge_both[e] <= s {
+                    Class::Interior
+                } else if self.edge_one[e] <= s {
+                    Class::Regular
+                } else if general && self.edge_own[e] <= s {
+                    Class::Singular
+                } else {
+                    Class::Exterior
+                }
+            })
+        };
+        let vertices = || {
+            classes(self.vertex_some.len(), |v| {
+                if self.vertex_some[v] > s {
+                    if general {
+                        Class::Singular
+                    } else {
+                        Class::Exterior
+                    }
+                } else if self.vertex_all[v] > s {
+                    Class::Regular
+                } else {
+                    Class::Interior
+                }
+            })
+        };
+        let (triangles, (edges, vertices)) =
+            crate::parallel::join(triangles, || crate::parallel::join(edges, vertices));
+        Classification {
+            triangles,
+            edges,
+            vertices,
+        }
+    }
+
+    /// Heap memory held, in bytes.
+    pub fn heap_bytes(&self) -> usize {
+        self.squared_radii.capacity() * 8
+            + self.triangle.capacity()
+            + self.edge_one.capacity()
+            + self.edge_both.capacity()
+            + self.edge_own.capacity()
+            + self.vertex_some.capacity()
+            + self.vertex_all.capacity()
+    }
+}
+
+/// The first step each triangle of values `triangle_squared` is interior at (`value ≤ r²`,
+/// as [`crate::classification::classify_triangle`]; never for NaN) among `radii`
+/// (ascending, distinct, at most [`RadiusSteps::MAX_RADII`]).
+pub(crate) fn triangle_steps(radii: &[f64], triangle_squared: &[f64]) -> Vec<u8> {
+    debug_assert!(radii.len() <= RadiusSteps::MAX_RADII);
+    crate::parallel::map_indices(triangle_squared.len(), |tri| {
+        let value = triangle_squared[tri];
+        first_step(radii, |r2| value <= r2)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{generate, Alpha, AlphaShape};
+
+    /// At every radius of the set, in both modes, the classification of the steps is the
+    /// one at that radius — over uniform points, a cocircular grid, points with duplicates,
+    /// and radii at the spectrum's values (every tie), just below them, 0 and +∞.
+    #[test]
+    fn steps_classify_as_the_radius_does() {
+        let mut grid: Vec<[f64; 2]> = (0..400)
+            .map(|i| [(i % 20) as f64, (i / 20) as f64])
+            .collect();
+        grid.extend([[50.0, 50.0], [50.0, 50.0], [51.0, 50.0]]);
+        for points in [
+            generate::uniform(2500, 3),
+            generate::annulus(1500, 0.3, 1.0, 4),
+            grid,
+        ] {
+            let family = AlphaShape::new(&points).unwrap();
+            let (t, f) = (family.triangulation(), family.filtration());
+            let spectrum = family.spectrum(Mode::General);
+            let mut alphas = vec![
+                Alpha::squared(0.0).unwrap(),
+                Alpha::radius(f64::INFINITY).unwrap(),
+            ];
+            for k in (0..spectrum.len()).step_by(spectrum.len().div_ceil(40).max(1)) {
+                alphas.push(Alpha::radius(spectrum[k]).unwrap());
+                alphas.push(Alpha::radius(spectrum[k] * (1.0 - 1e-12)).unwrap());
+            }
+            let squared: Vec<f64> = alphas.iter().rev().map(|a| a.squared_radius()).collect();
+            let steps = RadiusSteps::new(t, f, &squared).unwrap();
+            for &alpha in &alphas {
+                let step = steps.step_of(alpha.squared_radius()).unwrap();
+                for mode in [Mode::General, Mode::Regularized] {
+                    assert_eq!(steps.classify(step, mode), family.classify(alpha, mode));
+                }
+            }
+        }
+    }
+
+    /// Values that are not plain numbers keep their place: NaN is never in for a triangle
+    /// or an edge, and a vertex interval decides as the comparison does.
+    #[test]
+    fn odd_values_step_as_they_compare() {
+        let radii = distinct_radii(&[4.0, f64::NAN, -0.0, 1.0, 1.0, f64::INFINITY]);
+        assert_eq!(radii, [0.0, 1.0, 4.0, f64::MAX]);
+        let triangle = triangle_steps(&radii, &[f64::NAN, f64::INFINITY, 2.0, 0.0, -1.0, f64::MAX]);
+        assert_eq!(triangle, [4, 4, 2, 0, 0, 3]);
+        let from = |value: f64| move |r2: f64| !(value > r2 || value == f64::INFINITY);
+        assert_eq!(first_step(&radii, from(f64::NAN)), 0); // as `classify_vertex` has NaN
+        assert_eq!(first_step(&radii, from(f64::INFINITY)), 4);
+        assert_eq!(first_step(&radii, from(f64::MAX)), 3);
+    }
+
+    #[test]
+    fn too_many_radii_are_refused() {
+        let family = AlphaShape::new(&generate::uniform(50, 1)).unwrap();
+        let (t, f) = (family.triangulation(), family.filtration());
+        let many: Vec<f64> = (0..=RadiusSteps::MAX_RADII).map(|i| i as f64).collect();
+        assert!(RadiusSteps::new(t, f, &many).is_none());
+        assert!(RadiusSteps::new(t, f, &many[1..]).is_some());
+    }
+}
