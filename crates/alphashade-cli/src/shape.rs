@@ -516,7 +516,10 @@ impl Batch<'_> {
                     && self.mesh.is_identity() =>
             {
                 cpu.prepare_regions_beside(&alphas, || {
-                    let text = (self.format == OutputFormat::Json)
+                    let prepared = alphas
+                        .first()
+                        .is_some_and(|&a| cpu.prepared_interior(a).is_some());
+                    let text = (prepared && self.format == OutputFormat::Json)
                         .then(|| TriangleText::new(cpu.triangulation()));
                     shapes(text.as_ref())
                 })

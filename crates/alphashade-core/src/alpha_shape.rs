@@ -15,7 +15,7 @@ use crate::region_forest::RegionForest;
 use crate::shape::Shape;
 use crate::topology::{self, OptimalAlpha, PersistencePair};
 use crate::triangulation::Triangulation;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, OnceLock, PoisonError};
 
 /// The α-filtration of a point set: build once, then ask for the shape at any α.
@@ -39,6 +39,8 @@ pub struct AlphaShape {
     /// Built on demand or by the [`FOREST_AFTER_QUERIES`]th query (see [`Self::at`]).
     forest: OnceLock<RegionForest>,
     queries: AtomicUsize,
+    /// A query has started building the forest: the others label their regions meanwhile.
+    forest_started: AtomicBool,
     /// What [`Self::prepare_regions`] made for its α.
     prepared: Mutex<Option<Prepared>>,
 }
@@ -59,6 +61,8 @@ struct Prepared {
 /// points: ≈ 350 ms, against ≈ 35 ms saved a query), so this is the ski-rental rule: rent
 /// until the rent has paid the price, then buy — never more than twice the cost of the
 /// better choice made in hindsight, and nothing spent when a few α are all that is asked.
+/// Queries at an α of [`AlphaShape::prepare_regions`] are not counted (they have a forest
+/// of their own, or label their regions while it is built).
 pub const FOREST_AFTER_QUERIES: usize = 10;
 
 impl AlphaShape {
@@ -94,6 +98,7 @@ impl AlphaShape {
             filtration,
             forest: OnceLock::new(),
             queries: AtomicUsize::new(0),
+            forest_started: AtomicBool::new(false),
             prepared: Mutex::new(None),
         }
     }
@@ -189,7 +194,9 @@ impl AlphaShape {
     /// the whole filtration's, built by [`Self::region_forest`] or here by the query after
     /// the first [`FOREST_AFTER_QUERIES`] that had none, or the one of
     /// [`Self::prepare_regions`] — looking up only the triangles on the boundary; without
-    /// one, every interior triangle is labelled. The shape is the same either way.
+    /// one (or while one is being built, by another query or beside
+    /// [`Self::prepare_regions_beside`]'s work), every interior triangle is labelled. The
+    /// shape is the same either way.
     pub fn at(&self, alpha: Alpha, mode: Mode) -> Shape {
         let prepared = self.prepared_step(alpha);
         let c = self.classes(prepared.as_ref(), alpha, mode);
@@ -207,7 +214,10 @@ impl AlphaShape {
                 return Shape::from_classification(&self.triangulation, &c, alpha, mode);
             }
         }
-        if self.queries.fetch_add(1, Ordering::Relaxed) >= FOREST_AFTER_QUERIES {
+        // One query builds the forest; the others, meanwhile, label.
+        if self.queries.fetch_add(1, Ordering::Relaxed) >= FOREST_AFTER_QUERIES
+            && !self.forest_started.swap(true, Ordering::Relaxed)
+        {
             return assemble(self.region_forest());
         }
         Shape::from_classification(&self.triangulation, &c, alpha, mode)
@@ -289,18 +299,30 @@ impl AlphaShape {
         let Some(steps) = steps.filter(|_| wanted) else {
             return work();
         };
-        let build = || {
-            let forest = RegionForest::from_steps(
-                &self.triangulation,
-                steps.squared_radii(),
-                steps.triangle_steps(),
-            );
-            // Kept unless the set was replaced, or the whole forest came, meanwhile.
+        // The forest, kept unless the set was replaced, or the whole forest came, meanwhile;
+        // none (should its build fail) ends the wait all the same.
+        let finish = |forest: Option<RegionForest>| {
             let mut prepared = self.prepared.lock().unwrap_or_else(PoisonError::into_inner);
             if let Some(p) = prepared.as_mut() {
                 if Arc::ptr_eq(&p.steps, &steps) && p.forest_pending {
-                    p.forest = Some(Arc::new(forest));
+                    p.forest = forest.map(Arc::new);
                     p.forest_pending = false;
+                }
+            }
+        };
+        let build = || {
+            let built = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                RegionForest::from_steps(
+                    &self.triangulation,
+                    steps.squared_radii(),
+                    steps.triangle_steps(),
+                )
+            }));
+            match built {
+                Ok(forest) => finish(Some(forest)),
+                Err(panic) => {
+                    finish(None);
+                    std::panic::resume_unwind(panic);
                 }
             }
         };
@@ -325,12 +347,19 @@ impl AlphaShape {
     pub fn prepared_interior(&self, alpha: Alpha) -> Option<impl Fn(usize) -> bool + Send + Sync> {
         let (prepared, step) = self.prepared_step(alpha)?;
         let steps = prepared.steps;
-        Some(move |tri: usize| usize::from(steps.triangle_steps()[tri]) <= step)
+        // (No triangle past the triangulation's: a text of another is then an error.)
+        Some(move |tri: usize| {
+            steps
+                .triangle_steps()
+                .get(tri)
+                .is_some_and(|&s| usize::from(s) <= step)
+        })
     }
 
     /// The merge forest of the triangles (built on first use): what makes a query at a
     /// new α look up regions only along the boundary. Call it ahead of time when many α
-    /// will be asked (a slider, a sweep; on a loader thread, say).
+    /// will be asked (a slider, a sweep; on a loader thread, say). Built outside any lock:
+    /// two threads asking at once may both build it (the first kept).
     ///
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Mode};
@@ -340,7 +369,7 @@ impl AlphaShape {
     /// assert_eq!(family.heap_bytes(), before + 12 * family.triangulation().triangles().len());
     /// ```
     pub fn region_forest(&self) -> &RegionForest {
-        self.forest.get_or_init(|| {
+        crate::parallel::once(&self.forest, || {
             // It answers at every α: a prepared forest is of no more use (its steps are).
             if let Some(p) = self
                 .prepared
@@ -513,7 +542,8 @@ impl AlphaShape {
         disks::union_of_disks(&self.triangulation, &self.filtration, alpha)
     }
 
-    /// Heap memory held by the triangulation and filtration, in bytes.
+    /// Heap memory held by the triangulation, the filtration and what was built for the
+    /// queries so far (forests, steps), in bytes.
     ///
     /// ```
     /// use alphashade_core::AlphaShape;

@@ -204,7 +204,7 @@ impl Filtration {
     /// assert!(order.iter().any(|o| o.1 == Simplex::Triangle(0)));
     /// ```
     pub fn order(&self) -> &[(f64, Simplex)] {
-        self.order.get_or_init(|| {
+        crate::parallel::once::<Vec<_>>(&self.order, || {
             let edges = self.edge_squared.len();
             let mut order =
                 crate::parallel::map_indices(edges + self.triangle_squared.len(), |i| {

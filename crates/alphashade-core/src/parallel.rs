@@ -2,6 +2,18 @@
 //! plain sequential loops without it. Every result is in input order, so a stage gives the
 //! same answer whatever the number of threads.
 
+/// The value of `cell`, made by `make` if it has none — outside the cell: `make` may split
+/// over the pool, and a pool thread that waited on a cell being filled (or, stealing work
+/// meanwhile, came back to fill it itself) could wait for ever. Two threads asking at once
+/// may both make it; the first to finish fills the cell, the other's is dropped.
+pub(crate) fn once<T>(cell: &std::sync::OnceLock<T>, make: impl FnOnce() -> T) -> &T {
+    if let Some(value) = cell.get() {
+        return value;
+    }
+    let value = make();
+    cell.get_or_init(|| value)
+}
+
 /// `a` and `b`, side by side.
 pub(crate) fn join<A: Send, B: Send>(
     a: impl FnOnce() -> A + Send,

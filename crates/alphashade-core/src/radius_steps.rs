@@ -91,8 +91,9 @@ fn classes(len: usize, class: impl Fn(usize) -> Class + Sync + Send) -> Vec<Clas
 }
 
 impl RadiusSteps {
-    /// The most radii a set of steps holds.
-    pub const MAX_RADII: usize = u8::MAX as usize - 1;
+    /// The most radii a set of steps holds (the step past the last one, "never", is a byte
+    /// too).
+    pub const MAX_RADII: usize = u8::MAX as usize;
 
     /// The steps of `t`'s simplices (with their values `f`) at `squared_radii` (any order,
     /// repeats allowed, NaN ignored; see [`Self::squared_radii`]); `None` with more than
@@ -156,8 +157,12 @@ impl RadiusSteps {
         &self.squared_radii
     }
 
-    /// The step of the squared radius `r2` (`+∞` counts as `f64::MAX`), if it is one of them.
+    /// The step of the squared radius `r2` (`+∞` counts as `f64::MAX`), if it is one of them
+    /// (never for NaN).
     pub fn step_of(&self, r2: f64) -> Option<usize> {
+        if r2.is_nan() {
+            return None;
+        }
         let r2 = r2.min(f64::MAX) + 0.0;
         self.squared_radii
             .binary_search_by(|x| x.total_cmp(&r2))

@@ -258,7 +258,7 @@ impl RegionForest {
         let r2 = r2.min(f64::MAX) + 0.0; // −0 is 0, as the radii were stored
         match &self.radii {
             None => true,
-            Some(radii) => radii.binary_search_by(|x| x.total_cmp(&r2)).is_ok(),
+            Some(radii) => !r2.is_nan() && radii.binary_search_by(|x| x.total_cmp(&r2)).is_ok(),
         }
     }
 
@@ -371,10 +371,11 @@ mod tests {
             .map(|i| top * i as f64 / RadiusSteps::MAX_RADII as f64)
             .collect();
         let forest = RegionForest::at_squared_radii(t, values, &many);
-        for &r2 in many.iter().step_by(4099).chain([&top]) {
+        for &r2 in many.iter().step_by(16).chain(many.last()) {
             assert!(forest.answers(r2));
             check(t, values, &forest, r2);
         }
+        assert!(!forest.answers(f64::NAN));
     }
 
     /// At every α tried, two interior triangles share a representative exactly when the

@@ -58,8 +58,12 @@ const CHUNK: usize = 1 << 16;
 /// returns the chunk results in order.
 fn chunked<R: Send>(len: usize, f: impl Fn(std::ops::Range<usize>) -> R + Sync) -> Vec<R> {
     let chunks = len.div_ceil(CHUNK);
-    let range = |i: usize| i * CHUNK..((i + 1) * CHUNK).min(len);
-    crate::parallel::map_items((0..chunks).collect(), |i| f(range(i)))
+    crate::parallel::map_items((0..chunks).collect(), |i| f(chunk_range(i, len)))
+}
+
+/// The items of chunk `i` of [`chunked`] over `0..len`.
+fn chunk_range(i: usize, len: usize) -> std::ops::Range<usize> {
+    i * CHUNK..((i + 1) * CHUNK).min(len)
 }
 
 #[derive(Default)]
@@ -166,7 +170,7 @@ impl Shape {
             let mut list = vec![[0u32; 3]; counts.iter().sum()];
             let sums = crate::parallel::map_pieces_mut(&mut list, &counts, |(k, piece)| {
                 let mut area = CompensatedSum::default();
-                let range = k * CHUNK..((k + 1) * CHUNK).min(t.triangles().len());
+                let range = chunk_range(k, t.triangles().len());
                 let mut slots = piece.iter_mut();
                 for tri in range.filter(|&tri| interior(tri)) {
                     area.add(areas[tri]);
@@ -187,9 +191,10 @@ impl Shape {
             chunked(c.edges.len(), |range| {
                 let mut out = EdgeLists::default();
                 for e in range {
-                    let [a, b] = t.edges()[e];
+                    // (The ends are read only for the edges in the lists: most are not.)
                     match c.edges[e] {
                         Class::Regular => {
+                            let [a, b] = t.edges()[e];
                             out.perimeter.add(
                                 crate::geometry::squared_distance(t.vertex(a), t.vertex(b)).sqrt(),
                             );
@@ -209,6 +214,7 @@ impl Shape {
                             }
                         }
                         Class::Singular => {
+                            let [a, b] = t.edges()[e];
                             let (p, q) = (rep(a), rep(b));
                             out.singular.push([p.min(q), p.max(q)]);
                         }

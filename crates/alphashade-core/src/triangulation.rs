@@ -628,7 +628,7 @@ impl Triangulation {
     /// }
     /// ```
     pub fn half_edge_twins(&self) -> &[u32] {
-        self.twins.get_or_init(|| {
+        parallel::once::<Vec<_>>(&self.twins, || {
             let mut twins = vec![NONE; 3 * self.triangles.len()];
             let half_edge = |tri: u32, e: u32| {
                 let k = self.triangle_edges[tri as usize]
@@ -663,7 +663,7 @@ impl Triangulation {
     /// }
     /// ```
     pub fn input_triangles(&self) -> &[[u32; 3]] {
-        self.input_triangles.get_or_init(|| {
+        parallel::once::<Vec<_>>(&self.input_triangles, || {
             parallel::map_indices(self.triangles.len(), |t| {
                 let [a, b, c] = self.triangles[t].map(|v| self.vertex_input[v as usize]);
                 if a < b && a < c {
@@ -686,7 +686,7 @@ impl Triangulation {
     /// assert_eq!(t.triangle_areas(), &[1.0, 1.0]);
     /// ```
     pub fn triangle_areas(&self) -> &[f64] {
-        self.triangle_areas.get_or_init(|| {
+        parallel::once::<Vec<_>>(&self.triangle_areas, || {
             parallel::map_indices(self.triangles.len(), |t| {
                 let [a, b, c] = self.triangle_points(t as u32);
                 0.5 * crate::geometry::orientation(a, b, c)

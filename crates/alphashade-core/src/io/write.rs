@@ -230,7 +230,8 @@ pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> st
 /// shape's triangulation formatted once — `in_shape(tri)` says, by triangle id, which are
 /// the shape's (its interior triangles: [`crate::AlphaShape::prepared_interior`]). The
 /// same bytes, at a fraction of the time, for several shapes of one filtration. An error
-/// (some bytes written) when `in_shape` does not hold as many triangles as the shape.
+/// (some bytes written) when the selection is not the shape's triangles — not as many, or
+/// not the same first and last (a text of another triangulation, say).
 ///
 /// ```
 /// use alphashade_core::io::write::{write_json, write_json_sharing, ShapeDocument, TriangleText};
@@ -254,16 +255,30 @@ pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> st
 pub fn write_json_sharing<W: Write + ?Sized>(
     doc: &ShapeDocument<'_>,
     text: &TriangleText,
-    in_shape: &(impl Fn(usize) -> bool + Sync),
+    in_shape: &impl Fn(usize) -> bool,
     out: &mut W,
 ) -> std::io::Result<()> {
     write_json_fields(doc, out, |json| {
         json.key("triangles")?;
-        let written = text.write_list(&mut *json.out, in_shape)?;
-        if written != doc.shape.triangles.len() {
+        let (written, ends) = text.write_list(&mut *json.out, in_shape)?;
+        // The selection must be the shape's: as many triangles, the same first and last.
+        let shape = &doc.shape.triangles;
+        let tuple = |t: &[u32; 3]| {
+            let mut tuple = Vec::new();
+            push_index_tuple(&mut tuple, t);
+            tuple
+        };
+        let same_ends = match (ends, shape.first(), shape.last()) {
+            (Some([first, last]), Some(a), Some(b)) => {
+                text.tuple(first) == tuple(a) && text.tuple(last) == tuple(b)
+            }
+            (None, None, None) => true,
+            _ => false,
+        };
+        if written != shape.len() || !same_ends {
             return Err(std::io::Error::other(format!(
-                "{written} triangles in the shared text's selection, {} in the shape",
-                doc.shape.triangles.len()
+                "the shared text's selection ({written} triangles) is not the shape's ({})",
+                shape.len()
             )));
         }
         Ok(())
@@ -295,7 +310,7 @@ fn write_json_fields<W: Write + ?Sized>(
     json.index_array("regular_edges", &s.regular_edges)?;
     json.index_array("singular_edges", &s.singular_edges)?;
     json.array("singular_vertices", &s.singular_vertices)?;
-    json.array("polygons", &s.polygons)?;
+    json.polygons("polygons", &s.polygons)?;
     json.field("area", &s.area)?;
     json.field("perimeter", &s.perimeter)?;
     json.field("regions", &s.regions)?;
@@ -353,15 +368,16 @@ impl TriangleText {
     }
 
     /// `[`, the tuples of the triangles `in_shape` holds, in id order and comma-separated,
-    /// `]` to `out`, each run of consecutive ones in one write; how many. (One shape's
-    /// list on one core: the shapes that share a text are written side by side.)
+    /// `]` to `out`, each run of consecutive ones in one write; how many, and the first and
+    /// last. (One shape's list on one core: the shapes that share a text are written side
+    /// by side.)
     fn write_list<W: Write + ?Sized>(
         &self,
         out: &mut W,
-        in_shape: &(impl Fn(usize) -> bool + Sync),
-    ) -> std::io::Result<usize> {
+        in_shape: &impl Fn(usize) -> bool,
+    ) -> std::io::Result<(usize, Option<[usize; 2]>)> {
         out.write_all(b"[")?;
-        let mut written = 0;
+        let (mut written, mut ends) = (0, None::<[usize; 2]>);
         for (k, block) in self.blocks.iter().enumerate() {
             let base = k * TEXT_BLOCK;
             let mut i = 0;
@@ -383,10 +399,20 @@ impl TriangleText {
                 }
                 out.write_all(&block.text[from..to])?;
                 written += i - first;
+                let run = [base + first, base + i - 1];
+                ends = Some(ends.map_or(run, |[start, _]| [start, run[1]]));
             }
         }
         out.write_all(b"]")?;
-        Ok(written)
+        Ok((written, ends))
+    }
+
+    /// Triangle `tri`'s tuple (without its comma).
+    fn tuple(&self, tri: usize) -> &[u8] {
+        let block = &self.blocks[tri / TEXT_BLOCK];
+        let i = tri % TEXT_BLOCK;
+        let from = if i == 0 { 0 } else { block.ends[i - 1] } as usize;
+        &block.text[from..block.ends[i] as usize - 1]
     }
 }
 
@@ -541,6 +567,36 @@ impl<'w, W: Write + ?Sized> JsonObject<'w, W> {
     ) -> std::io::Result<()> {
         self.blocks(name, items, |text, item| {
             push_index_tuple(text, item);
+            Ok(())
+        })
+    }
+
+    /// [`JsonObject::array`] for polygons, their rings written digit by digit as
+    /// [`Self::index_array`] writes tuples: the same bytes as serde's.
+    ///
+    /// ```
+    /// use alphashade_core::Polygon;
+    /// let polygons = vec![
+    ///     Polygon { exterior: vec![0, 10, 200], holes: vec![] },
+    ///     Polygon { exterior: vec![3, 4, 5, 6], holes: vec![vec![7, 8, 9], vec![4_000_000_000, 1, 2]] },
+    /// ];
+    /// let (mut a, mut b) = (Vec::new(), Vec::new());
+    /// alphashade_core::io::write::JsonObject::new(&mut a).unwrap().polygons("p", &polygons).unwrap();
+    /// alphashade_core::io::write::JsonObject::new(&mut b).unwrap().field("p", &polygons).unwrap();
+    /// assert_eq!(a, b);
+    /// ```
+    pub fn polygons(&mut self, name: &str, polygons: &[Polygon]) -> std::io::Result<()> {
+        self.blocks(name, polygons, |text, polygon| {
+            text.extend_from_slice(b"{\"exterior\":");
+            push_index_list(text, &polygon.exterior);
+            text.extend_from_slice(b",\"holes\":[");
+            for (k, hole) in polygon.holes.iter().enumerate() {
+                if k > 0 {
+                    text.push(b',');
+                }
+                push_index_list(text, hole);
+            }
+            text.extend_from_slice(b"]}");
             Ok(())
         })
     }
@@ -880,10 +936,17 @@ fn push_number(text: &mut Vec<u8>, v: f64) {
     }
 }
 
-/// `[a,b,c]` appended to `text`: the digits written in place, two at a time, into room
-/// reserved for the longest tuple (copying each number's digits in, itoa's way, was a
-/// third of a shape's JSON time).
+/// `[a,b,c]` appended to `text`: [`push_index_list`] for a tuple.
+#[inline]
 fn push_index_tuple<const N: usize>(text: &mut Vec<u8>, tuple: &[u32; N]) {
+    push_index_list(text, tuple);
+}
+
+/// `[a,b,…]` appended to `text`: the digits written in place, two at a time, into room
+/// reserved for the longest list (copying each number's digits in, itoa's way, was a
+/// third of a shape's JSON time).
+#[inline]
+fn push_index_list(text: &mut Vec<u8>, list: &[u32]) {
     const PAIRS: [u8; 200] = {
         let mut pairs = [0u8; 200];
         let mut i = 0;
@@ -895,11 +958,11 @@ fn push_index_tuple<const N: usize>(text: &mut Vec<u8>, tuple: &[u32; N]) {
         pairs
     };
     let start = text.len();
-    text.resize(start + N * 11 + 2, 0); // N numbers of ≤ 10 digits, commas, brackets
+    text.resize(start + list.len() * 11 + 2, 0); // numbers of ≤ 10 digits, commas, brackets
     let room = &mut text[start..];
     room[0] = b'[';
     let mut end = 1;
-    for (k, &index) in tuple.iter().enumerate() {
+    for (k, &index) in list.iter().enumerate() {
         if k > 0 {
             room[end] = b',';
             end += 1;
@@ -1223,6 +1286,22 @@ mod tests {
         }
         let doc = ShapeDocument::cpu(&shape, &points, t);
         let wrong = write_json_sharing(&doc, &text, &|tri: usize| tri < 5, &mut Vec::new());
-        assert!(wrong.unwrap_err().to_string().contains("triangles"));
+        assert!(wrong.unwrap_err().to_string().contains("not the shape's"));
+        // A smaller family's shape, with the text of this triangulation: as many triangles
+        // chosen, but not the same ones.
+        let small = generate::uniform(300, 7);
+        let other = AlphaShape::new(&small).unwrap();
+        let alpha = Alpha::radius(0.08).unwrap();
+        other.prepare_regions(&[alpha]);
+        let shape = other.at(alpha, Mode::Regularized);
+        assert!(!shape.triangles.is_empty());
+        let doc = ShapeDocument::cpu(&shape, &small, other.triangulation());
+        let in_shape = other.prepared_interior(alpha).unwrap();
+        assert!(write_json_sharing(&doc, &text, &in_shape, &mut Vec::new()).is_err());
+        let own = TriangleText::new(other.triangulation());
+        let (mut plain, mut shared) = (Vec::new(), Vec::new());
+        write_json(&doc, &mut plain).unwrap();
+        write_json_sharing(&doc, &own, &in_shape, &mut shared).unwrap();
+        assert!(plain == shared);
     }
 }
