@@ -12,7 +12,7 @@ use crate::mesh::Mesh;
 use crate::mesh_options::MeshOptions;
 use crate::radius_steps::RadiusSteps;
 use crate::region_forest::RegionForest;
-use crate::shape::Shape;
+use crate::shape::{EdgeSource, Shape, StepEdges};
 use crate::topology::{self, OptimalAlpha, PersistencePair};
 use crate::triangulation::Triangulation;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -51,6 +51,8 @@ pub struct AlphaShape {
 #[derive(Debug, Clone)]
 struct Prepared {
     steps: Arc<RadiusSteps>,
+    /// The edges REGULAR or SINGULAR at some step, for the shapes' edge lists.
+    edges: Arc<StepEdges>,
     forest: Option<Arc<RegionForest>>,
     /// The forest is being built: a query meanwhile labels its regions, uncounted.
     forest_pending: bool,
@@ -200,27 +202,31 @@ impl AlphaShape {
     pub fn at(&self, alpha: Alpha, mode: Mode) -> Shape {
         let prepared = self.prepared_step(alpha);
         let c = self.classes(prepared.as_ref(), alpha, mode);
-        let assemble = |forest: &RegionForest| {
-            Shape::from_classification_and_forest(&self.triangulation, &c, forest, alpha, mode)
+        let edges = match &prepared {
+            Some((p, step)) => EdgeSource::Steps(&p.edges, *step as u8),
+            None => EdgeSource::Classes,
+        };
+        let assemble = |forest: Option<&RegionForest>| {
+            Shape::assemble(&self.triangulation, &c, alpha, mode, forest, edges)
         };
         if let Some(forest) = self.forest.get() {
-            return assemble(forest);
+            return assemble(Some(forest));
         }
         if let Some((prepared, _)) = &prepared {
             if let Some(forest) = &prepared.forest {
-                return assemble(forest);
+                return assemble(Some(forest));
             }
             if prepared.forest_pending {
-                return Shape::from_classification(&self.triangulation, &c, alpha, mode);
+                return assemble(None);
             }
         }
         // One query builds the forest; the others, meanwhile, label.
         if self.queries.fetch_add(1, Ordering::Relaxed) >= FOREST_AFTER_QUERIES
             && !self.forest_started.swap(true, Ordering::Relaxed)
         {
-            return assemble(self.region_forest());
+            return assemble(Some(self.region_forest()));
         }
-        Shape::from_classification(&self.triangulation, &c, alpha, mode)
+        assemble(None)
     }
 
     /// Makes the shapes at these α cheaper to ask for: the step of every simplex among them
@@ -293,6 +299,7 @@ impl AlphaShape {
         *self.prepared.lock().unwrap_or_else(PoisonError::into_inner) =
             steps.as_ref().map(|steps| Prepared {
                 steps: Arc::clone(steps),
+                edges: Arc::new(StepEdges::new(&self.triangulation, steps)),
                 forest: None,
                 forest_pending: wanted,
             });
@@ -563,7 +570,9 @@ impl AlphaShape {
                 .unwrap_or_else(PoisonError::into_inner)
                 .as_ref()
                 .map_or(0, |p| {
-                    p.steps.heap_bytes() + p.forest.as_ref().map_or(0, |f| f.heap_bytes())
+                    p.steps.heap_bytes()
+                        + p.edges.heap_bytes()
+                        + p.forest.as_ref().map_or(0, |f| f.heap_bytes())
                 })
     }
 }

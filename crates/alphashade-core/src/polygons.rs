@@ -249,42 +249,71 @@ pub fn polygons_by_region(
         }
     };
 
-    // Rings traced side by side from chunks of the boundary, each straight into its input
-    // indices with the corner that decides the exterior. A chunk skips the half-edges
-    // already on a ring it (or, as it happens, another chunk) traced — one bit a half-edge;
-    // two chunks may still trace one ring at the same time, so each ring is keyed by its
-    // smallest half-edge and kept once. Which chunk traces a ring changes nothing: rings
-    // come out in their canonical form.
+    // The rings are traced over the boundary's own indices: each step of a ring is then a
+    // load from a few small arrays by index (the successor of a boundary half-edge found
+    // beforehand, side by side, where its loads overlap), not a chain of dependent loads
+    // through the triangles and the vertices — at 1M points those missed the cache at
+    // every step.
     use std::sync::atomic::{AtomicU32, AtomicU64, Ordering::Relaxed};
-    let visited: Vec<AtomicU64> = (0..(3 * t.triangles().len()).div_ceil(64))
-        .map(|_| AtomicU64::new(0))
-        .collect();
-    // The boundary half-edge leaving each vertex, or PINCH where several do: at a vertex
-    // with one, it is the only way on, and one load replaces the turn through the
-    // complement (two dependent loads a triangle).
+    let count = boundary.len();
+    // Each boundary half-edge's ends (its triangles are near in memory: the boundary comes
+    // in edge order).
+    let ends: Vec<[u32; 2]> = crate::parallel::map_each(boundary, |&h| [he.tail(h), he.head(h)]);
+    // The boundary half-edge leaving each vertex (its index), or PINCH where several do: at
+    // a vertex with one, it is the only way on; at a pinch the way on is found by turning
+    // through the complement (`next_boundary`).
     const PINCH: u32 = NONE - 1;
     let leaving: Vec<AtomicU32> = (0..t.unique_points())
         .map(|_| AtomicU32::new(NONE))
         .collect();
-    crate::parallel::map_chunks(boundary, 1 << 14, |chunk| {
-        for &h in chunk {
-            let v = &leaving[he.tail(h) as usize];
-            if v.compare_exchange(NONE, h, Relaxed, Relaxed).is_err() {
+    const CHUNK: usize = 1 << 14;
+    let chunks = count.div_ceil(CHUNK);
+    let chunk_range = |k: usize| k * CHUNK..((k + 1) * CHUNK).min(count);
+    crate::parallel::map_items((0..chunks).collect(), |k| {
+        for i in chunk_range(k) {
+            let v = &leaving[ends[i][0] as usize];
+            if v.compare_exchange(NONE, i as u32, Relaxed, Relaxed)
+                .is_err()
+            {
                 v.store(PINCH, Relaxed);
             }
         }
     });
-    let successor = |h: u32| match leaving[he.head(h) as usize].load(Relaxed) {
-        NONE | PINCH => next_boundary(h), // (NONE only for a boundary given incomplete)
-        next => next,
+    // The half-edges leaving pinches, by half-edge, with their index: where a turn ends.
+    let mut at_pinches: Vec<[u32; 2]> = crate::parallel::map_items((0..chunks).collect(), |k| {
+        chunk_range(k)
+            .filter(|&i| leaving[ends[i][0] as usize].load(Relaxed) == PINCH)
+            .map(|i| [boundary[i], i as u32])
+            .collect::<Vec<_>>()
+    })
+    .concat();
+    at_pinches.sort_unstable();
+    let index_of = |h: u32| match at_pinches.binary_search_by_key(&h, |&[x, _]| x) {
+        Ok(k) => at_pinches[k][1],
+        Err(_) => NONE, // (only for a boundary given incomplete: the ring ends there)
     };
-    let seen = |h: u32| (visited[(h / 64) as usize].load(Relaxed) >> (h % 64)) & 1 == 1;
+    let successor: Vec<u32> = crate::parallel::map_indices(count, |i| {
+        match leaving[ends[i][1] as usize].load(Relaxed) {
+            NONE | PINCH => index_of(next_boundary(boundary[i])),
+            next => next,
+        }
+    });
+    drop(leaving);
+
+    // Rings traced side by side from chunks of the boundary, each straight into its input
+    // indices with the corner that decides the exterior. A chunk skips the half-edges
+    // already on a ring it (or, as it happens, another chunk) traced — one bit a half-edge;
+    // two chunks may still trace one ring at the same time, so each ring is keyed by its
+    // smallest index and kept once. Which chunk traces a ring changes nothing: rings come
+    // out in their canonical form.
+    let visited: Vec<AtomicU64> = (0..count.div_ceil(64)).map(|_| AtomicU64::new(0)).collect();
+    let seen = |i: usize| (visited[i / 64].load(Relaxed) >> (i % 64)) & 1 == 1;
     // A load and a store, not a read-modify-write (which costs a locked instruction a
     // step): a bit another chunk set in the same word at the same moment may be lost, and
     // then its ring is traced twice — which the keys already allow for.
-    let mark = |h: u32| {
-        let word = &visited[(h / 64) as usize];
-        word.store(word.load(Relaxed) | 1 << (h % 64), Relaxed);
+    let mark = |i: usize| {
+        let word = &visited[i / 64];
+        word.store(word.load(Relaxed) | 1 << (i % 64), Relaxed);
     };
     let reps = t.vertex_input();
     let lex_less = |a: u32, b: u32| {
@@ -295,32 +324,33 @@ pub fn polygons_by_region(
     let clockwise_of = |origin: u32, candidate: u32, head: u32| {
         orientation(t.vertex(origin), t.vertex(candidate), t.vertex(head)) > 0.0
     };
-    let trace_chunk = |chunk: &[u32]| -> Vec<Ring> {
+    let trace_chunk = |k: usize| -> Vec<Ring> {
         let mut rings = Vec::new();
         let mut tails: Vec<u32> = Vec::new();
-        for &h0 in chunk {
-            if seen(h0) {
+        for i0 in chunk_range(k) {
+            if seen(i0) {
                 continue;
             }
             tails.clear();
-            let (mut key, mut corner) = (h0, [he.tail(h0), he.head(h0)]);
-            let mut h = h0;
+            let (mut key, mut corner) = (i0 as u32, ends[i0]);
+            let mut i = i0;
             loop {
-                mark(h);
-                let v = he.tail(h);
+                mark(i);
+                let [v, head] = ends[i];
                 tails.push(reps[v as usize]);
-                key = key.min(h);
+                key = key.min(i as u32);
                 if lex_less(v, corner[0]) {
-                    corner = [v, he.head(h)];
-                } else if v == corner[0] && clockwise_of(v, he.head(h), corner[1]) {
-                    corner[1] = he.head(h); // a ring through one vertex twice
+                    corner = [v, head];
+                } else if v == corner[0] && clockwise_of(v, head, corner[1]) {
+                    corner[1] = head; // a ring through one vertex twice
                 }
-                h = successor(h);
-                // (A ring is never longer than the whole boundary: the bound only stops a
-                // boundary given incomplete from tracing for ever.)
-                if h == h0 || tails.len() > boundary.len() {
+                let next = successor[i];
+                // (A ring is never longer than the whole boundary, and every step has a
+                // successor: the checks only stop a boundary given incomplete.)
+                if next as usize == i0 || next == NONE || tails.len() > count {
                     break;
                 }
+                i = next as usize;
             }
             // Start at the smallest index: one exact allocation, already rotated.
             let start = (0..tails.len()).min_by_key(|&i| tails[i]).unwrap_or(0);
@@ -329,15 +359,14 @@ pub fn polygons_by_region(
             indices.extend_from_slice(&tails[..start]);
             rings.push(Ring {
                 key,
-                region: region[HalfEdges::triangle(h0) as usize],
+                region: region[HalfEdges::triangle(boundary[i0]) as usize],
                 corner,
                 indices,
             });
         }
         rings
     };
-    const CHUNK: usize = 1 << 14;
-    let mut traced: Vec<Ring> = crate::parallel::map_chunks(boundary, CHUNK, trace_chunk)
+    let mut traced: Vec<Ring> = crate::parallel::map_items((0..chunks).collect(), trace_chunk)
         .into_iter()
         .flatten()
         .collect();
@@ -374,7 +403,7 @@ pub fn polygons_by_region(
     (out.into_iter().map(|(p, _)| p).collect(), polygon_of_region)
 }
 
-/// One traced ring: its smallest half-edge (its key), its region, where it leaves its
+/// One traced ring: its smallest boundary index (its key), its region, where it leaves its
 /// lexicographically smallest vertex (`[vertex, next vertex]`), and its input indices.
 struct Ring {
     key: u32,

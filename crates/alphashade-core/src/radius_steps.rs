@@ -79,15 +79,47 @@ pub struct RadiusSteps {
 /// Simplices classified a chunk at a time, each chunk's loop over plain arrays.
 const CHUNK: usize = 1 << 16;
 
-/// `class(i)` for every `i` below `len`, in chunks side by side.
-fn classes(len: usize, class: impl Fn(usize) -> Class + Sync + Send) -> Vec<Class> {
-    let mut out = vec![Class::Exterior; len];
+/// The class of each item from its bytes in `a`, `b` and `c` (as long as `a`; `b` and `c`
+/// may be empty, then read as 0), `class` a plain select of small integers (no branch), so
+/// that each chunk's loop runs on vectors; the byte becomes a [`Class`] through
+/// [`class_of`], which compiles to nothing. `class` must hold what it uses by value (a
+/// `move` closure): held by reference, each is loaded again after every store — a byte,
+/// which may alias anything — and the loop stays scalar, about ten times slower.
+fn classes([a, b, c]: [&[u8]; 3], class: impl Fn(u8, u8, u8) -> u8 + Sync) -> Vec<Class> {
+    let mut out = vec![Class::Exterior; a.len()];
     crate::parallel::map_chunks_mut(&mut out, CHUNK, |(k, piece)| {
-        for (i, slot) in (k * CHUNK..).zip(piece.iter_mut()) {
-            *slot = class(i);
+        let range = k * CHUNK..k * CHUNK + piece.len();
+        match (b.get(range.clone()), c.get(range.clone())) {
+            (Some(b), Some(c)) => {
+                for (((slot, &x), &y), &z) in piece.iter_mut().zip(&a[range.clone()]).zip(b).zip(c)
+                {
+                    *slot = class_of(class(x, y, z));
+                }
+            }
+            (Some(b), None) => {
+                for ((slot, &x), &y) in piece.iter_mut().zip(&a[range.clone()]).zip(b) {
+                    *slot = class_of(class(x, y, 0));
+                }
+            }
+            _ => {
+                for (slot, &x) in piece.iter_mut().zip(&a[range.clone()]) {
+                    *slot = class_of(class(x, 0, 0));
+                }
+            }
         }
     });
     out
+}
+
+/// The [`Class`] of its `u8` (0–3, as `Class` is numbered).
+#[inline(always)]
+fn class_of(k: u8) -> Class {
+    match k & 3 {
+        0 => Class::Exterior,
+        1 => Class::Singular,
+        2 => Class::Regular,
+        _ => Class::Interior,
+    }
 }
 
 impl RadiusSteps {
@@ -174,6 +206,12 @@ impl RadiusSteps {
         &self.triangle
     }
 
+    /// By edge: the first step with an interior triangle on one side, on both sides, and
+    /// with its own value in.
+    pub(crate) fn edge_steps(&self) -> [&[u8]; 3] {
+        [&self.edge_one, &self.edge_both, &self.edge_own]
+    }
+
     /// The class of every simplex at step `step` in `mode`: [`Classification::new`] at
     /// that step's radius.
     ///
@@ -182,42 +220,27 @@ impl RadiusSteps {
     pub fn classify(&self, step: usize, mode: Mode) -> Classification {
         assert!(step < self.squared_radii.len(), "no such step");
         let s = step as u8;
-        let general = mode == Mode::General;
-        let triangles = || {
-            classes(self.triangle.len(), |tri| {
-                if self.triangle[tri] <= s {
-                    Class::Interior
-                } else {
-                    Class::Exterior
-                }
-            })
-        };
+        // The classes as numbers (`Class` is numbered in this order): INTERIOR 3, REGULAR 2,
+        // SINGULAR 1 (GENERAL mode), EXTERIOR 0 — the first that holds of the chain of
+        // `Classification::new`, as the largest of the ones that hold.
+        let general = u8::from(mode == Mode::General);
+        let is_in = move |step: u8| u8::from(step <= s);
+        let triangles = || classes([&self.triangle, &[], &[]], move |t, _, _| 3 * is_in(t));
         let edges = || {
-            classes(self.edge_one.len(), |e| {
-                if self.edge_both[e] <= s {
-                    Class::Interior
-                } else if self.edge_one[e] <= s {
-                    Class::Regular
-                } else if general && self.edge_own[e] <= s {
-                    Class::Singular
-                } else {
-                    Class::Exterior
-                }
+            let columns = [&self.edge_one[..], &self.edge_both, &self.edge_own];
+            classes(columns, move |one, both, own| {
+                (3 * is_in(both))
+                    .max(2 * is_in(one))
+                    .max(general * is_in(own))
             })
         };
+        // Off every interior triangle: SINGULAR (GENERAL) or EXTERIOR; else on one,
+        // REGULAR while not all of its triangles are interior, then INTERIOR.
         let vertices = || {
-            classes(self.vertex_some.len(), |v| {
-                if self.vertex_some[v] > s {
-                    if general {
-                        Class::Singular
-                    } else {
-                        Class::Exterior
-                    }
-                } else if self.vertex_all[v] > s {
-                    Class::Regular
-                } else {
-                    Class::Interior
-                }
+            let columns = [&self.vertex_some[..], &self.vertex_all, &[]];
+            classes(columns, move |some, all, _| {
+                let on = is_in(some);
+                on * (2 + is_in(all)) + (1 - on) * general
             })
         };
         let (triangles, (edges, vertices)) =

@@ -7,6 +7,7 @@ use crate::classification::{finite_squared_radius, Class, Classification, Mode};
 use crate::measure::CompensatedSum;
 use crate::parallel::join;
 use crate::polygons::{self, Polygon};
+use crate::radius_steps::RadiusSteps;
 use crate::region_forest::RegionForest;
 use crate::topology;
 use crate::triangulation::{Triangulation, NONE};
@@ -76,6 +77,88 @@ struct EdgeLists {
     representatives: Vec<u32>,
 }
 
+/// What the assembly reads of each edge that is REGULAR (or SINGULAR) at one of the steps
+/// of a [`RadiusSteps`] — at the few α a run asks for, most edges never are: the edges of
+/// each chunk of [`chunked`] in order, with their steps, their ends (oriented with the
+/// interior on the left: the side that comes in first, the same at every step where the
+/// edge is REGULAR), their half-edge in that triangle and their length. An α's edge lists
+/// are then a pass over these alone, each a sequential read; the same lists, the
+/// perimeter summed over the same edges in the same chunks.
+#[derive(Debug, Default)]
+pub(crate) struct StepEdges {
+    chunks: Vec<StepEdgeChunk>,
+}
+
+#[derive(Debug, Default)]
+struct StepEdgeChunk {
+    /// `[one, both, own]` as in [`RadiusSteps`].
+    steps: Vec<[u8; 3]>,
+    ends: Vec<[u32; 2]>,
+    half_edges: Vec<u32>,
+    lengths: Vec<f64>,
+}
+
+impl StepEdges {
+    pub(crate) fn new(t: &Triangulation, steps: &RadiusSteps) -> Self {
+        let never = steps.squared_radii().len() as u8;
+        let [one, both, own] = steps.edge_steps();
+        let reps = t.vertex_input();
+        let chunks = chunked(t.edges().len(), |range| {
+            let mut chunk = StepEdgeChunk::default();
+            for e in range {
+                let (o, b, w) = (one[e], both[e], own[e]);
+                // REGULAR at some step: one ≤ s < both; SINGULAR: own ≤ s < one.
+                if !(o < b && o < never || w < o && w < never) {
+                    continue;
+                }
+                let [a, z] = t.edges()[e];
+                let [left, right] = t.edge_triangles()[e];
+                let left_first = left != NONE && steps.triangle_steps()[left as usize] == o;
+                let (ends, inside) = if left_first {
+                    ([reps[a as usize], reps[z as usize]], left)
+                } else {
+                    ([reps[z as usize], reps[a as usize]], right)
+                };
+                chunk.steps.push([o, b, w]);
+                chunk.ends.push(ends);
+                // (`inside` is NONE only for an edge never REGULAR: its half-edge unread.)
+                chunk.half_edges.push(if inside == NONE {
+                    NONE
+                } else {
+                    polygons::half_edge_of(t, inside, e as u32)
+                });
+                chunk
+                    .lengths
+                    .push(crate::geometry::squared_distance(t.vertex(a), t.vertex(z)).sqrt());
+            }
+            chunk
+        });
+        StepEdges { chunks }
+    }
+
+    /// Heap memory held, in bytes.
+    pub(crate) fn heap_bytes(&self) -> usize {
+        self.chunks
+            .iter()
+            .map(|c| {
+                c.steps.capacity() * 3
+                    + c.ends.capacity() * 8
+                    + c.half_edges.capacity() * 4
+                    + c.lengths.capacity() * 8
+            })
+            .sum::<usize>()
+            + self.chunks.capacity() * std::mem::size_of::<StepEdgeChunk>()
+    }
+}
+
+/// Where the assembly finds its edges' classes: in a [`Classification`], or as a step of
+/// the [`StepEdges`] it was made from.
+#[derive(Clone, Copy)]
+pub(crate) enum EdgeSource<'a> {
+    Classes,
+    Steps(&'a StepEdges, u8),
+}
+
 /// The region labels [`polygons::polygons`] and the Betti numbers need, from the
 /// representative of each boundary half-edge's region: every triangle with a boundary edge
 /// gets its region's id (numbered in boundary order), and so may the representative itself
@@ -116,7 +199,7 @@ impl Shape {
         alpha: Alpha,
         mode: Mode,
     ) -> Shape {
-        Self::assemble(t, c, alpha, mode, None)
+        Self::assemble(t, c, alpha, mode, None, EdgeSource::Classes)
     }
 
     /// [`Self::from_classification`] for the classification of the filtration at `alpha`
@@ -141,15 +224,18 @@ impl Shape {
         alpha: Alpha,
         mode: Mode,
     ) -> Shape {
-        Self::assemble(t, c, alpha, mode, Some(forest))
+        Self::assemble(t, c, alpha, mode, Some(forest), EdgeSource::Classes)
     }
 
-    fn assemble(
+    /// The shape from `c` — with its edges' classes from `edges`, which must agree with
+    /// `c` — and its regions from `forest` when there is one.
+    pub(crate) fn assemble(
         t: &Triangulation,
         c: &Classification,
         alpha: Alpha,
         mode: Mode,
         forest: Option<&RegionForest>,
+        edges: EdgeSource<'_>,
     ) -> Shape {
         let r2 = finite_squared_radius(alpha);
         debug_assert!(
@@ -187,42 +273,69 @@ impl Shape {
             (list, area)
         };
         // Regular edges (interior on the left), their half-edges, singular edges, perimeter.
-        let edge_chunks = || {
-            chunked(c.edges.len(), |range| {
-                let mut out = EdgeLists::default();
-                for e in range {
-                    // (The ends are read only for the edges in the lists: most are not.)
-                    match c.edges[e] {
-                        Class::Regular => {
-                            let [a, b] = t.edges()[e];
-                            out.perimeter.add(
-                                crate::geometry::squared_distance(t.vertex(a), t.vertex(b)).sqrt(),
-                            );
-                            // Side 0 is the triangle left of a→b.
-                            let [left, right] = t.edge_triangles()[e];
-                            let inside = if left != NONE && interior(left as usize) {
-                                out.regular.push([rep(a), rep(b)]);
-                                left
-                            } else {
-                                out.regular.push([rep(b), rep(a)]);
-                                right
-                            };
-                            out.boundary
-                                .push(polygons::half_edge_of(t, inside, e as u32));
-                            if let Some(forest) = forest {
-                                out.representatives.push(forest.find(inside, r2));
-                            }
+        let from_classes = |range: std::ops::Range<usize>| {
+            let mut out = EdgeLists::default();
+            for e in range {
+                // (The ends are read only for the edges in the lists: most are not.)
+                match c.edges[e] {
+                    Class::Regular => {
+                        let [a, b] = t.edges()[e];
+                        out.perimeter.add(
+                            crate::geometry::squared_distance(t.vertex(a), t.vertex(b)).sqrt(),
+                        );
+                        // Side 0 is the triangle left of a→b.
+                        let [left, right] = t.edge_triangles()[e];
+                        let inside = if left != NONE && interior(left as usize) {
+                            out.regular.push([rep(a), rep(b)]);
+                            left
+                        } else {
+                            out.regular.push([rep(b), rep(a)]);
+                            right
+                        };
+                        out.boundary
+                            .push(polygons::half_edge_of(t, inside, e as u32));
+                        if let Some(forest) = forest {
+                            out.representatives.push(forest.find(inside, r2));
                         }
-                        Class::Singular => {
-                            let [a, b] = t.edges()[e];
-                            let (p, q) = (rep(a), rep(b));
-                            out.singular.push([p.min(q), p.max(q)]);
-                        }
-                        _ => {}
                     }
+                    Class::Singular => {
+                        let [a, b] = t.edges()[e];
+                        let (p, q) = (rep(a), rep(b));
+                        out.singular.push([p.min(q), p.max(q)]);
+                    }
+                    _ => {}
                 }
-                out
-            })
+            }
+            out
+        };
+        // The same lists from the edges REGULAR or SINGULAR at some step, read in order.
+        let from_steps = |edges: &StepEdges, step: u8, k: usize| {
+            let mut out = EdgeLists::default();
+            let Some(chunk) = edges.chunks.get(k) else {
+                return out;
+            };
+            let general = mode == Mode::General;
+            for (i, &[one, both, own]) in chunk.steps.iter().enumerate() {
+                if one <= step && step < both {
+                    let h = chunk.half_edges[i];
+                    out.perimeter.add(chunk.lengths[i]);
+                    out.regular.push(chunk.ends[i]);
+                    out.boundary.push(h);
+                    if let Some(forest) = forest {
+                        out.representatives.push(forest.find(h / 3, r2));
+                    }
+                } else if general && own <= step && step < one {
+                    let [p, q] = chunk.ends[i];
+                    out.singular.push([p.min(q), p.max(q)]);
+                }
+            }
+            out
+        };
+        let edge_chunks = || match edges {
+            EdgeSource::Classes => chunked(c.edges.len(), from_classes),
+            EdgeSource::Steps(prepared, step) => chunked(c.edges.len(), |range| {
+                from_steps(prepared, step, range.start / CHUNK)
+            }),
         };
 
         // Without a forest the regions (which need only the triangles' classes) are
@@ -358,6 +471,59 @@ mod tests {
                         let through_forest =
                             Shape::from_classification_and_forest(t, &c, forest, alpha, mode);
                         assert_eq!(through_forest, shape, "{mode:?} at radius {radius}");
+                    }
+                }
+            }
+        }
+    }
+
+    /// The edge lists read from the edges of the steps are the ones read from the classes:
+    /// at every step, in both modes, with and without a forest — on sets with cocircular
+    /// squares (steps shared by both sides of an edge), singular edges, duplicates, hull
+    /// edges, radii at 0 and +∞ and as many radii as a set of steps holds.
+    #[test]
+    fn edges_from_steps_are_the_edges_from_classes() {
+        let mut grid: Vec<[f64; 2]> = (0..400)
+            .map(|i| [(i % 20) as f64, (i / 20) as f64])
+            .filter(|p| !(6.0..9.0).contains(&p[0]) || p[1] > 14.0)
+            .collect();
+        grid.extend([
+            [60.0, 60.0],
+            [60.0, 61.5],
+            [-20.0, 3.0],
+            [0.0, 0.0],
+            [5.0, 5.0],
+        ]);
+        let sets = [
+            generate::uniform(2500, 3),
+            generate::clusters(2000, 6, 0.02, 5),
+            generate::annulus(1500, 0.4, 1.0, 2),
+            grid,
+        ];
+        for points in sets {
+            let family = AlphaShape::new(&points).unwrap();
+            let (t, f) = (family.triangulation(), family.filtration());
+            let forest = RegionForest::new(t, f.triangle_squared());
+            let spectrum = family.spectrum(Mode::General);
+            let mut radii: Vec<f64> = vec![0.0, f64::MAX];
+            let stride = spectrum.len().div_ceil(120).max(1);
+            for &r in spectrum.iter().step_by(stride) {
+                radii.extend([r * r, r * r * (1.0 - 1e-9)]);
+            }
+            radii.truncate(RadiusSteps::MAX_RADII);
+            let steps = RadiusSteps::new(t, f, &radii).unwrap();
+            let edges = StepEdges::new(t, &steps);
+            for (k, &r2) in steps.squared_radii().iter().enumerate() {
+                let alpha = Alpha::squared(r2).unwrap();
+                for mode in [Mode::General, Mode::Regularized] {
+                    let c = steps.classify(k, mode);
+                    for forest in [None, Some(&forest)] {
+                        let from = |source| Shape::assemble(t, &c, alpha, mode, forest, source);
+                        assert_eq!(
+                            from(EdgeSource::Steps(&edges, k as u8)),
+                            from(EdgeSource::Classes),
+                            "{mode:?} at r² {r2}"
+                        );
                     }
                 }
             }
