@@ -51,8 +51,9 @@ pub struct AlphaShape {
 #[derive(Debug, Clone)]
 struct Prepared {
     steps: Arc<RadiusSteps>,
-    /// The edges REGULAR or SINGULAR at some step, for the shapes' edge lists.
-    edges: Arc<StepEdges>,
+    /// The edges REGULAR or SINGULAR at some step, for the shapes' edge lists (made beside
+    /// the forest; until then the lists come from the classes).
+    edges: Option<Arc<StepEdges>>,
     forest: Option<Arc<RegionForest>>,
     /// The forest is being built: a query meanwhile labels its regions, uncounted.
     forest_pending: bool,
@@ -203,8 +204,8 @@ impl AlphaShape {
         let prepared = self.prepared_step(alpha);
         let c = self.classes(prepared.as_ref(), alpha, mode);
         let edges = match &prepared {
-            Some((p, step)) => EdgeSource::Steps(&p.edges, *step as u8),
-            None => EdgeSource::Classes,
+            Some((Prepared { edges: Some(e), .. }, step)) => EdgeSource::Steps(e, *step as u8),
+            _ => EdgeSource::Classes,
         };
         let assemble = |forest: Option<&RegionForest>| {
             Shape::assemble(&self.triangulation, &c, alpha, mode, forest, edges)
@@ -299,13 +300,25 @@ impl AlphaShape {
         *self.prepared.lock().unwrap_or_else(PoisonError::into_inner) =
             steps.as_ref().map(|steps| Prepared {
                 steps: Arc::clone(steps),
-                edges: Arc::new(StepEdges::new(&self.triangulation, steps)),
+                edges: None,
                 forest: None,
                 forest_pending: wanted,
             });
-        let Some(steps) = steps.filter(|_| wanted) else {
+        // The edges of the steps, kept unless the set was replaced meanwhile.
+        let attach_edges = |steps: &Arc<RadiusSteps>| {
+            let edges = Arc::new(StepEdges::new(&self.triangulation, steps));
+            let mut prepared = self.prepared.lock().unwrap_or_else(PoisonError::into_inner);
+            if let Some(p) = prepared.as_mut().filter(|p| Arc::ptr_eq(&p.steps, steps)) {
+                p.edges = Some(edges);
+            }
+        };
+        let Some(steps) = steps else {
             return work();
         };
+        if !wanted {
+            attach_edges(&steps);
+            return work();
+        }
         // The forest, kept unless the set was replaced, or the whole forest came, meanwhile;
         // none (should its build fail) ends the wait all the same.
         let finish = |forest: Option<RegionForest>| {
@@ -333,7 +346,13 @@ impl AlphaShape {
                 }
             }
         };
-        crate::parallel::join(build, work).1
+        // Beside the forest (one long chain on one core), the edges of the steps, then
+        // `work`: its first shapes then come when the forest is nearly there.
+        let edges_then_work = || {
+            attach_edges(&steps);
+            work()
+        };
+        crate::parallel::join(build, edges_then_work).1
     }
 
     /// Which triangles (by id) the shape at `alpha` has — its interior ones, in both
@@ -571,7 +590,7 @@ impl AlphaShape {
                 .as_ref()
                 .map_or(0, |p| {
                     p.steps.heap_bytes()
-                        + p.edges.heap_bytes()
+                        + p.edges.as_ref().map_or(0, |e| e.heap_bytes())
                         + p.forest.as_ref().map_or(0, |f| f.heap_bytes())
                 })
     }
@@ -610,7 +629,7 @@ mod tests {
         }
         assert!(prepared.forest.get().is_none());
         let p = prepared_of(&prepared).unwrap();
-        assert!(p.forest.is_some() && !p.forest_pending);
+        assert!(p.forest.is_some() && !p.forest_pending && p.edges.is_some());
         assert_eq!(p.steps.squared_radii().len(), alphas.len());
     }
 
@@ -640,6 +659,16 @@ mod tests {
             assert_eq!(
                 prepared.classify(alpha, Mode::General),
                 plain.classify(alpha, Mode::General)
+            );
+        }
+        // With the whole forest there, only the steps and their edges are made.
+        prepared.prepare_regions(&alphas);
+        let p = prepared_of(&prepared).unwrap();
+        assert!(p.forest.is_none() && !p.forest_pending && p.edges.is_some());
+        for &alpha in &alphas {
+            assert_eq!(
+                prepared.at(alpha, Mode::General),
+                plain.at(alpha, Mode::General)
             );
         }
         // Nothing to prepare: nothing kept.

@@ -341,8 +341,11 @@ pub fn polygons_by_region(
                 key = key.min(i as u32);
                 if lex_less(v, corner[0]) {
                     corner = [v, head];
-                } else if v == corner[0] && clockwise_of(v, head, corner[1]) {
-                    corner[1] = head; // a ring through one vertex twice
+                } else if v == corner[0] && head != corner[1] && clockwise_of(v, head, corner[1]) {
+                    // A ring through one vertex twice. (Not asked of the corner itself, the
+                    // ring's first step: three points of which two are one are an exact
+                    // zero, which only the slow exact test can tell.)
+                    corner[1] = head;
                 }
                 let next = successor[i];
                 // (A ring is never longer than the whole boundary, and every step has a

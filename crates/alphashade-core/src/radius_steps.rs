@@ -34,10 +34,16 @@ pub(crate) fn first_index(radii: &[f64], is_in: impl Fn(f64) -> bool) -> usize {
     radii.partition_point(|&r2| !is_in(r2))
 }
 
-/// [`first_index`] as a step (`radii` no longer than [`RadiusSteps::MAX_RADII`]).
+/// [`first_index`] as a step (`radii` no longer than [`RadiusSteps::MAX_RADII`]): for a few
+/// radii, the number of them not yet in — the same index, `is_in` being monotone — counted
+/// without a branch, which a bisection's unpredictable ones made several times slower.
 #[inline]
 fn first_step(radii: &[f64], is_in: impl Fn(f64) -> bool) -> u8 {
-    first_index(radii, is_in) as u8
+    if radii.len() <= 16 {
+        radii.iter().map(|&r2| u8::from(!is_in(r2))).sum()
+    } else {
+        first_index(radii, is_in) as u8
+    }
 }
 
 /// The step of every simplex of a filtration at a few squared radii (7 bytes a triangle).
@@ -157,30 +163,41 @@ impl RadiusSteps {
         // As `classify_vertex` decides: in from `first ≤ r²` (never at +∞), all in from
         // `last ≤ r²` (never at +∞: on the hull).
         let from = |value: f64| move |r2: f64| !(value > r2 || value == f64::INFINITY);
-        let edge = || {
-            crate::parallel::map_indices(edge_squared.len(), |e| {
-                let [a, b] = edge_triangles[e].map(step);
-                let value = edge_squared[e];
-                [a.min(b), a.max(b), first_step(&radii, |r2| value <= r2)]
-            })
-        };
-        let vertex = || {
-            crate::parallel::map_indices(first.len(), |v| {
-                [
-                    first_step(&radii, from(first[v])),
-                    first_step(&radii, from(last[v])),
-                ]
-            })
-        };
-        let (edge, vertex): (Vec<[u8; 3]>, Vec<[u8; 2]>) = crate::parallel::join(edge, vertex);
+        // Each array made directly, side by side.
+        use crate::parallel::map_indices as map;
+        let ((edge_one, edge_both), (edge_own, (vertex_some, vertex_all))) = crate::parallel::join(
+            || {
+                let sides = |e: usize| edge_triangles[e].map(step);
+                crate::parallel::join(
+                    || map(edge_squared.len(), |e| sides(e)[0].min(sides(e)[1])),
+                    || map(edge_squared.len(), |e| sides(e)[0].max(sides(e)[1])),
+                )
+            },
+            || {
+                crate::parallel::join(
+                    || {
+                        map(edge_squared.len(), |e| {
+                            let value = edge_squared[e];
+                            first_step(&radii, |r2| value <= r2)
+                        })
+                    },
+                    || {
+                        crate::parallel::join(
+                            || map(first.len(), |v| first_step(&radii, from(first[v]))),
+                            || map(last.len(), |v| first_step(&radii, from(last[v]))),
+                        )
+                    },
+                )
+            },
+        );
         Some(RadiusSteps {
             squared_radii: radii,
             triangle,
-            edge_one: edge.iter().map(|e| e[0]).collect(),
-            edge_both: edge.iter().map(|e| e[1]).collect(),
-            edge_own: edge.iter().map(|e| e[2]).collect(),
-            vertex_some: vertex.iter().map(|v| v[0]).collect(),
-            vertex_all: vertex.iter().map(|v| v[1]).collect(),
+            edge_one,
+            edge_both,
+            edge_own,
+            vertex_some,
+            vertex_all,
         })
     }
 
@@ -305,12 +322,17 @@ mod tests {
                 alphas.push(Alpha::radius(spectrum[k]).unwrap());
                 alphas.push(Alpha::radius(spectrum[k] * (1.0 - 1e-12)).unwrap());
             }
-            let squared: Vec<f64> = alphas.iter().rev().map(|a| a.squared_radius()).collect();
-            let steps = RadiusSteps::new(t, f, &squared).unwrap();
-            for &alpha in &alphas {
-                let step = steps.step_of(alpha.squared_radius()).unwrap();
-                for mode in [Mode::General, Mode::Regularized] {
-                    assert_eq!(steps.classify(step, mode), family.classify(alpha, mode));
+            // All of them (bisected), and a few (counted: see `first_step`).
+            let few: Vec<Alpha> = alphas.iter().step_by(6).copied().collect();
+            assert!(few.len() <= 16 && alphas.len() > 16);
+            for alphas in [alphas, few] {
+                let squared: Vec<f64> = alphas.iter().rev().map(|a| a.squared_radius()).collect();
+                let steps = RadiusSteps::new(t, f, &squared).unwrap();
+                for &alpha in &alphas {
+                    let step = steps.step_of(alpha.squared_radius()).unwrap();
+                    for mode in [Mode::General, Mode::Regularized] {
+                        assert_eq!(steps.classify(step, mode), family.classify(alpha, mode));
+                    }
                 }
             }
         }
