@@ -27,6 +27,16 @@ pub(crate) fn distinct_radii(squared_radii: &[f64]) -> Vec<f64> {
     radii
 }
 
+/// The index of squared radius `r2` among `radii` (as [`distinct_radii`] made them: `+∞`
+/// counts as `f64::MAX`, −0 as 0), if it is one of them — never for NaN.
+pub(crate) fn index_of_radius(radii: &[f64], r2: f64) -> Option<usize> {
+    if r2.is_nan() {
+        return None;
+    }
+    let r2 = r2.min(f64::MAX) + 0.0;
+    radii.binary_search_by(|x| x.total_cmp(&r2)).ok()
+}
+
 /// The first index of `radii` (ascending) at which `is_in` holds — `radii.len()` when at
 /// none; `is_in` must hold at every radius above one where it holds.
 #[inline]
@@ -209,13 +219,7 @@ impl RadiusSteps {
     /// The step of the squared radius `r2` (`+∞` counts as `f64::MAX`), if it is one of them
     /// (never for NaN).
     pub fn step_of(&self, r2: f64) -> Option<usize> {
-        if r2.is_nan() {
-            return None;
-        }
-        let r2 = r2.min(f64::MAX) + 0.0;
-        self.squared_radii
-            .binary_search_by(|x| x.total_cmp(&r2))
-            .ok()
+        index_of_radius(&self.squared_radii, r2)
     }
 
     /// The first step each triangle is interior at ([`Self::squared_radii`]`.len()`: never).

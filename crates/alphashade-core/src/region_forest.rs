@@ -15,7 +15,9 @@
 //! radii it is interior at), every link of a step keeps that step's radius, and it answers
 //! at exactly those radii.
 
-use crate::radius_steps::{distinct_radii, first_index, triangle_steps, RadiusSteps};
+use crate::radius_steps::{
+    distinct_radii, first_index, index_of_radius, triangle_steps, RadiusSteps,
+};
 use crate::triangulation::{Triangulation, NONE};
 
 /// The merge forest of the triangles, over the whole filtration or for a few radii
@@ -255,10 +257,9 @@ impl RegionForest {
     /// Whether [`Self::find`] answers at squared radius `r2`: at any for the whole
     /// filtration's forest, at its own radii only for [`Self::at_squared_radii`]'.
     pub fn answers(&self, r2: f64) -> bool {
-        let r2 = r2.min(f64::MAX) + 0.0; // −0 is 0, as the radii were stored
         match &self.radii {
             None => true,
-            Some(radii) => !r2.is_nan() && radii.binary_search_by(|x| x.total_cmp(&r2)).is_ok(),
+            Some(radii) => index_of_radius(radii, r2).is_some(),
         }
     }
 
