@@ -52,7 +52,8 @@ pub struct AlphaShape {
 struct Prepared {
     steps: Arc<RadiusSteps>,
     /// The edges REGULAR or SINGULAR at some step, for the shapes' edge lists (made beside
-    /// the forest; until then the lists come from the classes).
+    /// the forest, or before `work` when there is none to build; until then the lists come
+    /// from the classes).
     edges: Option<Arc<StepEdges>>,
     forest: Option<Arc<RegionForest>>,
     /// The forest is being built: a query meanwhile labels its regions, uncounted.
@@ -237,7 +238,8 @@ impl AlphaShape {
     /// [`Self::classify`] and [`Self::at`] then use at exactly these α — what a run that
     /// knows its α up front does (it pays from a handful of α). A later call replaces the
     /// set (none, or more than [`RadiusSteps::MAX_RADII`] distinct α: nothing prepared);
-    /// with the whole filtration's forest built already, only the steps are made.
+    /// with the whole filtration's forest built already, only the steps (and their
+    /// boundary edges) are made.
     ///
     /// ```
     /// use alphashade_core::{alpha_shape::FOREST_AFTER_QUERIES, Alpha, AlphaShape, Mode};

@@ -301,8 +301,9 @@ pub fn polygons_by_region(
     drop(leaving);
 
     // Rings traced side by side from chunks of the boundary, each straight into its input
-    // indices with the corner that decides the exterior. A chunk skips the half-edges
-    // already on a ring it (or, as it happens, another chunk) traced — one bit a half-edge;
+    // indices with the corner that decides the exterior. A chunk skips the boundary
+    // half-edges already on a ring it (or, as it happens, another chunk) traced — one bit
+    // an index;
     // two chunks may still trace one ring at the same time, so each ring is keyed by its
     // smallest index and kept once. Which chunk traces a ring changes nothing: rings come
     // out in their canonical form.

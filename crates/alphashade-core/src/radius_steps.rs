@@ -4,9 +4,9 @@
 //! of the values, the edges' sides and their triangles' classes. What several α of one run
 //! share, with the [`crate::region_forest::RegionForest`] built from the same steps.
 //!
-//! A step is found by bisecting the radii with the very comparison
-//! [`crate::classification`] makes at one radius (that comparison is monotone in the
-//! radius), so the class at a step is exactly the class at its radius — NaN and `+∞`
+//! A step is found with the very comparison [`crate::classification`] makes at one radius
+//! (monotone in the radius: the radii are bisected, or for a few of them the ones not yet
+//! in counted), so the class at a step is exactly the class at its radius — NaN and `+∞`
 //! included.
 
 use crate::classification::{Class, Classification, Mode};
@@ -102,6 +102,7 @@ const CHUNK: usize = 1 << 16;
 /// `move` closure): held by reference, each is loaded again after every store — a byte,
 /// which may alias anything — and the loop stays scalar, about ten times slower.
 fn classes([a, b, c]: [&[u8]; 3], class: impl Fn(u8, u8, u8) -> u8 + Sync) -> Vec<Class> {
+    debug_assert!([b, c].iter().all(|x| x.is_empty() || x.len() == a.len()));
     let mut out = vec![Class::Exterior; a.len()];
     crate::parallel::map_chunks_mut(&mut out, CHUNK, |(k, piece)| {
         let range = k * CHUNK..k * CHUNK + piece.len();
@@ -242,8 +243,8 @@ impl RadiusSteps {
         assert!(step < self.squared_radii.len(), "no such step");
         let s = step as u8;
         // The classes as numbers (`Class` is numbered in this order): INTERIOR 3, REGULAR 2,
-        // SINGULAR 1 (GENERAL mode), EXTERIOR 0 — the first that holds of the chain of
-        // `Classification::new`, as the largest of the ones that hold.
+        // SINGULAR 1 (GENERAL mode), EXTERIOR 0 — for an edge, the first that holds of the
+        // chain of `Classification::new` is the largest of the ones that hold.
         let general = u8::from(mode == Mode::General);
         let is_in = move |step: u8| u8::from(step <= s);
         let triangles = || classes([&self.triangle, &[], &[]], move |t, _, _| 3 * is_in(t));

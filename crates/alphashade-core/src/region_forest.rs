@@ -377,6 +377,10 @@ mod tests {
             check(t, values, &forest, r2);
         }
         assert!(!forest.answers(f64::NAN));
+        // NaN is no radius even of a set with +∞ (as `f64::MAX`) among them.
+        let with_infinity = RegionForest::at_squared_radii(t, values, &[1.0, f64::INFINITY]);
+        assert!(with_infinity.answers(f64::INFINITY) && with_infinity.answers(f64::MAX));
+        assert!(!with_infinity.answers(f64::NAN));
     }
 
     /// At every α tried, two interior triangles share a representative exactly when the

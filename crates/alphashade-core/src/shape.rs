@@ -121,7 +121,8 @@ impl StepEdges {
                 };
                 chunk.steps.push([o, b, w]);
                 chunk.ends.push(ends);
-                // (`inside` is NONE only for an edge never REGULAR: its half-edge unread.)
+                // (`inside` is NONE only for an edge with no triangle on either side, of
+                // collinear points: never REGULAR, its half-edge never read.)
                 chunk.half_edges.push(if inside == NONE {
                     NONE
                 } else {
@@ -500,18 +501,20 @@ mod tests {
             generate::annulus(1500, 0.4, 1.0, 2),
             grid,
         ];
+        let mut full_sets = 0;
         for points in sets {
             let family = AlphaShape::new(&points).unwrap();
             let (t, f) = (family.triangulation(), family.filtration());
             let forest = RegionForest::new(t, f.triangle_squared());
             let spectrum = family.spectrum(Mode::General);
             let mut radii: Vec<f64> = vec![0.0, f64::MAX];
-            let stride = spectrum.len().div_ceil(120).max(1);
+            let stride = spectrum.len().div_ceil(200).max(1);
             for &r in spectrum.iter().step_by(stride) {
                 radii.extend([r * r, r * r * (1.0 - 1e-9)]);
             }
             radii.truncate(RadiusSteps::MAX_RADII);
             let steps = RadiusSteps::new(t, f, &radii).unwrap();
+            full_sets += usize::from(steps.squared_radii().len() == RadiusSteps::MAX_RADII);
             let edges = StepEdges::new(t, &steps);
             for (k, &r2) in steps.squared_radii().iter().enumerate() {
                 let alpha = Alpha::squared(r2).unwrap();
@@ -528,5 +531,6 @@ mod tests {
                 }
             }
         }
+        assert!(full_sets > 0, "no set of steps held all it can");
     }
 }
