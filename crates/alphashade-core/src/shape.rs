@@ -67,6 +67,26 @@ fn chunk_range(i: usize, len: usize) -> std::ops::Range<usize> {
     i * CHUNK..((i + 1) * CHUNK).min(len)
 }
 
+/// Edge `e`'s ends (representative input indices) oriented with the interior on the left —
+/// side 0 is the triangle left of `a → b`, so `left_inside` keeps them — and the triangle on
+/// that side.
+fn oriented_ends(t: &Triangulation, e: usize, left_inside: bool) -> ([u32; 2], u32) {
+    let reps = t.vertex_input();
+    let [a, b] = t.edges()[e].map(|v| reps[v as usize]);
+    let [left, right] = t.edge_triangles()[e];
+    if left_inside {
+        ([a, b], left)
+    } else {
+        ([b, a], right)
+    }
+}
+
+/// Edge `e`'s length.
+fn edge_length(t: &Triangulation, e: usize) -> f64 {
+    let [a, b] = t.edges()[e];
+    crate::geometry::squared_distance(t.vertex(a), t.vertex(b)).sqrt()
+}
+
 #[derive(Default)]
 struct EdgeLists {
     regular: Vec<[u32; 2]>,
@@ -75,6 +95,22 @@ struct EdgeLists {
     perimeter: CompensatedSum,
     /// With a region forest: the representative of each boundary half-edge's region.
     representatives: Vec<u32>,
+}
+
+impl EdgeLists {
+    /// A REGULAR edge: its oriented ends, its half-edge in the interior triangle, its
+    /// length and (with a forest) its region's representative.
+    fn push_regular(&mut self, ends: [u32; 2], half_edge: u32, length: f64, root: Option<u32>) {
+        self.perimeter.add(length);
+        self.regular.push(ends);
+        self.boundary.push(half_edge);
+        self.representatives.extend(root);
+    }
+
+    /// A SINGULAR edge, `[smaller, larger]`.
+    fn push_singular(&mut self, [p, q]: [u32; 2]) {
+        self.singular.push([p.min(q), p.max(q)]);
+    }
 }
 
 /// What the assembly reads of each edge that is REGULAR (or SINGULAR) at one of the steps
@@ -102,7 +138,6 @@ impl StepEdges {
     pub(crate) fn new(t: &Triangulation, steps: &RadiusSteps) -> Self {
         let never = steps.squared_radii().len() as u8;
         let [one, both, own] = steps.edge_steps();
-        let reps = t.vertex_input();
         let chunks = chunked(t.edges().len(), |range| {
             let mut chunk = StepEdgeChunk::default();
             for e in range {
@@ -111,14 +146,9 @@ impl StepEdges {
                 if !(o < b && o < never || w < o && w < never) {
                     continue;
                 }
-                let [a, z] = t.edges()[e];
-                let [left, right] = t.edge_triangles()[e];
+                let left = t.edge_triangles()[e][0];
                 let left_first = left != NONE && steps.triangle_steps()[left as usize] == o;
-                let (ends, inside) = if left_first {
-                    ([reps[a as usize], reps[z as usize]], left)
-                } else {
-                    ([reps[z as usize], reps[a as usize]], right)
-                };
+                let (ends, inside) = oriented_ends(t, e, left_first);
                 chunk.steps.push([o, b, w]);
                 chunk.ends.push(ends);
                 // (`inside` is NONE only for an edge with no triangle on either side, of
@@ -128,9 +158,7 @@ impl StepEdges {
                 } else {
                     polygons::half_edge_of(t, inside, e as u32)
                 });
-                chunk
-                    .lengths
-                    .push(crate::geometry::squared_distance(t.vertex(a), t.vertex(z)).sqrt());
+                chunk.lengths.push(edge_length(t, e));
             }
             chunk
         });
@@ -280,30 +308,17 @@ impl Shape {
                 // (The ends are read only for the edges in the lists: most are not.)
                 match c.edges[e] {
                     Class::Regular => {
-                        let [a, b] = t.edges()[e];
-                        out.perimeter.add(
-                            crate::geometry::squared_distance(t.vertex(a), t.vertex(b)).sqrt(),
+                        let left = t.edge_triangles()[e][0];
+                        let (ends, inside) =
+                            oriented_ends(t, e, left != NONE && interior(left as usize));
+                        out.push_regular(
+                            ends,
+                            polygons::half_edge_of(t, inside, e as u32),
+                            edge_length(t, e),
+                            forest.map(|f| f.find(inside, r2)),
                         );
-                        // Side 0 is the triangle left of a→b.
-                        let [left, right] = t.edge_triangles()[e];
-                        let inside = if left != NONE && interior(left as usize) {
-                            out.regular.push([rep(a), rep(b)]);
-                            left
-                        } else {
-                            out.regular.push([rep(b), rep(a)]);
-                            right
-                        };
-                        out.boundary
-                            .push(polygons::half_edge_of(t, inside, e as u32));
-                        if let Some(forest) = forest {
-                            out.representatives.push(forest.find(inside, r2));
-                        }
                     }
-                    Class::Singular => {
-                        let [a, b] = t.edges()[e];
-                        let (p, q) = (rep(a), rep(b));
-                        out.singular.push([p.min(q), p.max(q)]);
-                    }
+                    Class::Singular => out.push_singular(oriented_ends(t, e, true).0),
                     _ => {}
                 }
             }
@@ -319,15 +334,10 @@ impl Shape {
             for (i, &[one, both, own]) in chunk.steps.iter().enumerate() {
                 if one <= step && step < both {
                     let h = chunk.half_edges[i];
-                    out.perimeter.add(chunk.lengths[i]);
-                    out.regular.push(chunk.ends[i]);
-                    out.boundary.push(h);
-                    if let Some(forest) = forest {
-                        out.representatives.push(forest.find(h / 3, r2));
-                    }
+                    let root = forest.map(|f| f.find(h / 3, r2));
+                    out.push_regular(chunk.ends[i], h, chunk.lengths[i], root);
                 } else if general && own <= step && step < one {
-                    let [p, q] = chunk.ends[i];
-                    out.singular.push([p.min(q), p.max(q)]);
+                    out.push_singular(chunk.ends[i]);
                 }
             }
             out
