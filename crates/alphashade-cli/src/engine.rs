@@ -84,15 +84,32 @@ impl Engine {
 
     /// Builds the filtration of `points`.
     pub fn build(&self, points: &[[f64; 2]]) -> Result<Family<'_>, Failure> {
-        let triangulation = Triangulation::new(points)?;
+        Ok(self.build_beside(points, |_| ())?.0)
+    }
+
+    /// Whether the filtrations are built on the CPU (unless the GPU fails).
+    pub fn is_cpu(&self) -> bool {
+        self.gpu.is_none()
+    }
+
+    /// [`Engine::build`], with `beside` run on the triangles while the triangulation finds
+    /// their edges (see [`Triangulation::new_beside`]).
+    pub fn build_beside<R: Send>(
+        &self,
+        points: &[[f64; 2]],
+        beside: impl Fn(&[[u32; 3]]) -> R + Sync,
+    ) -> Result<(Family<'_>, R), Failure> {
+        let (triangulation, beside_done) = Triangulation::new_beside(points, beside)?;
         let Some(ctx) = &self.gpu else {
-            return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
+            let cpu = AlphaShape::from_triangulation(triangulation);
+            return Ok((Family::Cpu(cpu), beside_done));
         };
         match GpuAlphaShape::new(ctx, triangulation.clone()) {
-            Ok(gpu) => Ok(Family::Gpu(gpu, self)),
+            Ok(gpu) => Ok((Family::Gpu(gpu, self), beside_done)),
             Err(e) => {
                 self.fall_back("to build the filtration", e)?;
-                Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)))
+                let cpu = AlphaShape::from_triangulation(triangulation);
+                Ok((Family::Cpu(cpu), beside_done))
             }
         }
     }

@@ -442,7 +442,13 @@ impl Batch<'_> {
         self.progress
             .set_message(format!("{name}: {} points: triangulating", points.len()));
         let start = Instant::now();
-        let family = match self.engine.build(&points) {
+        // A run that will prepare its α (see below) formats the triangles' text while the
+        // triangulation finds its edges on one core.
+        let sharing_text = self.shares_text(self.choice.count());
+        let built = self.engine.build_beside(&points, |triangles| {
+            sharing_text.then(|| TriangleText::of_input_triangles(triangles))
+        });
+        let (family, text) = match built {
             Ok(f) => f,
             Err(e) => {
                 self.progress.inc(self.choice.count() as u64);
@@ -510,22 +516,29 @@ impl Batch<'_> {
         // triangles' JSON, formatted once — the shapes the area filter or the mesh options
         // change are labelled and written anyway.
         match &family {
-            Family::Cpu(cpu)
-                if alphas.len() >= PREPARE_FROM_ALPHAS
-                    && self.filter.is_identity()
-                    && self.mesh.is_identity() =>
-            {
+            Family::Cpu(cpu) if self.prepares(alphas.len()) => {
                 cpu.prepare_regions_beside(&alphas, || {
                     let prepared = alphas
                         .first()
                         .is_some_and(|&a| cpu.prepared_interior(a).is_some());
+                    // (Made here when the build did not make it: a GPU that failed.)
                     let text = (prepared && self.format == OutputFormat::Json)
-                        .then(|| TriangleText::new(cpu.triangulation()));
+                        .then(|| text.unwrap_or_else(|| TriangleText::new(cpu.triangulation())));
                     shapes(text.as_ref())
                 })
             }
             _ => shapes(None),
         }
+    }
+
+    /// Whether a run of `alphas` α on the CPU prepares for them.
+    fn prepares(&self, alphas: usize) -> bool {
+        alphas >= PREPARE_FROM_ALPHAS && self.filter.is_identity() && self.mesh.is_identity()
+    }
+
+    /// Whether a run of `alphas` α shares one text of the triangles between its outputs.
+    fn shares_text(&self, alphas: usize) -> bool {
+        self.engine.is_cpu() && self.prepares(alphas) && self.format == OutputFormat::Json
     }
 
     #[allow(clippy::too_many_arguments)]

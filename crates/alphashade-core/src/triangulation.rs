@@ -79,7 +79,29 @@ impl Triangulation {
     /// assert!(matches!(Triangulation::new(&[[0.0, f64::NAN]]), Err(Error::NonFinite { line: 1, .. })));
     /// ```
     pub fn new(points: &[[f64; 2]]) -> Result<Self> {
-        Self::build(points, None)
+        Ok(Self::build(points, None, &|_: &[[u32; 3]]| ())?.0)
+    }
+
+    /// [`Triangulation::new`], running `beside` on the final triangles — as
+    /// [`Triangulation::input_triangles`] lists them — while their edges are found (one
+    /// pass on one core: the others are free then). For work that needs the triangles
+    /// alone, such as formatting them for several outputs. (Where flips change the
+    /// triangles, as on a grid, `beside` runs again on the changed ones.)
+    ///
+    /// ```
+    /// use alphashade_core::{generate, Triangulation};
+    /// let points = generate::uniform(5000, 2);
+    /// let (t, count) = Triangulation::new_beside(&points, |triangles| triangles.len()).unwrap();
+    /// assert_eq!(count, t.triangles().len());
+    /// let grid: Vec<[f64; 2]> = (0..100).map(|i| [(i % 10) as f64, (i / 10) as f64]).collect();
+    /// let (t, first) = Triangulation::new_beside(&grid, |triangles| triangles[0]).unwrap();
+    /// assert_eq!(first, t.input_triangles()[0]);
+    /// ```
+    pub fn new_beside<R: Send>(
+        points: &[[f64; 2]],
+        beside: impl Fn(&[[u32; 3]]) -> R + Sync,
+    ) -> Result<(Self, R)> {
+        Self::build(points, None, &beside)
     }
 
     /// [`Triangulation::new`] built in `strips` vertical strips, triangulated side by side
@@ -96,7 +118,7 @@ impl Triangulation {
     /// assert_eq!(one.edges(), five.edges());
     /// ```
     pub fn with_strips(points: &[[f64; 2]], strips: usize) -> Result<Self> {
-        Self::build(points, Some(strips.max(1)))
+        Ok(Self::build(points, Some(strips.max(1)), &|_: &[[u32; 3]]| ())?.0)
     }
 
     /// The strip count `new` uses: one bulk load for small sets, else at least two strips
@@ -112,7 +134,11 @@ impl Triangulation {
             .clamp(4, 64)
     }
 
-    fn build(points: &[[f64; 2]], strips: Option<usize>) -> Result<Self> {
+    fn build<R: Send>(
+        points: &[[f64; 2]],
+        strips: Option<usize>,
+        beside: &(impl Fn(&[[u32; 3]]) -> R + Sync),
+    ) -> Result<(Self, R)> {
         if points.is_empty() {
             return Err(Error::NoPoints {
                 source_name: "<points>".into(),
@@ -131,7 +157,7 @@ impl Triangulation {
             }
         }
         if let Some(line) = Self::collinear(points) {
-            return Ok(line);
+            return Ok((line, beside(&[])));
         }
         // The fast bulk load (not bulk_load_stable, 60 % slower): the vertex carries its
         // input index, so the order it picks costs nothing.
@@ -146,17 +172,17 @@ impl Triangulation {
                 })
                 .collect::<Vec<_>>()
         };
-        let single = || -> Result<Self> {
+        let single = || -> Result<(Self, R)> {
             let raw = strips::single(input()).map_err(Error::Triangulation)?;
-            Ok(Self::from_raw(raw, points))
+            Ok(Self::from_raw(raw, points, beside))
         };
         let strips_asked = strips;
         let strips = strips.unwrap_or_else(|| Self::default_strips(points.len()));
-        let mut t = if strips > 1 {
+        let (mut t, mut beside_done) = if strips > 1 {
             let stitched = strips::in_strips(input(), strips)
-                .map(|raw| Self::from_raw(raw, points))
+                .map(|raw| Self::from_raw(raw, points, beside))
                 .and_then(|t| {
-                    Self::is_whole(&t).then_some(t).ok_or_else(|| {
+                    Self::is_whole(&t.0).then_some(t).ok_or_else(|| {
                         strips::StitchFailure("the triangles do not tile the hull once".into())
                     })
                 });
@@ -173,9 +199,9 @@ impl Triangulation {
             single()?
         };
         if t.resolve_cocircular() {
-            t.canonical_order();
+            beside_done = t.canonical_order(beside);
         }
-        Ok(t)
+        Ok((t, beside_done))
     }
 
     /// Whether the triangles tile the convex hull once, with every vertex used: every edge
@@ -256,7 +282,11 @@ impl Triangulation {
     /// that every pass from here on — this one, the filtration, classification, regions,
     /// rings, Betti numbers, the GPU kernels — walks memory mostly in order instead of
     /// missing the cache on each neighbour (at 10M points that was most of the time).
-    fn from_raw(raw: strips::Raw, points: &[[f64; 2]]) -> Self {
+    fn from_raw<R: Send>(
+        raw: strips::Raw,
+        points: &[[f64; 2]],
+        beside: &(impl Fn(&[[u32; 3]]) -> R + Sync),
+    ) -> (Self, R) {
         let strips::Raw {
             vertices,
             vertex_input,
@@ -269,21 +299,47 @@ impl Triangulation {
         } else {
             Vec::new()
         };
-        let (triangle_edges, edges, edge_triangles, twins) = edges_of(vertices.len(), &triangles);
-        Triangulation {
+        let mut t = Triangulation {
             vertices,
             vertex_input,
             triangles,
-            triangle_edges,
-            edges,
-            edge_triangles,
+            triangle_edges: Vec::new(),
+            edges: Vec::new(),
+            edge_triangles: Vec::new(),
             input_points: points.len(),
             duplicate_groups,
-            // The twins just found hold as long as no flip renumbers the triangles.
-            twins: twins.into(),
+            twins: Default::default(),
             input_triangles: Default::default(),
             triangle_areas: Default::default(),
-        }
+        };
+        let beside_done = t.find_edges(beside);
+        (t, beside_done)
+    }
+
+    /// Makes the edges and adjacency from the triangles (see [`edges_of`]), and beside that
+    /// serial pass the triangles' input form and areas, and `beside` on the former. The
+    /// twins found with the edges hold as long as no flip renumbers the triangles.
+    fn find_edges<R: Send>(&mut self, beside: &(impl Fn(&[[u32; 3]]) -> R + Sync)) -> R {
+        let this = &*self;
+        let (edges, (inputs, areas, beside_done)) = parallel::join(
+            || edges_of(this.vertices.len(), &this.triangles),
+            || {
+                let (inputs, areas) = parallel::join(
+                    || input_triangles_of(&this.triangles, &this.vertex_input),
+                    || areas_of(&this.triangles, &this.vertices),
+                );
+                let beside_done = beside(&inputs);
+                (inputs, areas, beside_done)
+            },
+        );
+        let (triangle_edges, edges, edge_triangles, twins) = edges;
+        self.triangle_edges = triangle_edges;
+        self.edges = edges;
+        self.edge_triangles = edge_triangles;
+        self.twins = twins.into();
+        self.input_triangles = inputs.into();
+        self.triangle_areas = areas.into();
+        beside_done
     }
 
     /// Makes the triangulation unique where the Delaunay condition alone leaves a choice
@@ -339,7 +395,7 @@ impl Triangulation {
     /// smallest corner, an inner edge runs from its smaller end (the triangle on its left
     /// first), a hull edge along its triangle. The edges are made again from the sorted
     /// triangles, as [`Self::from_raw`] makes them.
-    fn canonical_order(&mut self) {
+    fn canonical_order<R: Send>(&mut self, beside: &(impl Fn(&[[u32; 3]]) -> R + Sync)) -> R {
         let n = self.vertices.len();
         let rotated = |t: &[u32; 3]| {
             let k = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
@@ -356,11 +412,7 @@ impl Triangulation {
         self.triangles = parallel::map_indices(tri_old.len(), |new| {
             rotated(&triangles[tri_old[new] as usize])
         });
-        let (triangle_edges, edges, edge_triangles, twins) = edges_of(n, &self.triangles);
-        self.triangle_edges = triangle_edges;
-        self.edges = edges;
-        self.edge_triangles = edge_triangles;
-        self.twins = twins.into();
+        self.find_edges(beside)
     }
 
     /// The two triangles beside interior edge `e`: `t0 = (a, b, c)` and `t1 = (b, a, d)`,
@@ -664,16 +716,7 @@ impl Triangulation {
     /// ```
     pub fn input_triangles(&self) -> &[[u32; 3]] {
         parallel::once::<Vec<_>>(&self.input_triangles, || {
-            parallel::map_indices(self.triangles.len(), |t| {
-                let [a, b, c] = self.triangles[t].map(|v| self.vertex_input[v as usize]);
-                if a < b && a < c {
-                    [a, b, c]
-                } else if b < c {
-                    [b, c, a]
-                } else {
-                    [c, a, b]
-                }
-            })
+            input_triangles_of(&self.triangles, &self.vertex_input)
         })
     }
 
@@ -687,10 +730,7 @@ impl Triangulation {
     /// ```
     pub fn triangle_areas(&self) -> &[f64] {
         parallel::once::<Vec<_>>(&self.triangle_areas, || {
-            parallel::map_indices(self.triangles.len(), |t| {
-                let [a, b, c] = self.triangle_points(t as u32);
-                0.5 * crate::geometry::orientation(a, b, c)
-            })
+            areas_of(&self.triangles, &self.vertices)
         })
     }
 
@@ -789,6 +829,29 @@ fn edges_of(
         }
     }
     (triangle_edges, edges, edge_triangles, twins)
+}
+
+/// Each triangle's corners as representative input indices, starting at the smallest
+/// (see [`Triangulation::input_triangles`]).
+fn input_triangles_of(triangles: &[[u32; 3]], vertex_input: &[u32]) -> Vec<[u32; 3]> {
+    parallel::map_indices(triangles.len(), |t| {
+        let [a, b, c] = triangles[t].map(|v| vertex_input[v as usize]);
+        if a < b && a < c {
+            [a, b, c]
+        } else if b < c {
+            [b, c, a]
+        } else {
+            [c, a, b]
+        }
+    })
+}
+
+/// Each triangle's area (see [`Triangulation::triangle_areas`]).
+fn areas_of(triangles: &[[u32; 3]], vertices: &[[f64; 2]]) -> Vec<f64> {
+    parallel::map_indices(triangles.len(), |t| {
+        let [a, b, c] = triangles[t].map(|v| vertices[v as usize]);
+        0.5 * crate::geometry::orientation(a, b, c)
+    })
 }
 
 /// Renumbers vertices along a Hilbert curve (ties by position, so the order depends on the
@@ -1077,11 +1140,33 @@ mod tests {
             vertex_input: vec![0, 1, 2, 3],
             triangles: vec![[0, 1, 2], second],
         };
-        let good = Triangulation::from_raw(raw([0, 2, 3]), &points);
+        let nothing = &|_: &[[u32; 3]]| ();
+        let (good, ()) = Triangulation::from_raw(raw([0, 2, 3]), &points, nothing);
         assert!(Triangulation::is_whole(&good));
         assert_eq!(good.edges().len(), 5);
-        let flipped = Triangulation::from_raw(raw([0, 3, 2]), &points);
+        let (flipped, ()) = Triangulation::from_raw(raw([0, 3, 2]), &points, nothing);
         assert!(!Triangulation::is_whole(&flipped));
+    }
+
+    /// The triangles' input form and areas, made beside the edges, are those of the final
+    /// triangles — also where flips changed them (a grid, every square cocircular, in one
+    /// bulk load and in strips) — and `beside` saw the same.
+    #[test]
+    fn caches_made_beside_the_edges_are_the_final_triangles() {
+        let grid: Vec<[f64; 2]> = (0..60_000)
+            .map(|i| [(i % 250) as f64, (i / 250) as f64])
+            .collect();
+        let uniform = crate::generate::uniform(60_000, 9);
+        for points in [&grid, &uniform] {
+            let (t, seen) = Triangulation::new_beside(points, |tris| tris.to_vec()).unwrap();
+            let inputs = input_triangles_of(&t.triangles, &t.vertex_input);
+            assert_eq!(t.input_triangles(), &inputs[..]);
+            assert_eq!(seen, inputs);
+            assert_eq!(t.triangle_areas(), &areas_of(&t.triangles, &t.vertices)[..]);
+            assert!(t.triangle_areas().iter().all(|&a| a > 0.0));
+            let one = Triangulation::with_strips(points, 1).unwrap();
+            assert_eq!(one.input_triangles(), t.input_triangles());
+        }
     }
 
     #[test]

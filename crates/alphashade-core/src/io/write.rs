@@ -344,7 +344,21 @@ const TEXT_BLOCK: usize = 1 << 14;
 impl TriangleText {
     /// The tuples of every triangle of `t`, by triangle id.
     pub fn new(t: &Triangulation) -> Self {
-        let blocks = crate::parallel::map_chunks(t.input_triangles(), TEXT_BLOCK, |chunk| {
+        Self::of_input_triangles(t.input_triangles())
+    }
+
+    /// The tuples of `triangles`, the [`Triangulation::input_triangles`] of a triangulation:
+    /// what [`TriangleText::new`] makes of it, for a text formatted while the triangulation
+    /// is still finding its edges ([`Triangulation::new_beside`]).
+    ///
+    /// ```
+    /// use alphashade_core::{generate, io::write::TriangleText, Triangulation};
+    /// let points = generate::uniform(2000, 4);
+    /// let (t, text) = Triangulation::new_beside(&points, TriangleText::of_input_triangles).unwrap();
+    /// assert_eq!(format!("{text:?}"), format!("{:?}", TriangleText::new(&t)));
+    /// ```
+    pub fn of_input_triangles(triangles: &[[u32; 3]]) -> Self {
+        let blocks = crate::parallel::map_chunks(triangles, TEXT_BLOCK, |chunk| {
             let mut text = Vec::with_capacity(chunk.len() * 26);
             let ends = chunk
                 .iter()
