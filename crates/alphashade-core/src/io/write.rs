@@ -382,16 +382,27 @@ impl TriangleText {
     }
 
     /// `[`, the tuples of the triangles `in_shape` holds, in id order and comma-separated,
-    /// `]` to `out`, each run of consecutive ones in one write; how many, and the first and
-    /// last. (One shape's list on one core: the shapes that share a text are written side
-    /// by side.)
+    /// `]` to `out`, the runs of consecutive ones written straight from the text, many in
+    /// one vectored write (a file's writes then copy each byte once, into the page cache,
+    /// not first into a buffer); how many, and the first and last. (One shape's list on
+    /// one core: the shapes that share a text are written side by side.)
     fn write_list<W: Write + ?Sized>(
         &self,
         out: &mut W,
         in_shape: &impl Fn(usize) -> bool,
     ) -> std::io::Result<(usize, Option<[usize; 2]>)> {
+        use std::io::IoSlice;
+        // Up to IOV_MAX runs or ~1 MiB a write: above the buffer's size, so a buffered
+        // writer hands them on to the file.
+        const RUNS: usize = 1024;
+        const BYTES: usize = 1 << 20;
+        let mut runs: Vec<IoSlice<'_>> = Vec::with_capacity(RUNS);
+        let mut bytes = 0;
         out.write_all(b"[")?;
         let (mut written, mut ends) = (0, None::<[usize; 2]>);
+        // Each tuple is followed by its comma, so each run goes with its last comma — all
+        // but the final run, which is held back until it is known to be the final one.
+        let mut held: Option<&[u8]> = None;
         for (k, block) in self.blocks.iter().enumerate() {
             let base = k * TEXT_BLOCK;
             let mut i = 0;
@@ -404,19 +415,25 @@ impl TriangleText {
                 while i < block.ends.len() && in_shape(base + i) {
                     i += 1;
                 }
-                // Each tuple is followed by its comma: the run's last one goes, and the
-                // comma comes before every run but the first.
                 let from = if first == 0 { 0 } else { block.ends[first - 1] } as usize;
-                let to = block.ends[i - 1] as usize - 1;
-                if written > 0 {
-                    out.write_all(b",")?;
+                let run = &block.text[from..block.ends[i - 1] as usize];
+                if let Some(previous) = held.replace(run) {
+                    bytes += previous.len();
+                    runs.push(IoSlice::new(previous));
+                    if runs.len() == RUNS || bytes >= BYTES {
+                        write_all_vectored(out, &mut runs)?;
+                        bytes = 0;
+                    }
                 }
-                out.write_all(&block.text[from..to])?;
                 written += i - first;
                 let run = [base + first, base + i - 1];
                 ends = Some(ends.map_or(run, |[start, _]| [start, run[1]]));
             }
         }
+        if let Some(last) = held {
+            runs.push(IoSlice::new(&last[..last.len() - 1]));
+        }
+        write_all_vectored(out, &mut runs)?;
         out.write_all(b"]")?;
         Ok((written, ends))
     }
@@ -428,6 +445,24 @@ impl TriangleText {
         let from = if i == 0 { 0 } else { block.ends[i - 1] } as usize;
         &block.text[from..block.ends[i] as usize - 1]
     }
+}
+
+/// Writes all of `slices` to `out`, however much each vectored write takes, and empties it.
+fn write_all_vectored<W: Write + ?Sized>(
+    out: &mut W,
+    slices: &mut Vec<std::io::IoSlice<'_>>,
+) -> std::io::Result<()> {
+    let mut rest = &mut slices[..];
+    while !rest.is_empty() {
+        match out.write_vectored(rest) {
+            Ok(0) => return Err(std::io::ErrorKind::WriteZero.into()),
+            Ok(n) => std::io::IoSlice::advance_slices(&mut rest, n),
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    slices.clear();
+    Ok(())
 }
 
 /// A JSON object written field by field, compact, as serde_json writes a struct — with
@@ -1258,6 +1293,20 @@ mod tests {
         }
     }
 
+    /// A writer that takes at most 37 bytes a write (and one slice a vectored write).
+    struct Trickle(Vec<u8>);
+
+    impl Write for Trickle {
+        fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+            let n = buf.len().min(37);
+            self.0.extend_from_slice(&buf[..n]);
+            Ok(n)
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+
     /// The shared triangle text gives the same bytes as formatting, for selections that
     /// start, end and break at block borders (more triangles than a block), none, all and
     /// every other one; a selection of another size than the shape's is an error.
@@ -1297,6 +1346,14 @@ mod tests {
                 shared.len(),
                 plain.len()
             );
+            // The same through a small buffer, and through writes that take a few bytes
+            // each (the vectored writes then end inside slices).
+            let mut buffered = std::io::BufWriter::with_capacity(64, Vec::new());
+            write_json_sharing(&doc, &text, in_shape, &mut buffered).unwrap();
+            assert!(buffered.into_inner().unwrap() == plain);
+            let mut trickle = Trickle(Vec::new());
+            write_json_sharing(&doc, &text, in_shape, &mut trickle).unwrap();
+            assert!(trickle.0 == plain);
         }
         let doc = ShapeDocument::cpu(&shape, &points, t);
         let wrong = write_json_sharing(&doc, &text, &|tri: usize| tri < 5, &mut Vec::new());
