@@ -346,10 +346,11 @@ fn ms(d: Duration) -> f64 {
 /// The number of α of one input from which a run prepares for them
 /// (`AlphaShape::prepare_regions_beside`: every simplex's step among them and a region
 /// forest for exactly them, built beside the first shapes; with JSON output, the triangles'
-/// text formatted once). At 1M points that is ~110 ms of one core for the forest, ~40 ms
-/// of CPU for the steps, ~60 for the edges that are on a boundary at some step and ~90 for
-/// the text, and each shape then skips most of its classification, its edge scan, its
-/// region labelling and its triangles' formatting: it pays from a handful of α.
+/// text formatted once, beside the triangulation's last pass). At 1M points that is
+/// ~110 ms of one core for the forest, ~40 ms of CPU for the steps, ~60 for the edges that
+/// are on a boundary at some step and ~90 for the text, and each shape then skips most of
+/// its classification, its edge scan, its region labelling and its triangles' formatting:
+/// it pays from a handful of α.
 const PREPARE_FROM_ALPHAS: usize = 5;
 
 /// What every input's work shares.
