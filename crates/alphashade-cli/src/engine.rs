@@ -84,32 +84,36 @@ impl Engine {
 
     /// Builds the filtration of `points`.
     pub fn build(&self, points: &[[f64; 2]]) -> Result<Family<'_>, Failure> {
-        Ok(self.build_beside(points, |_| ())?.0)
+        self.family(Triangulation::new(points)?)
     }
 
-    /// Whether the filtrations are built on the CPU (unless the GPU fails).
+    /// Whether there is no GPU: the filtrations are built on the CPU from the start.
     pub fn is_cpu(&self) -> bool {
         self.gpu.is_none()
     }
 
-    /// [`Engine::build`], with `beside` run on the triangles while the triangulation finds
-    /// their edges (see [`Triangulation::new_beside`]).
+    /// [`Engine::build`] for shapes: with `beside` run on the triangles while the
+    /// triangulation finds their edges, and the triangles' input form and areas made there
+    /// (see [`Triangulation::new_beside`]).
     pub fn build_beside<R: Send>(
         &self,
         points: &[[f64; 2]],
         beside: impl Fn(&[[u32; 3]]) -> R + Sync,
     ) -> Result<(Family<'_>, R), Failure> {
         let (triangulation, beside_done) = Triangulation::new_beside(points, beside)?;
+        Ok((self.family(triangulation)?, beside_done))
+    }
+
+    /// The filtration of `triangulation` on this engine.
+    fn family(&self, triangulation: Triangulation) -> Result<Family<'_>, Failure> {
         let Some(ctx) = &self.gpu else {
-            let cpu = AlphaShape::from_triangulation(triangulation);
-            return Ok((Family::Cpu(cpu), beside_done));
+            return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
         };
         match GpuAlphaShape::new(ctx, triangulation.clone()) {
-            Ok(gpu) => Ok((Family::Gpu(gpu, self), beside_done)),
+            Ok(gpu) => Ok(Family::Gpu(gpu, self)),
             Err(e) => {
                 self.fall_back("to build the filtration", e)?;
-                let cpu = AlphaShape::from_triangulation(triangulation);
-                Ok((Family::Cpu(cpu), beside_done))
+                Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)))
             }
         }
     }

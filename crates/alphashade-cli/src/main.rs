@@ -80,18 +80,21 @@ impl From<alphashade::Error> for Failure {
 /// each allocation above a (dynamic) threshold is a fresh `mmap`, so the many buffers of
 /// tens of MiB a run makes and drops again (one shape's lists, its file's text) each cost
 /// their page faults and zeroing anew. Up to 32 MiB (glibc's ceiling) they stay in the
-/// heap and are reused; two arenas for the two threads that allocate most. At 1M points:
-/// sys time −0.13 s, wall 0.96× with 8 α, lower peak too. `GLIBC_TUNABLES`, when set, is
-/// the user's choice and left alone.
+/// heap and are reused; an arena a core (glibc's default is eight), so that what one
+/// thread frees another finds. At 1M points on two cores: sys time −0.13 s, wall 0.96×
+/// with 8 α, lower peak too. `GLIBC_TUNABLES`, when set, is the user's choice and left
+/// alone.
 #[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn tune_allocator() {
     if std::env::var_os("GLIBC_TUNABLES").is_some() {
         return;
     }
+    let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
+    let arenas = i32::try_from(cores).unwrap_or(i32::MAX).max(2);
     for (parameter, value) in [
         (libc::M_MMAP_THRESHOLD, 32 << 20),
         (libc::M_TRIM_THRESHOLD, 128 << 20),
-        (libc::M_ARENA_MAX, 2),
+        (libc::M_ARENA_MAX, arenas),
     ] {
         // SAFETY: mallopt only sets the allocator's parameters (a rejected value is
         // ignored), and it runs first in `main`, before any other thread exists.

@@ -46,13 +46,20 @@ pub struct Triangulation {
     edge_triangles: Vec<[u32; 2]>,
     input_points: usize,
     duplicate_groups: Vec<Vec<u32>>,
-    /// Built on first use: see [`Triangulation::half_edge_twins`].
+    /// Found with the edges (else on first use): see [`Triangulation::half_edge_twins`].
     twins: std::sync::OnceLock<Vec<u32>>,
-    /// Built on first use: see [`Triangulation::input_triangles`].
+    /// Made beside the edges by [`Triangulation::new_beside`], else on first use: see
+    /// [`Triangulation::input_triangles`].
     input_triangles: std::sync::OnceLock<Vec<[u32; 3]>>,
-    /// Built on first use: see [`Triangulation::triangle_areas`].
+    /// Made like `input_triangles`: see [`Triangulation::triangle_areas`].
     triangle_areas: std::sync::OnceLock<Vec<f64>>,
 }
+
+/// What runs beside the edges' pass (see [`Triangulation::new_beside`]), if anything.
+type Beside<'a, R> = Option<&'a (dyn Fn(&[[u32; 3]]) -> R + Sync)>;
+
+/// Nothing beside the edges: the triangles' input form and areas wait for first use.
+const NOTHING_BESIDE: Beside<'static, ()> = None;
 
 #[derive(Clone, Copy)]
 struct InputVertex {
@@ -79,14 +86,17 @@ impl Triangulation {
     /// assert!(matches!(Triangulation::new(&[[0.0, f64::NAN]]), Err(Error::NonFinite { line: 1, .. })));
     /// ```
     pub fn new(points: &[[f64; 2]]) -> Result<Self> {
-        Ok(Self::build(points, None, &|_: &[[u32; 3]]| ())?.0)
+        Ok(Self::build(points, None, NOTHING_BESIDE)?.0)
     }
 
     /// [`Triangulation::new`], running `beside` on the final triangles — as
     /// [`Triangulation::input_triangles`] lists them — while their edges are found (one
     /// pass on one core: the others are free then). For work that needs the triangles
-    /// alone, such as formatting them for several outputs. (Where flips change the
-    /// triangles, as on a grid, `beside` runs again on the changed ones.)
+    /// alone, such as formatting them for several outputs. The triangles' input form and
+    /// areas, which every shape needs, are made there too (`new` leaves them to first use:
+    /// 20 bytes a triangle that a spectrum never reads). `beside` may run more than once —
+    /// again where flips change the triangles, as on a grid — and the result on the final
+    /// triangles is returned.
     ///
     /// ```
     /// use alphashade_core::{generate, Triangulation};
@@ -101,7 +111,10 @@ impl Triangulation {
         points: &[[f64; 2]],
         beside: impl Fn(&[[u32; 3]]) -> R + Sync,
     ) -> Result<(Self, R)> {
-        Self::build(points, None, &beside)
+        let (t, done) = Self::build(points, None, Some(&beside))?;
+        // (Always made when asked for; made here otherwise, all the same.)
+        let done = done.unwrap_or_else(|| beside(t.input_triangles()));
+        Ok((t, done))
     }
 
     /// [`Triangulation::new`] built in `strips` vertical strips, triangulated side by side
@@ -118,7 +131,7 @@ impl Triangulation {
     /// assert_eq!(one.edges(), five.edges());
     /// ```
     pub fn with_strips(points: &[[f64; 2]], strips: usize) -> Result<Self> {
-        Ok(Self::build(points, Some(strips.max(1)), &|_: &[[u32; 3]]| ())?.0)
+        Ok(Self::build(points, Some(strips.max(1)), NOTHING_BESIDE)?.0)
     }
 
     /// The strip count `new` uses: one bulk load for small sets, else at least two strips
@@ -137,8 +150,8 @@ impl Triangulation {
     fn build<R: Send>(
         points: &[[f64; 2]],
         strips: Option<usize>,
-        beside: &(impl Fn(&[[u32; 3]]) -> R + Sync),
-    ) -> Result<(Self, R)> {
+        beside: Beside<'_, R>,
+    ) -> Result<(Self, Option<R>)> {
         if points.is_empty() {
             return Err(Error::NoPoints {
                 source_name: "<points>".into(),
@@ -157,7 +170,7 @@ impl Triangulation {
             }
         }
         if let Some(line) = Self::collinear(points) {
-            return Ok((line, beside(&[])));
+            return Ok((line, beside.map(|beside| beside(&[]))));
         }
         // The fast bulk load (not bulk_load_stable, 60 % slower): the vertex carries its
         // input index, so the order it picks costs nothing.
@@ -172,7 +185,7 @@ impl Triangulation {
                 })
                 .collect::<Vec<_>>()
         };
-        let single = || -> Result<(Self, R)> {
+        let single = || -> Result<(Self, Option<R>)> {
             let raw = strips::single(input()).map_err(Error::Triangulation)?;
             Ok(Self::from_raw(raw, points, beside))
         };
@@ -285,8 +298,8 @@ impl Triangulation {
     fn from_raw<R: Send>(
         raw: strips::Raw,
         points: &[[f64; 2]],
-        beside: &(impl Fn(&[[u32; 3]]) -> R + Sync),
-    ) -> (Self, R) {
+        beside: Beside<'_, R>,
+    ) -> (Self, Option<R>) {
         let strips::Raw {
             vertices,
             vertex_input,
@@ -316,20 +329,25 @@ impl Triangulation {
         (t, beside_done)
     }
 
-    /// Makes the edges and adjacency from the triangles (see [`edges_of`]), and beside that
-    /// serial pass the triangles' input form and areas, and `beside` on the former. The
-    /// twins found with the edges hold as long as no flip renumbers the triangles.
-    fn find_edges<R: Send>(&mut self, beside: &(impl Fn(&[[u32; 3]]) -> R + Sync)) -> R {
+    /// Makes the edges and adjacency from the triangles (see [`edges_of`]), and with
+    /// `beside` — beside that serial pass — the triangles' input form and areas, and
+    /// `beside` on the former (without it, those wait for first use). The twins found with
+    /// the edges hold as long as no flip renumbers the triangles.
+    fn find_edges<R: Send>(&mut self, beside: Beside<'_, R>) -> Option<R> {
         let this = &*self;
-        let (edges, (inputs, areas, beside_done)) = parallel::join(
+        let (edges, made) = parallel::join(
             || edges_of(this.vertices.len(), &this.triangles),
             || {
-                let (inputs, areas) = parallel::join(
-                    || input_triangles_of(&this.triangles, &this.vertex_input),
-                    || areas_of(&this.triangles, &this.vertices),
-                );
-                let beside_done = beside(&inputs);
-                (inputs, areas, beside_done)
+                beside.map(|beside| {
+                    parallel::join(
+                        || {
+                            let inputs = input_triangles_of(&this.triangles, &this.vertex_input);
+                            let done = beside(&inputs);
+                            (inputs, done)
+                        },
+                        || areas_of(&this.triangles, &this.vertices),
+                    )
+                })
             },
         );
         let (triangle_edges, edges, edge_triangles, twins) = edges;
@@ -337,9 +355,11 @@ impl Triangulation {
         self.edges = edges;
         self.edge_triangles = edge_triangles;
         self.twins = twins.into();
-        self.input_triangles = inputs.into();
-        self.triangle_areas = areas.into();
-        beside_done
+        let (made, areas) = made.unzip();
+        let (inputs, done) = made.unzip();
+        self.input_triangles = inputs.map(Into::into).unwrap_or_default();
+        self.triangle_areas = areas.map(Into::into).unwrap_or_default();
+        done
     }
 
     /// Makes the triangulation unique where the Delaunay condition alone leaves a choice
@@ -395,7 +415,7 @@ impl Triangulation {
     /// smallest corner, an inner edge runs from its smaller end (the triangle on its left
     /// first), a hull edge along its triangle. The edges are made again from the sorted
     /// triangles, as [`Self::from_raw`] makes them.
-    fn canonical_order<R: Send>(&mut self, beside: &(impl Fn(&[[u32; 3]]) -> R + Sync)) -> R {
+    fn canonical_order<R: Send>(&mut self, beside: Beside<'_, R>) -> Option<R> {
         let n = self.vertices.len();
         let rotated = |t: &[u32; 3]| {
             let k = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
@@ -664,7 +684,7 @@ impl Triangulation {
     }
     /// The opposite of every half-edge: half-edge `3·t + k` runs from corner `k` of triangle
     /// `t` to corner `k + 1`, and its twin is the same edge in the neighbouring triangle
-    /// ([`NONE`] on the hull). Built once, on first use (region flood fills and ring walks
+    /// ([`NONE`] on the hull). Found with the edges (region flood fills and ring walks
     /// step across edges with it in one load).
     ///
     /// ```
@@ -701,8 +721,9 @@ impl Triangulation {
     }
 
     /// Each triangle's corners as representative input indices, counter-clockwise,
-    /// starting at the smallest: the form shapes report. Built once, on first use, so a
-    /// shape at a new α copies it instead of looking up three vertices per triangle.
+    /// starting at the smallest: the form shapes report. Made once — beside the edges by
+    /// [`Triangulation::new_beside`], else on first use — so a shape at a new α copies it
+    /// instead of looking up three vertices per triangle.
     ///
     /// ```
     /// use alphashade_core::Triangulation;
@@ -721,7 +742,8 @@ impl Triangulation {
     }
 
     /// Each triangle's area (positive: triangles are counter-clockwise), as
-    /// [`crate::geometry::orientation`] gives it. Built once, on first use.
+    /// [`crate::geometry::orientation`] gives it. Made once, like
+    /// [`Triangulation::input_triangles`].
     ///
     /// ```
     /// use alphashade_core::Triangulation;
@@ -1140,11 +1162,10 @@ mod tests {
             vertex_input: vec![0, 1, 2, 3],
             triangles: vec![[0, 1, 2], second],
         };
-        let nothing = &|_: &[[u32; 3]]| ();
-        let (good, ()) = Triangulation::from_raw(raw([0, 2, 3]), &points, nothing);
+        let (good, _) = Triangulation::from_raw(raw([0, 2, 3]), &points, NOTHING_BESIDE);
         assert!(Triangulation::is_whole(&good));
         assert_eq!(good.edges().len(), 5);
-        let (flipped, ()) = Triangulation::from_raw(raw([0, 3, 2]), &points, nothing);
+        let (flipped, _) = Triangulation::from_raw(raw([0, 3, 2]), &points, NOTHING_BESIDE);
         assert!(!Triangulation::is_whole(&flipped));
     }
 
@@ -1164,8 +1185,11 @@ mod tests {
             assert_eq!(seen, inputs);
             assert_eq!(t.triangle_areas(), &areas_of(&t.triangles, &t.vertices)[..]);
             assert!(t.triangle_areas().iter().all(|&a| a > 0.0));
+            // `new` leaves them to first use, and they come out the same.
             let one = Triangulation::with_strips(points, 1).unwrap();
+            assert!(one.input_triangles.get().is_none() && one.triangle_areas.get().is_none());
             assert_eq!(one.input_triangles(), t.input_triangles());
+            assert_eq!(one.triangle_areas(), t.triangle_areas());
         }
     }
 

@@ -453,6 +453,7 @@ fn write_all_vectored<W: Write + ?Sized>(
     slices: &mut Vec<std::io::IoSlice<'_>>,
 ) -> std::io::Result<()> {
     let mut rest = &mut slices[..];
+    std::io::IoSlice::advance_slices(&mut rest, 0); // (past any empty ones)
     while !rest.is_empty() {
         match out.write_vectored(rest) {
             Ok(0) => return Err(std::io::ErrorKind::WriteZero.into()),
@@ -1312,12 +1313,14 @@ mod tests {
     /// every other one; a selection of another size than the shape's is an error.
     #[test]
     fn shared_triangles_are_the_formatted_ones() {
-        let points = generate::uniform(20_000, 6);
+        // (Enough triangles that all of them are more than one vectored write's bytes.)
+        let points = generate::uniform(30_000, 6);
         let family = AlphaShape::new(&points).unwrap();
         let t = family.triangulation();
         let text = TriangleText::new(t);
         let n = t.triangles().len();
         assert!(n > 2 * TEXT_BLOCK);
+        assert!(text.heap_bytes() > 1 << 20);
         let selections: Vec<Box<dyn Fn(usize) -> bool + Sync>> = vec![
             Box::new(|_| false),
             Box::new(|_| true),
