@@ -417,20 +417,16 @@ impl Triangulation {
     /// triangles, as [`Self::from_raw`] makes them.
     fn canonical_order<R: Send>(&mut self, beside: Beside<'_, R>) -> Option<R> {
         let n = self.vertices.len();
-        let rotated = |t: &[u32; 3]| {
-            let k = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
-            [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
-        };
         let triangles = &self.triangles;
         let (tri_old, _) = order_by(
             n,
             &parallel::map_indices(triangles.len(), |t| {
-                let [a, b, _] = rotated(&triangles[t]);
+                let [a, b, _] = start_at_smallest(triangles[t]);
                 [a, b]
             }),
         );
         self.triangles = parallel::map_indices(tri_old.len(), |new| {
-            rotated(&triangles[tri_old[new] as usize])
+            start_at_smallest(triangles[tri_old[new] as usize])
         });
         self.find_edges(beside)
     }
@@ -857,15 +853,21 @@ fn edges_of(
 /// (see [`Triangulation::input_triangles`]).
 fn input_triangles_of(triangles: &[[u32; 3]], vertex_input: &[u32]) -> Vec<[u32; 3]> {
     parallel::map_indices(triangles.len(), |t| {
-        let [a, b, c] = triangles[t].map(|v| vertex_input[v as usize]);
-        if a < b && a < c {
-            [a, b, c]
-        } else if b < c {
-            [b, c, a]
-        } else {
-            [c, a, b]
-        }
+        start_at_smallest(triangles[t].map(|v| vertex_input[v as usize]))
     })
+}
+
+/// A triangle's three distinct corners, rotated (the orientation kept) to start at the
+/// smallest.
+#[inline]
+fn start_at_smallest([a, b, c]: [u32; 3]) -> [u32; 3] {
+    if a < b && a < c {
+        [a, b, c]
+    } else if b < c {
+        [b, c, a]
+    } else {
+        [c, a, b]
+    }
 }
 
 /// Each triangle's area (see [`Triangulation::triangle_areas`]).
@@ -927,9 +929,7 @@ fn spatial_order(
     let new_input = parallel::map_indices(n, |new| vertex_input[old_vertex(new)]);
     drop(keyed);
     let renamed = parallel::map_indices(triangles.len(), |t| {
-        let t = triangles[t].map(|v| vertex_new[v as usize]);
-        let k = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
-        [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
+        start_at_smallest(triangles[t].map(|v| vertex_new[v as usize]))
     });
     drop(triangles);
     let (tri_old, _) = order_by(

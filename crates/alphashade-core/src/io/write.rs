@@ -415,8 +415,7 @@ impl TriangleText {
                 while i < block.ends.len() && in_shape(base + i) {
                     i += 1;
                 }
-                let from = if first == 0 { 0 } else { block.ends[first - 1] } as usize;
-                let run = &block.text[from..block.ends[i - 1] as usize];
+                let run = &block.text[block.start(first)..block.ends[i - 1] as usize];
                 if let Some(previous) = held.replace(run) {
                     bytes += previous.len();
                     runs.push(IoSlice::new(previous));
@@ -442,8 +441,18 @@ impl TriangleText {
     fn tuple(&self, tri: usize) -> &[u8] {
         let block = &self.blocks[tri / TEXT_BLOCK];
         let i = tri % TEXT_BLOCK;
-        let from = if i == 0 { 0 } else { block.ends[i - 1] } as usize;
-        &block.text[from..block.ends[i] as usize - 1]
+        &block.text[block.start(i)..block.ends[i] as usize - 1]
+    }
+}
+
+impl TextBlock {
+    /// Where the block's `i`-th tuple starts (past the comma of the one before).
+    fn start(&self, i: usize) -> usize {
+        if i == 0 {
+            0
+        } else {
+            self.ends[i - 1] as usize
+        }
     }
 }
 
