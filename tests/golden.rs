@@ -1,45 +1,10 @@
-//! The CPU reference against every golden case of the CGAL/GUDHI oracle: identical lists,
-//! area and perimeter to 1e-9, valid polygons, Betti numbers; spectra, persistence and
-//! optimal α to 1e-9.
+//! The CPU reference against every golden case of the CGAL/GUDHI oracle: spectra,
+//! persistence and optimal α to 1e-9. (The shapes — identical lists, area and perimeter to
+//! 1e-9, valid polygons, Betti numbers — on every path that makes one: `paths.rs`.)
 
 mod support;
 
-use std::collections::HashMap;
-
-use alphashade::{Alpha, AlphaShape, Mode};
-
-#[test]
-fn every_golden_shape_matches() {
-    let mut families: HashMap<String, (Vec<[f64; 2]>, AlphaShape)> = HashMap::new();
-    let mut failures = Vec::new();
-    let cases = support::shape_cases();
-    for case in &cases {
-        let (points, family) = families.entry(case.dataset.clone()).or_insert_with(|| {
-            let p = support::load_points(&case.dataset);
-            let f = AlphaShape::new(&p).unwrap();
-            (p, f)
-        });
-        let shape = family.at(Alpha::radius(case.radius).unwrap(), case.mode);
-        let t = family.triangulation();
-        let diffs = support::shape_diffs(
-            &shape,
-            t.unique_points(),
-            t.duplicate_groups(),
-            points,
-            &case.golden,
-        );
-        if !diffs.is_empty() {
-            failures.push(format!("{}:\n  {}", case.name, diffs.join("\n  ")));
-        }
-    }
-    assert!(
-        failures.is_empty(),
-        "{} of {} cases differ:\n{}",
-        failures.len(),
-        cases.len(),
-        failures.join("\n")
-    );
-}
+use alphashade::{AlphaShape, Mode};
 
 #[test]
 fn every_golden_spectrum_matches() {

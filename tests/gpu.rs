@@ -3,42 +3,16 @@
 //! so and pass, unless `ALPHASHADE_REQUIRE_GPU=1` (CI sets it), where it is a failure.
 #![cfg(feature = "gpu")]
 
+#[cfg(feature = "gpu")]
+#[path = "support/gpu.rs"]
+mod gpu_support;
 mod support;
-
-use std::collections::HashMap;
-use std::sync::OnceLock;
 
 use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, Precision};
 use alphashade::{Alpha, AlphaShape, Class, Mode, Triangulation};
 
 fn context(force_f32: bool) -> Option<GpuContext> {
-    static F64: OnceLock<Option<GpuContext>> = OnceLock::new();
-    static F32: OnceLock<Option<GpuContext>> = OnceLock::new();
-    let cell = if force_f32 { &F32 } else { &F64 };
-    cell.get_or_init(|| {
-        let required = std::env::var("ALPHASHADE_REQUIRE_GPU").is_ok_and(|v| v == "1");
-        match GpuContext::new(&ContextOptions {
-            force_f32,
-            ..Default::default()
-        }) {
-            Ok(ctx) => {
-                eprintln!(
-                    "GPU tests on: {} ({:?} tier)",
-                    ctx.adapter_name(),
-                    ctx.precision()
-                );
-                Some(ctx)
-            }
-            Err(e) if required => panic!("ALPHASHADE_REQUIRE_GPU=1 but {e}"),
-            Err(e) => {
-                eprintln!(
-                    "GPU tests NOT RUN: {e} (set ALPHASHADE_REQUIRE_GPU=1 to make this a failure)"
-                );
-                None
-            }
-        }
-    })
-    .clone()
+    gpu_support::gpu_context_of(force_f32)
 }
 
 /// Point sets of odd sizes and degenerate kinds.
@@ -178,37 +152,6 @@ fn classify_and_compact_equal_the_cpu() {
                 );
             }
         }
-    }
-}
-
-#[test]
-fn every_golden_shape_matches_on_the_gpu() {
-    let Some(ctx) = context(false) else { return };
-    let mut families: HashMap<String, (Vec<[f64; 2]>, AlphaShape, GpuAlphaShape)> = HashMap::new();
-    for case in support::shape_cases() {
-        let (points, cpu, gpu) = families.entry(case.dataset.clone()).or_insert_with(|| {
-            let p = support::load_points(&case.dataset);
-            let cpu = AlphaShape::new(&p).unwrap();
-            let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&p).unwrap()).unwrap();
-            (p, cpu, gpu)
-        });
-        let alpha = Alpha::radius(case.radius).unwrap();
-        let shape = gpu.at(alpha, case.mode).unwrap();
-        assert_eq!(
-            shape,
-            cpu.at(alpha, case.mode),
-            "{}: GPU and CPU shapes differ",
-            case.name
-        );
-        let t = gpu.triangulation();
-        let d = support::shape_diffs(
-            &shape,
-            t.unique_points(),
-            t.duplicate_groups(),
-            points,
-            &case.golden,
-        );
-        assert!(d.is_empty(), "{}: {d:?}", case.name);
     }
 }
 

@@ -22,6 +22,11 @@ pub fn root() -> PathBuf {
     dir.join("tests")
 }
 
+/// Whether a missing GPU adapter is a failure (`ALPHASHADE_REQUIRE_GPU=1`, as in CI).
+pub fn gpu_required() -> bool {
+    std::env::var("ALPHASHADE_REQUIRE_GPU").is_ok_and(|v| v == "1")
+}
+
 pub fn data_path(dataset: &str) -> PathBuf {
     root().join("data").join(format!("{dataset}.txt"))
 }
@@ -75,6 +80,44 @@ pub fn shape_cases() -> Vec<ShapeCase> {
     out.sort_by(|a, b| a.name.cmp(&b.name));
     assert!(out.len() >= 68, "golden cases missing: {}", out.len());
     out
+}
+
+/// The sizes of the α lists a run is tested with: where its strategy changes (one α; from
+/// five the α are prepared together; past ten queries a family builds its whole forest;
+/// past sixteen the steps are found by bisection).
+pub const SEVERAL: [usize; 4] = [2, 5, 11, 20];
+
+/// `n` distinct radii for one run: every golden radius the size allows, the rest geometric
+/// means of neighbouring values of `spectrum` (away from every tie), with 0 and ∞ from 16
+/// on; unsorted (from the middle outwards).
+pub fn several_radii(golden: &[f64], spectrum: &[f64], n: usize) -> Vec<f64> {
+    let mut radii: Vec<f64> = golden.iter().copied().take(n).collect();
+    if n >= 16 {
+        radii.extend([0.0, f64::INFINITY]);
+    }
+    let between = (1..=24).filter_map(|k| {
+        let i = k * spectrum.len() / 25;
+        (i >= 1 && i < spectrum.len()).then(|| (spectrum[i - 1] * spectrum[i]).sqrt())
+    });
+    let mut fill = between.chain((1..).map(|k| k as f64 * 1e3));
+    while radii.len() < n {
+        let r = fill.next().unwrap();
+        if !radii.contains(&r) {
+            radii.push(r);
+        }
+    }
+    radii.truncate(n);
+    radii.sort_by(f64::total_cmp);
+    let mid = radii.len() / 2;
+    (0..radii.len())
+        .map(|k| {
+            if k % 2 == 0 {
+                radii[mid + k / 2]
+            } else {
+                radii[mid - k.div_ceil(2)]
+            }
+        })
+        .collect()
 }
 
 /// Every `<dataset>__spectrum.json.gz`.

@@ -174,3 +174,69 @@ fn a_bad_file_shows_its_error_and_keeps_the_data() {
     assert!(h.state().current_shape().is_some());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The classes the canvas draws from, after slider moves up, down and up again: each time
+/// the CPU's classes at the app's α, and the shape in the panel the CPU's shape there.
+#[test]
+fn the_gpu_classes_follow_the_slider_up_and_down() {
+    use alphashade::gpu::compact::{compact_cpu, Compact};
+    use alphashade::{Alpha, Class};
+    let mut h = harness(Source::Example(Example::LetterA), Some(0.01));
+    run_until(&mut h, "the letter A", |a| a.current_shape().is_some());
+    assert!(h.state().draws_on_gpu());
+    for radius in [0.02, 0.05, 0.015, 0.008, 0.03, 0.06, 0.012, 0.04] {
+        h.get_by_role_and_label(egui::accesskit::Role::Slider, "α radius")
+            .set_value_accesskit(radius);
+        run_until(&mut h, &format!("the shape at {radius}"), |a| {
+            (a.radius() - radius).abs() < 1e-12 && a.current_shape().is_some()
+        });
+        h.render().expect("the frame renders");
+        let app = h.state();
+        let data = app.data().unwrap();
+        let alpha = Alpha::radius(app.radius()).unwrap();
+        assert_eq!(
+            *app.current_shape().unwrap(),
+            data.family.at(alpha, Mode::Regularized),
+            "the panel's shape at {radius}"
+        );
+        let gpu = data.gpu.as_ref().expect("drawn from the GPU");
+        let cpu = data.family.classify(alpha, Mode::Regularized);
+        let (ctx, compact, resident) = (gpu.context(), Compact::new(gpu.context()), gpu.resident());
+        for (what, buffer, classes, wanted) in [
+            (
+                "interior triangles",
+                &resident.triangle_class,
+                &cpu.triangles,
+                Class::Interior,
+            ),
+            (
+                "regular edges",
+                &resident.edge_class,
+                &cpu.edges,
+                Class::Regular,
+            ),
+            (
+                "interior edges",
+                &resident.edge_class,
+                &cpu.edges,
+                Class::Interior,
+            ),
+            (
+                "regular vertices",
+                &resident.vertex_class,
+                &cpu.vertices,
+                Class::Regular,
+            ),
+        ] {
+            let codes: Vec<u32> = classes.iter().map(|&c| c as u32).collect();
+            let drawn = compact
+                .run(ctx, buffer, codes.len() as u32, wanted as u32)
+                .unwrap();
+            assert_eq!(
+                drawn,
+                compact_cpu(&codes, wanted as u32),
+                "{what} drawn at radius {radius}"
+            );
+        }
+    }
+}

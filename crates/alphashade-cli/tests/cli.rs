@@ -40,61 +40,6 @@ fn json_of(o: &Output) -> Value {
 }
 
 #[test]
-fn shape_json_matches_goldens_through_the_binary() {
-    for case in [
-        "cgal_fin__R30__regularized",
-        "duplicates_1e3x__R0.03__general",
-        "two_points__R0.6__general",
-        "annulus_2e4__R0.02__regularized",
-    ] {
-        let g = support::read_gz_json(
-            &support::root()
-                .join("golden")
-                .join(format!("{case}.json.gz")),
-        );
-        let out = run(&[
-            "shape",
-            &data(g["dataset"].as_str().unwrap()),
-            "--alpha",
-            g["R_str"].as_str().unwrap(),
-            "--mode",
-            g["mode"].as_str().unwrap(),
-            "--backend",
-            "cpu",
-        ]);
-        let ours = json_of(&out);
-        for field in ["input_points", "unique_points", "regions", "betti", "mode"] {
-            assert_eq!(ours[field], g[field], "{case}: {field}");
-        }
-        assert_eq!(ours["backend"], "cpu");
-        assert_eq!(ours["adapter"], Value::Null);
-        assert_eq!(ours["alpha"]["radius"], g["alpha"]["radius"]);
-        for list in [
-            "triangles",
-            "regular_edges",
-            "singular_edges",
-            "singular_vertices",
-            "duplicates",
-        ] {
-            let n = |v: &Value| v.as_array().map(|a| a.len());
-            assert_eq!(n(&ours[list]), n(&g[list]), "{case}: {list}");
-        }
-        assert!(ours["polygons"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .all(|p| p["exterior"].is_array() && p["holes"].is_array()));
-        let rel = |a: &Value, b: &Value| {
-            (a.as_f64().unwrap() - b.as_f64().unwrap()).abs() <= 1e-9 * b.as_f64().unwrap().abs()
-        };
-        assert!(
-            rel(&ours["area"], &g["area"]) && rel(&ours["perimeter"], &g["perimeter"]),
-            "{case}"
-        );
-    }
-}
-
-#[test]
 fn the_four_alpha_conventions_agree() {
     let f = data("cgal_fin");
     let a = json_of(&run(&["shape", &f, "--alpha", "30"]));
@@ -532,52 +477,6 @@ fn bench_prints_the_stage_table() {
         assert!(text.contains(col), "{col}");
     }
     assert!(text.lines().any(|l| l.trim_start().starts_with("3000 ")));
-}
-
-/// `--backend gpu` and `--backend cpu` give byte-identical lists and polygons on every golden
-/// case (GPU tests need an adapter: see `tests/gpu.rs` for the ALPHASHADE_REQUIRE_GPU rule).
-#[test]
-fn gpu_and_cpu_backends_are_byte_identical_on_every_golden() {
-    let required = std::env::var("ALPHASHADE_REQUIRE_GPU").is_ok_and(|v| v == "1");
-    for case in support::shape_cases() {
-        let args = |backend: &str| {
-            run(&[
-                "shape",
-                &data(&case.dataset),
-                "--alpha",
-                case.golden["R_str"].as_str().unwrap(),
-                "--mode",
-                case.mode.name(),
-                "--backend",
-                backend,
-            ])
-        };
-        let gpu = args("gpu");
-        if gpu.status.code() == Some(3) && !required {
-            eprintln!("GPU CLI test NOT RUN: {}", stderr(&gpu));
-            return;
-        }
-        let (g, c) = (json_of(&gpu), json_of(&args("cpu")));
-        assert_eq!(g["backend"], "gpu");
-        assert!(g["adapter"].is_string());
-        for field in [
-            "triangles",
-            "regular_edges",
-            "singular_edges",
-            "singular_vertices",
-            "polygons",
-            "area",
-            "perimeter",
-            "betti",
-        ] {
-            assert_eq!(
-                serde_json::to_string(&g[field]).unwrap(),
-                serde_json::to_string(&c[field]).unwrap(),
-                "{}: {field}",
-                case.name
-            );
-        }
-    }
 }
 
 /// With bindings too small for every array (200 000 bytes: the 20 000 points' coordinates

@@ -4,6 +4,7 @@
 use alphashade_core::classification::{Class, Classification};
 use alphashade_core::filtration::Filtration;
 use alphashade_core::{Alpha, Mesh, MeshOptions, Mode, Shape, Triangulation};
+use std::sync::{Mutex, MutexGuard, PoisonError};
 
 use crate::classify::Classify;
 use crate::compact::Compact;
@@ -39,6 +40,10 @@ pub struct GpuAlphaShape {
     classify: Classify,
     compact: Compact,
     refined_edges: usize,
+    /// The resident class buffers hold one α at a time: a classification holds this from its
+    /// dispatch until it has read them (two α asked side by side, as a batch does, would
+    /// otherwise read each other's classes).
+    classes: Mutex<()>,
 }
 
 impl GpuAlphaShape {
@@ -88,6 +93,7 @@ impl GpuAlphaShape {
                 filtration,
                 resident,
                 refined_edges: values.refined_edges,
+                classes: Mutex::new(()),
             })
         })
     }
@@ -202,6 +208,12 @@ impl GpuAlphaShape {
         &self.ctx
     }
 
+    /// The resident classes, for one classification and its read-back (a panic elsewhere
+    /// leaves nothing half-done here: the next dispatch overwrites the classes).
+    fn hold_classes(&self) -> MutexGuard<'_, ()> {
+        self.classes.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
     fn counts(&self) -> [u32; 3] {
         let t = &self.triangulation;
         [
@@ -212,7 +224,9 @@ impl GpuAlphaShape {
     }
 
     /// Runs the classification at `alpha`, leaving the classes in the resident buffers
-    /// (for a host that draws from them): no read-back.
+    /// (for a host that draws from them): no read-back. They stay this α's until the next
+    /// classification of this family: a host that reads them must not classify from
+    /// another thread meanwhile (the methods that read the classes back hold them).
     ///
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
@@ -228,6 +242,7 @@ impl GpuAlphaShape {
     /// assert_eq!(inside.len(), AlphaShape::new(&points).unwrap().at(alpha, Mode::Regularized).triangles.len());
     /// ```
     pub fn classify_on_gpu(&self, alpha: Alpha, mode: Mode) -> Result<(), GpuError> {
+        let _classes = self.hold_classes();
         self.ctx.scoped(|| {
             self.classify
                 .run(&self.ctx, &self.resident, self.counts(), alpha, mode)
@@ -235,7 +250,8 @@ impl GpuAlphaShape {
     }
 
     /// [`Self::classify_on_gpu`] recorded into the host's `encoder` (egui's, in a paint
-    /// callback's `prepare`): the classes are ready for whatever the host records after it.
+    /// callback's `prepare`): the classes are ready for whatever the host records after it
+    /// in the same submission (which no other classification can split).
     ///
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
@@ -300,6 +316,7 @@ impl GpuAlphaShape {
     /// }
     /// ```
     pub fn classify(&self, alpha: Alpha, mode: Mode) -> Result<Classification, GpuError> {
+        let _classes = self.hold_classes();
         self.ctx.scoped(|| {
             self.classify
                 .run(&self.ctx, &self.resident, self.counts(), alpha, mode)?;
@@ -396,6 +413,7 @@ impl GpuAlphaShape {
         // classes are left as they were).
         let [_, ne, _] = self.counts();
         let edges_only = [0, ne, 0];
+        let _classes = self.hold_classes();
         self.ctx.scoped(|| {
             self.classify
                 .run(&self.ctx, &self.resident, edges_only, alpha, mode)?;
