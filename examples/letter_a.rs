@@ -9,7 +9,8 @@
 use std::path::PathBuf;
 
 use alphashade::generate::{LETTER_A_HOLE, LETTER_A_OUTLINE};
-use alphashade::io::write::{write_file_atomically, write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::output::write_file_atomically;
+use alphashade::io::write::{write_shape, OutputFormat, ShapeDocument};
 use alphashade::{Alpha, AlphaShape, Mode, Shape};
 
 /// One step of the sweep.

@@ -11,7 +11,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use alphashade::area_filter::AreaFilter;
-use alphashade::io::write::{write_file_atomically, write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::output::write_file_atomically;
+use alphashade::io::write::{write_shape, OutputFormat, ShapeDocument};
 use alphashade::{Alpha, AlphaShape, Mesh, MeshOptions, Mode};
 
 /// Points per map and the blog's α: BurstTriangulator's α is 1/r².

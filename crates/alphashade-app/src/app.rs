@@ -12,7 +12,8 @@ use std::sync::mpsc::{channel, Receiver, TryRecvError};
 use std::sync::Arc;
 
 use alphashade::gpu::GpuContext;
-use alphashade::io::write::{write_file_atomically, write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::output::write_file_atomically;
+use alphashade::io::write::{write_shape, OutputFormat, ShapeDocument};
 use alphashade::{Alpha, Mode, Shape};
 use eframe::egui::{self, Color32, Sense, Stroke};
 

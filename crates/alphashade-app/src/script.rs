@@ -8,7 +8,7 @@ use std::sync::mpsc::{channel, Receiver};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use alphashade::io::write::write_file_atomically;
+use alphashade::io::output::write_file_atomically;
 use eframe::egui;
 
 /// Frames drawn after the data arrives before measuring or capturing: the first ones

@@ -4,8 +4,9 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use alphashade::io::read::{read_points_file, InputFormat};
-use alphashade::io::write::{write_betti_curve, write_file_atomically, JsonObject, OutputFormat};
+use alphashade::io::output::write_file_atomically;
+use alphashade::io::read::{read_points_file_with, InputFormat, ReadOptions};
+use alphashade::io::write::{write_betti_curve, JsonObject, OutputFormat};
 use alphashade::{topology, Alpha, AlphaShape, Mode};
 use clap::{ArgGroup, Args, ValueEnum};
 
@@ -20,6 +21,43 @@ pub struct InputArgs {
     /// Input format (default: from the extension; text otherwise).
     #[arg(long, value_parser = parse_input_format)]
     pub input_format: Option<InputFormat>,
+    #[command(flatten)]
+    pub columns: ColumnArgs,
+}
+
+impl InputArgs {
+    /// The points of the input.
+    pub fn read(&self) -> Result<Vec<[f64; 2]>, Failure> {
+        Ok(read_points_file_with(
+            &self.input,
+            self.input_format,
+            &self.columns.options(),
+        )?)
+    }
+}
+
+/// How delimited text is read.
+#[derive(Args, Debug, Clone, Default)]
+pub struct ColumnArgs {
+    /// The header's name of the x column (default: x, lon, long, lng, longitude or easting).
+    #[arg(long = "x", value_name = "NAME")]
+    pub x_column: Option<String>,
+    /// The header's name of the y column (default: y, lat, latitude or northing).
+    #[arg(long = "y", value_name = "NAME")]
+    pub y_column: Option<String>,
+    /// Numbers are written with a decimal comma (`0,5`; fields separated by `;` or tabs).
+    #[arg(long)]
+    pub decimal_comma: bool,
+}
+
+impl ColumnArgs {
+    pub fn options(&self) -> ReadOptions {
+        ReadOptions {
+            x_column: self.x_column.clone(),
+            y_column: self.y_column.clone(),
+            decimal_comma: self.decimal_comma,
+        }
+    }
 }
 
 pub(crate) fn parse_input_format(s: &str) -> Result<InputFormat, String> {
@@ -30,6 +68,32 @@ pub(crate) fn parse_output_format(s: &str) -> Result<OutputFormat, String> {
 }
 pub(crate) fn parse_mode(s: &str) -> Result<Mode, String> {
     s.parse()
+}
+
+/// A number as typed (`inf` allowed): one whose decimal would round to 0 or to ∞ is refused
+/// (the double would silently be another number than the one written), as is NaN.
+pub(crate) fn parse_number(s: &str) -> Result<f64, String> {
+    let text = s.trim();
+    let value: f64 = text
+        .parse()
+        .map_err(|_| format!("'{}' is not a number", alphashade::io::read::shown(text)))?;
+    let unsigned = text.trim_start_matches(['+', '-']);
+    let mantissa = unsigned.split(['e', 'E']).next().unwrap_or("");
+    let is_digits = mantissa.bytes().all(|b| b.is_ascii_digit() || b == b'.');
+    if value.is_nan() {
+        return Err(format!("{text} is not a number"));
+    }
+    if is_digits && value == 0.0 && mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b)) {
+        return Err(format!(
+            "{text} is below the smallest positive double (about 4.9e-324)"
+        ));
+    }
+    if is_digits && value.is_infinite() {
+        return Err(format!(
+            "{text} is beyond the largest double (about 1.8e308); write inf for an infinite value"
+        ));
+    }
+    Ok(value)
 }
 
 /// `alphashade spectrum`.
@@ -86,7 +150,7 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
             args.format
         )));
     }
-    let points = read_points_file(&args.input.input, args.input.input_format)?;
+    let points = args.input.read()?;
     let engine = Engine::new(args.backend, false)?;
     let family = engine.build(&points)?;
     // The filtration order from the GPU radix sort when there is one (equal to the CPU's).
@@ -176,7 +240,7 @@ pub fn disks(args: DisksArgs) -> Result<(), Failure> {
             "--radius: expected a finite radius (infinite disks cover the plane)".into(),
         ));
     }
-    let points = read_points_file(&args.input.input, args.input.input_format)?;
+    let points = args.input.read()?;
     let family = AlphaShape::new(&points)?;
     let union = family.union_of_disks(alpha);
     let doc = DisksDocument {

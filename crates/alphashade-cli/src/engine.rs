@@ -176,8 +176,7 @@ impl Family<'_> {
             return Ok(f.at_with(alpha, mode, filter, mesh)?);
         }
         let mut c = self.classify(alpha, mode)?;
-        c.filter_areas(self.triangulation(), mode, filter)?;
-        c.apply_mesh_options(self.triangulation(), self.filtration(), mode, mesh)?;
+        c.apply_options(self.triangulation(), self.filtration(), mode, filter, mesh)?;
         Ok(Shape::from_classification(
             self.triangulation(),
             &c,

@@ -1,6 +1,6 @@
 //! `alphashade`: α-shapes of point files from the command line (headless batch).
-//! The interface is the contract in `design/CLI.md`; exit codes: 0 success, 1 internal error
-//! (a bug), 2 bad input or usage, 3 backend unavailable.
+//! Exit codes: 0 success, 1 internal error (a bug), 2 bad input or usage, 3 backend
+//! unavailable, 130 stopped by a signal (its temporary files removed).
 
 mod bench;
 mod commands;
@@ -107,8 +107,18 @@ fn tune_allocator() {
 #[cfg(not(all(target_os = "linux", target_env = "gnu")))]
 fn tune_allocator() {}
 
+/// Exit status of a run stopped by SIGINT, SIGTERM or SIGHUP (as a shell reports SIGINT).
+const INTERRUPTED: i32 = 130;
+
 fn main() -> ExitCode {
     tune_allocator();
+    // A run stopped by a signal removes its temporary files first: it leaves every output
+    // as it was or whole. (Without a handler, as when another one is installed, the signal
+    // ends the process as it always would.)
+    let _ = ctrlc::set_handler(|| {
+        alphashade::io::output::remove_temporaries();
+        std::process::exit(INTERRUPTED);
+    });
     let cli = Cli::parse();
     // Nothing a user types may end in a panic's backtrace: a panic is a bug, reported as one.
     std::panic::set_hook(Box::new(|info| {

@@ -302,7 +302,8 @@ fn batch_usage_errors() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("{stem}"), "{}", stderr(&o));
-    // Two inputs with one stem: the second is refused, the first kept.
+    // Two inputs with one stem: refused before anything is written, pointing to a
+    // placeholder that tells them apart.
     let other = dir.path().join("other");
     std::fs::create_dir_all(&other).unwrap();
     let twin = other.join("uniform.txt");
@@ -319,10 +320,8 @@ fn batch_usage_errors() {
         "cpu",
     ]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("written already"), "{}", stderr(&o));
-    let kept = std::fs::read(out.join("uniform_r0.1.json")).unwrap();
-    let first = run(&["shape", s(&files[0]), "--alpha", "0.1", "--backend", "cpu"]);
-    assert_eq!(kept, first.stdout);
+    assert!(stderr(&o).contains("{parent}"), "{}", stderr(&o));
+    assert!(!out.join("uniform_r0.1.json").exists());
     // --jobs 0, --summary - with the shape on standard output.
     assert_eq!(
         run(&["shape", s(&files[0]), "--alpha", "0.1", "--jobs", "0"])

@@ -254,11 +254,7 @@ fn mesh_options_through_the_binary() {
     let plain = shape(&[]);
     assert!(used(&plain) < 3000 && plain["regions"].as_u64().unwrap() > 1);
     assert_eq!(used(&shape(&["--protect-points"])), 3000);
-    let one = shape(&[
-        "--largest-region",
-        "--prevent-windmills",
-        "--protect-points",
-    ]);
+    let one = shape(&["--largest-region", "--prevent-windmills"]);
     assert_eq!(one["regions"], 1);
     // OBJ: the same triangles as a mesh.
     let obj = run(&[
@@ -268,7 +264,6 @@ fn mesh_options_through_the_binary() {
         "0.0135",
         "--largest-region",
         "--prevent-windmills",
-        "--protect-points",
         "--format",
         "obj",
     ]);
@@ -434,7 +429,7 @@ fn never_overwrites_the_input_and_demanded_gpu_is_exit_3() {
         input.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("overwrite"));
+    assert!(stderr(&o).contains("are one file"), "{}", stderr(&o));
     assert_eq!(std::fs::read_to_string(&input).unwrap(), "0 0\n1 0\n0 1\n");
 
     // A demanded GPU that is not there: exit 3, nothing written.

@@ -243,7 +243,9 @@ fn every_cli_path_matches_every_golden() {
     let mut failures = Vec::new();
     let mut checked = 0;
     // The batch asks every input at one golden radius of each (the radii scale apart).
-    let batch_radii: Vec<f64> = inputs.iter().map(|i| i.golden_radii()[0]).collect();
+    let mut batch_radii: Vec<f64> = inputs.iter().map(|i| i.golden_radii()[0]).collect();
+    batch_radii.sort_by(f64::total_cmp);
+    batch_radii.dedup();
     let tmp = tempfile::tempdir().unwrap();
     let mut run = 0;
     for (name, path) in paths() {

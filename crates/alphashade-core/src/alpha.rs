@@ -4,9 +4,15 @@
 //! value is a **squared radius** `r²` (as in CGAL and GUDHI). A simplex belongs to the
 //! complex at α iff its value ≤ `r²` (closed, as CGAL).
 
-use crate::error::{Error, Result};
+use std::cmp::Ordering;
 
-/// An α value. Stored as the squared radius; built from any of the four conventions.
+use crate::error::{Error, Result};
+use crate::exact::{cmp_ratio, Dyadic, Ratio};
+
+/// An α value, kept exactly as given in its convention (so `Alpha::radius(1e-200)` stays
+/// 1e-200 though its square is below the smallest double), with the squared radius the
+/// simplices are compared with derived from it. Equality and order are those of the exact
+/// squared radii, whatever the conventions.
 ///
 /// ```
 /// use alphashade_core::Alpha;
@@ -15,10 +21,22 @@ use crate::error::{Error, Result};
 /// assert_eq!(Alpha::squared(0.25).unwrap(), a);        // CGAL, GUDHI, PostGIS
 /// assert_eq!(Alpha::inverse(2.0).unwrap(), a);         // 1/r: Python `alphashape`
 /// assert_eq!(Alpha::inverse_squared(4.0).unwrap(), a); // 1/r²: BurstTriangulator
+/// // 0.1² is not the double 0.01: the exact squares differ.
+/// assert!(Alpha::radius(0.1).unwrap() != Alpha::squared(0.01).unwrap());
+/// assert_eq!(Alpha::radius(1e-200).unwrap().radius_value(), 1e-200);
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, PartialOrd)]
+#[derive(Debug, Clone, Copy)]
 pub struct Alpha {
-    squared_radius: f64,
+    given: Given,
+}
+
+/// How an α was given: the number, in its convention.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Given {
+    Radius(f64),
+    Squared(f64),
+    Inverse(f64),
+    InverseSquared(f64),
 }
 
 impl Alpha {
@@ -33,7 +51,7 @@ impl Alpha {
     pub fn radius(r: f64) -> Result<Self> {
         check("radius", r)?;
         Ok(Alpha {
-            squared_radius: r * r,
+            given: Given::Radius(r.abs()),
         })
     }
 
@@ -47,7 +65,7 @@ impl Alpha {
     pub fn squared(r_squared: f64) -> Result<Self> {
         check("squared radius", r_squared)?;
         Ok(Alpha {
-            squared_radius: r_squared,
+            given: Given::Squared(r_squared.abs()),
         })
     }
 
@@ -63,7 +81,7 @@ impl Alpha {
     pub fn inverse(inverse_radius: f64) -> Result<Self> {
         check("inverse radius", inverse_radius)?;
         Ok(Alpha {
-            squared_radius: 1.0 / (inverse_radius * inverse_radius),
+            given: Given::Inverse(inverse_radius.abs()),
         })
     }
 
@@ -78,21 +96,28 @@ impl Alpha {
     pub fn inverse_squared(inverse_squared_radius: f64) -> Result<Self> {
         check("inverse squared radius", inverse_squared_radius)?;
         Ok(Alpha {
-            squared_radius: 1.0 / inverse_squared_radius,
+            given: Given::InverseSquared(inverse_squared_radius.abs()),
         })
     }
 
-    /// The squared radius `r²`: the value simplices are compared with.
+    /// The squared radius `r²` the simplices' values are compared with: the given one, or
+    /// the nearest double (within an ulp or two) to the exact square of what was given.
     ///
     /// ```
     /// assert_eq!(alphashade_core::Alpha::radius(3.0).unwrap().squared_radius(), 9.0);
     /// ```
     pub fn squared_radius(self) -> f64 {
-        self.squared_radius
+        match self.given {
+            Given::Radius(r) => r * r,
+            Given::Squared(s) => s,
+            Given::Inverse(a) => 1.0 / (a * a),
+            Given::InverseSquared(b) => 1.0 / b,
+        }
     }
 
-    /// The radius `r`: the smallest double whose square is at least the squared radius, so
-    /// that `Alpha::radius(a.radius_value())` never drops a simplex of value `r²`.
+    /// The radius `r`: the given one, or the smallest double whose square is at least the
+    /// squared radius, so that `Alpha::radius(a.radius_value())` never drops a simplex of
+    /// value `r²`.
     ///
     /// ```
     /// use alphashade_core::Alpha;
@@ -102,25 +127,90 @@ impl Alpha {
     /// assert!(r * r >= 2.0 && Alpha::radius(r).unwrap() >= a);
     /// ```
     pub fn radius_value(self) -> f64 {
-        covering_radius(self.squared_radius)
+        match self.given {
+            Given::Radius(r) => r,
+            _ => covering_radius(self.squared_radius()),
+        }
     }
 
-    /// `1/r`.
+    /// `1/r` (the given one for [`Alpha::inverse`]).
     ///
     /// ```
     /// assert_eq!(alphashade_core::Alpha::radius(0.25).unwrap().inverse_radius(), 4.0);
     /// ```
     pub fn inverse_radius(self) -> f64 {
-        1.0 / self.radius_value()
+        match self.given {
+            Given::Inverse(a) => a,
+            _ => 1.0 / self.radius_value(),
+        }
     }
 
-    /// `1/r²`.
+    /// `1/r²` (the given one for [`Alpha::inverse_squared`]).
     ///
     /// ```
     /// assert_eq!(alphashade_core::Alpha::radius(0.5).unwrap().inverse_squared_radius(), 4.0);
     /// ```
     pub fn inverse_squared_radius(self) -> f64 {
-        1.0 / self.squared_radius
+        match self.given {
+            Given::InverseSquared(b) => b,
+            _ => 1.0 / self.squared_radius(),
+        }
+    }
+
+    /// True when the radius is infinite (the whole triangulation).
+    ///
+    /// ```
+    /// use alphashade_core::Alpha;
+    /// assert!(Alpha::inverse(0.0).unwrap().is_infinite());
+    /// assert!(!Alpha::radius(1e200).unwrap().is_infinite()); // its square is beyond f64, not ∞
+    /// ```
+    pub fn is_infinite(self) -> bool {
+        match self.given {
+            Given::Radius(x) | Given::Squared(x) => x == f64::INFINITY,
+            Given::Inverse(x) | Given::InverseSquared(x) => x == 0.0,
+        }
+    }
+
+    /// The exact squared radius as `numerator / denominator` (`None` when infinite).
+    pub(crate) fn exact_squared(self) -> Option<Ratio> {
+        let d = |x: f64| Dyadic::from_f64(x);
+        let one = || d(1.0).expect("1 is finite");
+        if self.is_infinite() {
+            return None;
+        }
+        Some(match self.given {
+            Given::Radius(r) => (d(r)?.mul(&d(r)?), one()),
+            Given::Squared(s) => (d(s)?, one()),
+            Given::Inverse(a) => (one(), d(a)?.mul(&d(a)?)),
+            Given::InverseSquared(b) => (one(), d(b)?),
+        })
+    }
+}
+
+impl PartialEq for Alpha {
+    fn eq(&self, other: &Alpha) -> bool {
+        self.partial_cmp(other) == Some(Ordering::Equal)
+    }
+}
+
+impl PartialOrd for Alpha {
+    /// The order of the exact squared radii.
+    fn partial_cmp(&self, other: &Alpha) -> Option<Ordering> {
+        if self.given == other.given {
+            return Some(Ordering::Equal);
+        }
+        // Far apart, the rounded squares decide; near, the exact ones.
+        let (a, b) = (self.squared_radius(), other.squared_radius());
+        let apart = 8.0 * f64::EPSILON * a.max(b);
+        if a.is_finite() && b.is_finite() && (a - b).abs() > apart && a.min(b) > 1e-290 {
+            return a.partial_cmp(&b);
+        }
+        Some(match (self.exact_squared(), other.exact_squared()) {
+            (None, None) => Ordering::Equal,
+            (None, Some(_)) => Ordering::Greater,
+            (Some(_), None) => Ordering::Less,
+            (Some(x), Some(y)) => cmp_ratio(&x, &y),
+        })
     }
 }
 

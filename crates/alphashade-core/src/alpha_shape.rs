@@ -430,10 +430,10 @@ impl AlphaShape {
         self.at_with(alpha, mode, filter, &MeshOptions::default())
     }
 
-    /// The regularized α-shape at `alpha` after the area filter, then the mesh options
-    /// (see [`MeshOptions`]): the shape whose triangles are [`Self::mesh`]'s, with its
-    /// polygons, measures and Betti numbers. An error in GENERAL mode unless both change
-    /// nothing.
+    /// The regularized α-shape at `alpha` after the area filter and the mesh options, in
+    /// the order of [`Classification::apply_options`]: with the mesh options alone, the
+    /// shape whose triangles are [`Self::mesh`]'s, with its polygons, measures and Betti
+    /// numbers. An error in GENERAL mode unless both change nothing.
     ///
     /// ```
     /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, MeshOptions, Mode};
@@ -455,8 +455,7 @@ impl AlphaShape {
             return Ok(self.at(alpha, mode));
         }
         let mut c = self.classify(alpha, mode);
-        c.filter_areas(&self.triangulation, mode, filter)?;
-        c.apply_mesh_options(&self.triangulation, &self.filtration, mode, mesh)?;
+        c.apply_options(&self.triangulation, &self.filtration, mode, filter, mesh)?;
         Ok(Shape::from_classification(
             &self.triangulation,
             &c,

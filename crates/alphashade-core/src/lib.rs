@@ -30,6 +30,7 @@ pub mod area_filter;
 pub mod classification;
 pub mod disks;
 pub mod error;
+mod exact;
 pub mod filtration;
 pub mod generate;
 pub mod geometry;

@@ -138,6 +138,49 @@ impl Classification {
     }
 }
 
+impl Classification {
+    /// The area filter and the mesh options together, in the one order whose result
+    /// satisfies each: the triangles the mesh options add (protected points, windmill
+    /// gaps), then the area filter (filling a hole only merges the fans around its
+    /// vertices, so no windmill comes back; dropping a region removes it whole), then the
+    /// largest region. (Protected points and dropped regions can still contradict: a
+    /// protected point's triangle may be a small region.)
+    ///
+    /// ```
+    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, MeshOptions, Mode};
+    /// let points = alphashade_core::generate::clusters(3000, 4, 0.08, 5);
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let (t, f) = (family.triangulation(), family.filtration());
+    /// let no_holes = AreaFilter { fill_holes_below: f64::INFINITY, ..Default::default() };
+    /// let manifold = MeshOptions { prevent_windmills: true, ..Default::default() };
+    /// let mut c = family.classify(Alpha::radius(0.012).unwrap(), Mode::Regularized);
+    /// c.apply_options(t, f, Mode::Regularized, &no_holes, &manifold).unwrap();
+    /// let shape = alphashade_core::Shape::from_classification(t, &c, Alpha::radius(0.012).unwrap(), Mode::Regularized);
+    /// assert_eq!(shape.holes(), 0);
+    /// assert!(alphashade_core::Mesh::from_classification(t, &c).windmill_vertices().is_empty());
+    /// ```
+    pub fn apply_options(
+        &mut self,
+        t: &Triangulation,
+        f: &Filtration,
+        mode: Mode,
+        filter: &crate::area_filter::AreaFilter,
+        options: &MeshOptions,
+    ) -> Result<()> {
+        let adding = MeshOptions {
+            largest_region_only: false,
+            ..*options
+        };
+        self.apply_mesh_options(t, f, mode, &adding)?;
+        self.filter_areas(t, mode, filter)?;
+        let largest = MeshOptions {
+            largest_region_only: options.largest_region_only,
+            ..MeshOptions::default()
+        };
+        self.apply_mesh_options(t, f, mode, &largest)
+    }
+}
+
 /// The triangles around every vertex (compressed rows), and the walk around a vertex.
 pub(crate) struct Fans<'a> {
     t: &'a Triangulation,

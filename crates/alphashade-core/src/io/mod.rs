@@ -1,5 +1,6 @@
 //! Reading point sets and writing shapes.
 
+pub mod output;
 pub mod picture;
 #[cfg(feature = "png")]
 pub mod png;

@@ -63,17 +63,43 @@ pub struct View {
 }
 
 impl View {
-    /// Fits `points` into a `size` × `size` box with a `margin` around it.
+    /// Fits `points` into a `size` × `size` box with a `margin` around it. Degenerate data
+    /// still makes a picture: a single place (one point, or all of them copies) sits in the
+    /// middle of a square, collinear points on a strip a hundredth as wide as long.
     ///
     /// ```
     /// use alphashade_core::io::picture::View;
     /// // The longer side fills `size`; the other keeps the aspect ratio.
     /// let view = View::fit(&[[0.0, 0.0], [2.0, 1.0]], 100.0, 0.0);
     /// assert_eq!((view.width, view.height), (100.0, 50.0));
+    /// let one = View::fit(&[[3.0, 4.0]], 100.0, 5.0);
+    /// assert_eq!((one.width, one.height, one.map([3.0, 4.0])), (110.0, 110.0, (55.0, 55.0)));
+    /// let line = View::fit(&[[0.0, 0.0], [10.0, 0.0]], 100.0, 0.0);
+    /// assert_eq!((line.width, line.height), (100.0, 1.0));
     /// ```
     pub fn fit(points: &[[f64; 2]], size: f64, margin: f64) -> View {
-        let (lo, hi) = crate::geometry::bounding_box(points).unwrap_or(([0.0; 2], [1.0; 2]));
-        let span = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(f64::MIN_POSITIVE);
+        let (mut lo, mut hi) =
+            crate::geometry::bounding_box(points).unwrap_or(([0.0; 2], [1.0; 2]));
+        let mut span = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+        if span.is_nan() || span <= 0.0 || span.is_infinite() {
+            // One place: a unit square around it.
+            let c = [0.5 * lo[0] + 0.5 * hi[0], 0.5 * lo[1] + 0.5 * hi[1]];
+            let half = if c[0].abs().max(c[1].abs()) > 0.0 {
+                c[0].abs().max(c[1].abs()) * 0.5
+            } else {
+                0.5
+            };
+            lo = [c[0] - half, c[1] - half];
+            hi = [c[0] + half, c[1] + half];
+            span = 2.0 * half;
+        }
+        for k in 0..2 {
+            let thin = span / 100.0 - (hi[k] - lo[k]);
+            if thin > 0.0 {
+                lo[k] -= thin / 2.0;
+                hi[k] += thin / 2.0;
+            }
+        }
         let scale = size / span;
         View {
             origin: lo,

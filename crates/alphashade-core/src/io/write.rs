@@ -1,14 +1,13 @@
 //! Shape writers: JSON (the CLI contract), GeoJSON and WKT (through the `geojson` and `wkt`
 //! crates on geo-types), SVG and PNG pictures, and OBJ / PLY meshes. Every writer streams to a `Write`;
-//! [`write_file_atomically`] gives the "never a half-written file" guarantee.
+//! [`output::write_file_atomically`](super::output::write_file_atomically) gives the "never a half-written file" guarantee.
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use serde::Serialize;
 
 use crate::classification::Mode;
-use crate::error::{Error, Result};
 use crate::polygons::Polygon;
 use crate::shape::Shape;
 use crate::topology::PersistencePair;
@@ -1073,130 +1072,6 @@ pub fn write_betti_curve<W: Write + ?Sized>(
         }
         Ok(text)
     })
-}
-
-/// Writes a file through a temporary file in the same directory and a rename, so a reader
-/// never sees a half-written file and a failure leaves nothing behind. Refuses to write over
-/// any of `inputs` or onto a directory. ([`stage_file`] then [`StagedFile::commit`].)
-///
-/// ```
-/// use alphashade_core::io::write::write_file_atomically;
-/// use std::io::Write;
-/// let path = std::env::temp_dir().join(format!("alphashade-doc-{}.txt", std::process::id()));
-/// write_file_atomically(&path, &[], |w| w.write_all(b"hello")).unwrap();
-/// assert_eq!(std::fs::read_to_string(&path).unwrap(), "hello");
-/// let refused = write_file_atomically(&path, &[path.clone()], |w| w.write_all(b"bye"));
-/// assert!(refused.unwrap_err().to_string().contains("refusing to overwrite the input"));
-/// std::fs::remove_file(&path).unwrap();
-/// ```
-pub fn write_file_atomically(
-    path: &Path,
-    inputs: &[PathBuf],
-    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
-) -> Result<()> {
-    stage_file(path, inputs, write)?.commit()
-}
-
-/// The first half of [`write_file_atomically`]: the checks, and the whole text written to a
-/// temporary file beside `path` — which is left as it was until [`StagedFile::commit`].
-/// A batch hands its staged outputs to a thread of its own to commit, so the threads making
-/// shapes do not wait for each output to reach the disk.
-///
-/// ```
-/// use alphashade_core::io::write::stage_file;
-/// use std::io::Write;
-/// let dir = std::env::temp_dir().join(format!("alphashade-doc-stage-{}", std::process::id()));
-/// std::fs::create_dir_all(&dir).unwrap();
-/// let path = dir.join("out.txt");
-/// let staged = stage_file(&path, &[], |w| w.write_all(b"hello")).unwrap();
-/// assert!(!path.exists()); // not in place yet
-/// assert_eq!(staged.path(), path.as_path());
-/// staged.commit().unwrap();
-/// assert_eq!(std::fs::read_to_string(&path).unwrap(), "hello");
-/// drop(stage_file(&path, &[], |w| w.write_all(b"bye")).unwrap()); // never committed
-/// assert_eq!(std::fs::read_to_string(&path).unwrap(), "hello");
-/// assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1); // and no temporary file left
-/// std::fs::remove_dir_all(&dir).unwrap();
-/// ```
-pub fn stage_file(
-    path: &Path,
-    inputs: &[PathBuf],
-    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
-) -> Result<StagedFile> {
-    if path.is_dir() {
-        return Err(Error::Usage(format!("{}: is a directory", path.display())));
-    }
-    if let Ok(target) = path.canonicalize() {
-        for input in inputs {
-            if input.canonicalize().map(|i| i == target).unwrap_or(false) {
-                return Err(Error::Usage(format!(
-                    "{}: refusing to overwrite the input file",
-                    path.display()
-                )));
-            }
-        }
-    }
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let file = std::fs::File::create(&tmp).map_err(|e| Error::io(path, e))?;
-    // From here on the temporary file is removed on every failure (by the drop).
-    let mut staged = StagedFile {
-        file: None,
-        tmp,
-        path: path.to_path_buf(),
-        committed: false,
-    };
-    let mut w = std::io::BufWriter::with_capacity(1 << 16, file);
-    write(&mut w).map_err(|e| Error::io(path, e))?;
-    staged.file = Some(
-        w.into_inner()
-            .map_err(|e| Error::io(path, e.into_error()))?,
-    );
-    Ok(staged)
-}
-
-/// A file written under a temporary name beside its destination (see [`stage_file`]):
-/// [`StagedFile::commit`] makes it durable and renames it into place; dropped uncommitted,
-/// the temporary file is removed and the destination left as it was.
-#[derive(Debug)]
-pub struct StagedFile {
-    file: Option<std::fs::File>,
-    tmp: PathBuf,
-    path: PathBuf,
-    committed: bool,
-}
-
-impl StagedFile {
-    /// Where the file goes.
-    pub fn path(&self) -> &Path {
-        &self.path
-    }
-
-    /// Flushes the file to the disk (fsync) and renames it over its destination.
-    pub fn commit(mut self) -> Result<()> {
-        if let Some(file) = self.file.take() {
-            file.sync_all().map_err(|e| Error::io(&self.path, e))?;
-        }
-        std::fs::rename(&self.tmp, &self.path).map_err(|e| Error::io(&self.path, e))?;
-        self.committed = true;
-        Ok(())
-    }
-}
-
-impl Drop for StagedFile {
-    fn drop(&mut self) {
-        if !self.committed {
-            self.file = None; // closed first
-            let _ = std::fs::remove_file(&self.tmp);
-        }
-    }
 }
 
 #[cfg(test)]

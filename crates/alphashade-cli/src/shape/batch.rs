@@ -1,0 +1,370 @@
+//! The work of a run: each input read and built once, its α made side by side, every
+//! output written whole to a temporary file and committed by a thread of its own.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::{mpsc, Mutex};
+use std::time::{Duration, Instant};
+
+use alphashade::area_filter::AreaFilter;
+use alphashade::io::output::{stage_file, StagedFile};
+use alphashade::io::read::{read_points_file_with, ReadOptions};
+use alphashade::io::write::{
+    write_json_sharing, write_shape, OutputFormat, ShapeDocument, TriangleText,
+};
+use alphashade::{Alpha, MeshOptions};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::io::IsTerminal;
+
+use super::args::{AlphaChoice, ShapeArgs};
+use super::naming::{number, Paths, Role, Template};
+use super::summary::{ms, Run};
+use crate::commands::emit;
+use crate::engine::{Engine, Family};
+use crate::Failure;
+
+/// The number of α of one input from which a run prepares for them
+/// (`AlphaShape::prepare_regions_beside`: every simplex's step among them and a region
+/// forest for exactly them, built beside the first shapes; with JSON output, the triangles'
+/// text formatted once, beside the triangulation's last pass). Each shape then skips most
+/// of its classification, its edge scan, its region labelling and its triangles'
+/// formatting: it pays from a handful of α.
+const PREPARE_FROM_ALPHAS: usize = 5;
+
+/// Where the outputs go.
+pub enum Destination {
+    /// One output: standard output or one file.
+    Single(Option<PathBuf>),
+    /// Named by the template in a directory.
+    Directory(PathBuf, Template),
+}
+
+/// What every input's work shares.
+pub struct Batch<'a> {
+    pub args: &'a ShapeArgs,
+    pub engine: Engine,
+    pub choice: AlphaChoice,
+    /// The α as given (the shortest form of the number typed), for `{alpha}`.
+    pub given: Vec<String>,
+    pub filter: AreaFilter,
+    pub mesh: MeshOptions,
+    pub format: OutputFormat,
+    pub destination: Destination,
+    pub inputs: Vec<PathBuf>,
+    pub read_options: ReadOptions,
+    /// Every path of the run; the names an automatic α gives are added as they are known.
+    pub paths: Mutex<Paths>,
+    pub progress: ProgressBar,
+    /// Where the outputs of a directory go to be committed (see [`Finisher`]).
+    pub finisher: mpsc::SyncSender<StagedFile>,
+}
+
+/// The extension of a format's files.
+pub fn extension(format: OutputFormat) -> &'static str {
+    match format {
+        OutputFormat::Json => "json",
+        OutputFormat::GeoJson => "geojson",
+        OutputFormat::Wkt => "wkt",
+        OutputFormat::Svg => "svg",
+        OutputFormat::Obj => "obj",
+        OutputFormat::Ply => "ply",
+        OutputFormat::Png => "png",
+    }
+}
+
+/// Commits the staged outputs of a batch — each one's fsync, then its rename over an
+/// earlier run's file — on a thread of its own, so the threads making shapes do not wait
+/// for each output to reach the disk. [`Finisher::failures`] waits for the last one and
+/// names those that failed. At most [`Finisher::BEHIND`] outputs wait (each holds an open
+/// file); a shape finished beyond that waits for room. Dropped without `failures` (a
+/// panic unwinding), it still waits for the outputs sent, so none is left half-done.
+pub struct Finisher {
+    thread: Option<std::thread::JoinHandle<Vec<(PathBuf, alphashade::Error)>>>,
+}
+
+impl Finisher {
+    const BEHIND: usize = 32;
+
+    /// The finisher's thread and where to send it the outputs (a thread the system will not
+    /// start is the user's to fix: exit 2).
+    pub fn start() -> Result<(Finisher, mpsc::SyncSender<StagedFile>), Failure> {
+        let (sender, staged) = mpsc::sync_channel::<StagedFile>(Self::BEHIND);
+        let thread = std::thread::Builder::new()
+            .name("finisher".into())
+            .spawn(move || {
+                staged
+                    .into_iter()
+                    .filter_map(|file| {
+                        let path = file.path().to_path_buf();
+                        file.commit().err().map(|e| (path, e))
+                    })
+                    .collect()
+            })
+            .map_err(|e| Failure::User(format!("cannot start a thread: {e}")))?;
+        Ok((
+            Finisher {
+                thread: Some(thread),
+            },
+            sender,
+        ))
+    }
+
+    /// Once every sender is gone: the outputs that could not be committed.
+    pub fn failures(mut self) -> Result<Vec<(PathBuf, alphashade::Error)>, Failure> {
+        match self.thread.take().map(|t| t.join()) {
+            Some(Ok(failures)) => Ok(failures),
+            _ => Err(Failure::Internal(
+                "the thread committing the outputs failed".into(),
+            )),
+        }
+    }
+}
+
+impl Drop for Finisher {
+    fn drop(&mut self) {
+        if let Some(thread) = self.thread.take() {
+            let _ = thread.join();
+        }
+    }
+}
+
+/// The progress bar: on a terminal only, never in a pipe or with `--quiet`.
+pub fn progress_bar(total: u64, quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
+    if let Ok(style) =
+        ProgressStyle::with_template("{spinner} [{elapsed_precise}] {wide_bar} {pos}/{len} {msg}")
+    {
+        bar.set_style(style);
+    }
+    bar.enable_steady_tick(Duration::from_millis(120));
+    bar
+}
+
+impl Batch<'_> {
+    pub fn run_input(&self, input: &Path) -> Vec<Run> {
+        let name = input.display().to_string();
+        let failed = |failure: Failure, read_ms: Option<f64>| {
+            vec![Run {
+                input: name.clone(),
+                mode: self.args.mode.name(),
+                read_ms,
+                error: Some(failure.message().to_string()),
+                failure: Some(failure),
+                ..Default::default()
+            }]
+        };
+        self.progress.set_message(format!("{name}: reading"));
+        let start = Instant::now();
+        let points = match read_points_file_with(input, self.args.input_format, &self.read_options)
+        {
+            Ok(p) => p,
+            Err(e) => {
+                self.progress.inc(self.choice.count() as u64);
+                return failed(e.into(), None);
+            }
+        };
+        let read_ms = ms(start.elapsed());
+        self.progress
+            .set_message(format!("{name}: {} points: triangulating", points.len()));
+        let start = Instant::now();
+        // A run that will prepare its α (see below) formats the triangles' text while the
+        // triangulation finds its edges on one core.
+        let sharing_text = self.shares_text(self.choice.count());
+        let built = self.engine.build_beside(&points, |triangles| {
+            sharing_text.then(|| TriangleText::of_input_triangles(triangles))
+        });
+        let (family, text) = match built {
+            Ok(f) => f,
+            Err(e) => {
+                self.progress.inc(self.choice.count() as u64);
+                return failed(e, Some(read_ms));
+            }
+        };
+        let build_ms = ms(start.elapsed());
+        let alphas = match self.choice.resolve(&family) {
+            Ok(a) => a,
+            Err(e) => {
+                self.progress.inc(self.choice.count() as u64);
+                return failed(e, Some(read_ms));
+            }
+        };
+        let one = |(index, &alpha): (usize, &Alpha), shared: Option<&TriangleText>| {
+            self.progress
+                .set_message(format!("{name}: radius {}", number(alpha.radius_value())));
+            let mut run = Run {
+                input: name.clone(),
+                radius: Some(alpha.radius_value()),
+                squared: Some(alpha.squared_radius()),
+                mode: self.args.mode.name(),
+                backend: Some(family.backend()),
+                read_ms: Some(read_ms),
+                build_ms: Some(build_ms),
+                ..Default::default()
+            };
+            if let Err(failure) =
+                self.one_alpha(&family, &points, input, (alpha, index), shared, &mut run)
+            {
+                run.error = Some(failure.message().to_string());
+                run.failure = Some(failure);
+            }
+            self.progress.inc(1);
+            run
+        };
+        // Several α of one filtration run side by side: the shape assembly is only partly
+        // parallel and the writers not at all, so this keeps both cores busy. (In input
+        // order in the summary, whatever finishes first.)
+        use rayon::prelude::*;
+        let shapes = |shared: Option<&TriangleText>| {
+            alphas
+                .par_iter()
+                .enumerate()
+                .map(|item| one(item, shared))
+                .collect()
+        };
+        // Several α known up front share their simplices' steps and one region forest for
+        // exactly them (about three labellings' cost; then each α looks up only its
+        // boundary's regions), the forest built beside the first shapes, and the
+        // triangles' JSON, formatted once — the shapes the area filter or the mesh options
+        // change are labelled and written anyway.
+        match &family {
+            Family::Cpu(cpu) if self.prepares(alphas.len()) => {
+                cpu.prepare_regions_beside(&alphas, || {
+                    let prepared = alphas
+                        .first()
+                        .is_some_and(|&a| cpu.prepared_interior(a).is_some());
+                    // (Made here when the build did not make it: a GPU that failed.)
+                    let text = (prepared && self.format == OutputFormat::Json)
+                        .then(|| text.unwrap_or_else(|| TriangleText::new(cpu.triangulation())));
+                    shapes(text.as_ref())
+                })
+            }
+            _ => shapes(None),
+        }
+    }
+
+    /// Whether a run of `alphas` α on the CPU prepares for them.
+    fn prepares(&self, alphas: usize) -> bool {
+        alphas >= PREPARE_FROM_ALPHAS && self.filter.is_identity() && self.mesh.is_identity()
+    }
+
+    /// Whether a run of `alphas` α shares one text of the triangles between its outputs.
+    fn shares_text(&self, alphas: usize) -> bool {
+        self.engine.is_cpu() && self.prepares(alphas) && self.format == OutputFormat::Json
+    }
+
+    /// Where the output of `input` at the `index`th α goes in a directory, checked against
+    /// the run's other paths when its name was not known before the run (an automatic α).
+    fn output_path(
+        &self,
+        dir: &Path,
+        template: &Template,
+        input: &Path,
+        (alpha, index): (Alpha, usize),
+    ) -> Result<PathBuf, Failure> {
+        let given = match self.given.get(index) {
+            Some(g) => g.clone(),
+            None => number(alpha.radius_value()),
+        };
+        let path = dir.join(template.render(input, alpha, &given, index, extension(self.format)));
+        if matches!(self.choice, AlphaChoice::Auto(_)) && template.names_the_alpha() {
+            let what = format!(
+                "of {} at radius {}",
+                input.display(),
+                number(alpha.radius_value())
+            );
+            self.paths
+                .lock()
+                .map_err(|_| Failure::Internal("the run's paths are poisoned".into()))?
+                .add(Role::Output, &path, what)?;
+        }
+        Ok(path)
+    }
+
+    fn one_alpha(
+        &self,
+        family: &Family<'_>,
+        points: &[[f64; 2]],
+        input: &Path,
+        (alpha, index): (Alpha, usize),
+        shared: Option<&TriangleText>,
+        run: &mut Run,
+    ) -> Result<(), Failure> {
+        let start = Instant::now();
+        let shape = family.at(alpha, self.args.mode, &self.filter, &self.mesh)?;
+        run.shape_ms = Some(ms(start.elapsed()));
+        run.triangles = Some(shape.triangles.len());
+        run.area = Some(shape.area);
+        run.perimeter = Some(shape.perimeter);
+        run.regions = Some(shape.regions);
+        run.holes = Some(shape.holes());
+        run.b0 = Some(shape.betti[0]);
+        run.b1 = Some(shape.betti[1]);
+        let adapter = family.adapter();
+        let doc = ShapeDocument {
+            shape: &shape,
+            points,
+            unique_points: family.triangulation().unique_points(),
+            duplicates: family.triangulation().duplicate_groups(),
+            backend: family.backend(),
+            adapter: adapter.as_deref(),
+        };
+        // The triangles copied from the run's shared text where there is one for this α.
+        let sharing = match (shared, family) {
+            (Some(text), Family::Cpu(cpu)) => cpu.prepared_interior(alpha).map(|f| (text, f)),
+            _ => None,
+        };
+        let write = |w: &mut dyn Write| match &sharing {
+            Some((text, in_shape)) => write_json_sharing(&doc, text, in_shape, w),
+            None => write_shape(&doc, self.format, w),
+        };
+        let start = Instant::now();
+        match &self.destination {
+            Destination::Single(output) => {
+                emit(output, &input.to_path_buf(), write)?;
+                run.output = output.as_ref().map(|p| p.display().to_string());
+            }
+            Destination::Directory(dir, template) => {
+                let path = self.output_path(dir, template, input, (alpha, index))?;
+                let staged = stage_file(&path, &self.inputs, write)?;
+                // Committed by the finisher; a failure there is put on this run at the end.
+                if let Err(mpsc::SendError(staged)) = self.finisher.send(staged) {
+                    staged.commit()?;
+                }
+                run.output = Some(path.display().to_string());
+            }
+        }
+        run.write_ms = Some(ms(start.elapsed()));
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The finisher commits what it is sent, and names what it could not commit (here: the
+    /// directory is gone by then, so the rename fails) without losing the others.
+    #[test]
+    fn finisher_commits_and_names_failures() {
+        let root = tempfile::tempdir().unwrap();
+        let (kept, gone) = (root.path().join("kept"), root.path().join("gone"));
+        std::fs::create_dir_all(&kept).unwrap();
+        std::fs::create_dir_all(&gone).unwrap();
+        let (finisher, sender) = Finisher::start().unwrap();
+        let lost = stage_file(&gone.join("b.json"), &[], |w| w.write_all(b"b")).unwrap();
+        std::fs::remove_dir_all(&gone).unwrap();
+        sender.send(lost).unwrap();
+        let fine = stage_file(&kept.join("a.json"), &[], |w| w.write_all(b"a")).unwrap();
+        sender.send(fine).unwrap();
+        drop(sender);
+        let failures = finisher.failures().unwrap();
+        assert_eq!(failures.len(), 1);
+        assert_eq!(failures[0].0, gone.join("b.json"));
+        assert!(failures[0].1.to_string().contains("b.json"));
+        assert_eq!(std::fs::read_to_string(kept.join("a.json")).unwrap(), "a");
+        assert_eq!(std::fs::read_dir(&kept).unwrap().count(), 1); // no temporary file left
+    }
+}
