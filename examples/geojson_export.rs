@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use alphashade::io::output::write_file_atomically;
 use alphashade::io::read::read_points_file;
-use alphashade::io::write::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
 use alphashade::{AlphaShape, Mode, Shape};
 
 /// Reads `input`, computes the one-region shape and writes it to `output` as GeoJSON.

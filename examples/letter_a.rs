@@ -10,7 +10,7 @@ use std::path::PathBuf;
 
 use alphashade::generate::{LETTER_A_HOLE, LETTER_A_OUTLINE};
 use alphashade::io::output::write_file_atomically;
-use alphashade::io::write::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
 use alphashade::{Alpha, AlphaShape, Mode, Shape};
 
 /// One step of the sweep.
@@ -99,6 +99,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         duplicates: &[],
         backend: "cpu",
         adapter: None,
+        mesh: None,
     };
     let format = OutputFormat::from_path(&out).unwrap_or(OutputFormat::Svg);
     write_file_atomically(&out, &[], |w| write_shape(&doc, format, w))?;

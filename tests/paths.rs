@@ -1,7 +1,7 @@
 //! Every library path that makes a shape, against every golden case: one α and several in
-//! one run (2, 5, 11 and 20 α — where a run's strategy changes — unsorted, with a repeat,
-//! α = 0 and ∞), both modes, before and after the whole filtration's region forest exists,
-//! prepared α, meshes, and the GPU family (its α side by side, as a batch asks them). Each
+//! one run (2, 5, 11 and 20 α, unsorted, with a repeat, α = 0 and ∞), both modes, with and
+//! without the whole filtration's region forest, batches, meshes, and the GPU family (its α
+//! side by side, as a run asks them; in a batch of its family). Each
 //! path's shape at a golden α is checked against the oracle, and at every α it is the
 //! reference's bit for bit: the shape assembled from that α's classification alone.
 //! A failure names the path and the case.
@@ -109,39 +109,39 @@ fn fresh(input: &Input) -> AlphaShape {
 
 fn cpu_paths() -> Vec<(&'static str, PathFn)> {
     vec![
-        (
-            "cpu: at, α by α (the forest built after the first queries)",
-            |i, a, m| {
-                let f = fresh(i);
-                shapes(a.iter().map(|&a| f.at(a, m)).collect())
-            },
-        ),
+        ("cpu: at, α by α", |i, a, m| {
+            let f = fresh(i);
+            shapes(a.iter().map(|&a| f.at(a, m)).collect())
+        }),
         ("cpu: at, α side by side", |i, a, m| {
             let f = fresh(i);
             shapes(side_by_side(a, |a| f.at(a, m)))
         }),
-        ("cpu: at after the whole filtration's forest", |i, a, m| {
-            let f = fresh(i);
-            f.region_forest();
-            shapes(a.iter().map(|&a| f.at(a, m)).collect())
-        }),
-        ("cpu: prepare_regions, then at side by side", |i, a, m| {
-            let f = fresh(i);
-            f.prepare_regions(a);
+        ("cpu: at with the whole filtration's forest", |i, a, m| {
+            let f = fresh(i).with_region_forest();
             shapes(side_by_side(a, |a| f.at(a, m)))
         }),
-        (
-            "cpu: at side by side beside prepare_regions' forest",
-            |i, a, m| {
-                let f = fresh(i);
-                shapes(f.prepare_regions_beside(a, || side_by_side(a, |a| f.at(a, m))))
-            },
-        ),
-        ("cpu: prepare_regions after the whole forest", |i, a, m| {
+        ("cpu: a batch, its α side by side", |i, a, m| {
             let f = fresh(i);
-            f.region_forest();
-            f.prepare_regions(a);
-            shapes(side_by_side(a, |a| f.at(a, m)))
+            let batch = f.batch(a);
+            shapes(side_by_side(a, |a| batch.at(a, m)))
+        }),
+        ("cpu: a batch beside the whole forest", |i, a, m| {
+            let f = fresh(i).with_region_forest();
+            let batch = f.batch(a);
+            shapes(side_by_side(a, |a| batch.at(a, m)))
+        }),
+        ("cpu: a batch of other α asked at these", |i, a, m| {
+            // Every other α (and a few new ones): the batch answers as the family.
+            let f = fresh(i);
+            let others: Vec<Alpha> = a
+                .iter()
+                .step_by(2)
+                .copied()
+                .chain([Alpha::radius(1e-3).unwrap()])
+                .collect();
+            let batch = f.batch(&others);
+            shapes(a.iter().map(|&a| batch.at(a, m)).collect())
         }),
         ("cpu: classify, then the shape from it", |i, a, m| {
             let f = &i.family;
@@ -432,8 +432,9 @@ mod one_run {
             let family = AlphaShape::new(&points).unwrap();
             let radii = radii(&family.spectrum(Mode::General), &picks);
             let alphas: Vec<Alpha> = radii.iter().map(|&r| Alpha::radius(r).unwrap()).collect();
-            // As a batch on the CPU runs: prepared, the α side by side beside the forest.
-            let batch = family.prepare_regions_beside(&alphas, || side_by_side(&alphas, |a| family.at(a, mode)));
+            // As a run of several α on the CPU: one batch, the α side by side.
+            let prepared = family.batch(&alphas);
+            let batch = side_by_side(&alphas, |a| prepared.at(a, mode));
             for (shape, &alpha) in batch.iter().zip(&alphas) {
                 prop_assert!(*shape == single(alpha), "cpu, radius {}", alpha.radius_value());
             }

@@ -83,8 +83,8 @@ pub fn shape_cases() -> Vec<ShapeCase> {
 }
 
 /// The sizes of the α lists a run is tested with: where its strategy changes (one α; from
-/// five the α are prepared together; past ten queries a family builds its whole forest;
-/// past sixteen the steps are found by bisection).
+/// five the command line makes them as one batch; past sixteen a batch's steps are found by
+/// bisection).
 pub const SEVERAL: [usize; 4] = [2, 5, 11, 20];
 
 /// `n` distinct radii for one run: every golden radius the size allows, the rest geometric

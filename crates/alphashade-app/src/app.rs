@@ -13,7 +13,7 @@ use std::sync::Arc;
 
 use alphashade::gpu::GpuContext;
 use alphashade::io::output::write_file_atomically;
-use alphashade::io::write::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
 use alphashade::{Alpha, Mode, Shape};
 use eframe::egui::{self, Color32, Sense, Stroke};
 

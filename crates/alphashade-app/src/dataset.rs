@@ -123,8 +123,9 @@ impl Dataset {
         };
         let (t, f) = (family.triangulation(), family.filtration());
         let betti_curve = alphashade::topology::betti_curve(t, f);
-        // The slider asks for many α: the region forest makes each one cheaper.
-        family.region_forest();
+        // The slider asks for many α: the whole filtration's region forest makes each one
+        // cheaper.
+        let family = family.with_region_forest();
         Ok(Dataset {
             spectrum_general: family.spectrum(Mode::General),
             spectrum_regularized: family.spectrum(Mode::Regularized),

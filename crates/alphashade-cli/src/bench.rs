@@ -7,7 +7,7 @@ use std::io::Write;
 use std::time::Instant;
 
 use alphashade::io::read::{read_points_file, InputFormat};
-use alphashade::io::write::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
 use alphashade::{Alpha, AlphaShape, Classification, Mode, Shape, Triangulation};
 use clap::{Args, ValueEnum};
 
@@ -209,12 +209,10 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
             let write = ms(t);
             let total = ms(t_all);
             // A new α on the built filtration: classification + shape, median of runs; first
-            // with the regions labelled (fewer queries than build a forest by themselves),
-            // then with the region forest, built in between.
-            let queries = args
-                .queries
-                .clamp(1, alphashade::alpha_shape::FOREST_AFTER_QUERIES);
-            let sweep = || -> f64 {
+            // with the regions labelled, then with the whole filtration's region forest,
+            // built in between.
+            let queries = args.queries.max(1);
+            let sweep = |family: &AlphaShape| -> f64 {
                 median(
                     (0..queries)
                         .map(|i| {
@@ -229,11 +227,11 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
                         .collect(),
                 )
             };
-            let new_alpha = sweep();
+            let new_alpha = sweep(&family);
             let t = Instant::now();
-            family.region_forest();
+            let family = family.with_region_forest();
             let forest = ms(t);
-            let new_alpha_forest = sweep();
+            let new_alpha_forest = sweep(&family);
             let heap = family.heap_bytes() as f64 / (1024.0 * 1024.0);
             let peak = peak_rss_mib().unwrap_or(f64::NAN);
             println!(

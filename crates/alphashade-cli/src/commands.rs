@@ -4,9 +4,11 @@
 use std::io::Write;
 use std::path::PathBuf;
 
+use alphashade::io::json::JsonObject;
 use alphashade::io::output::write_file_atomically;
 use alphashade::io::read::{read_points_file_with, InputFormat, ReadOptions};
-use alphashade::io::write::{write_betti_curve, JsonObject, OutputFormat};
+use alphashade::io::table::write_betti_curve;
+use alphashade::io::OutputFormat;
 use alphashade::{topology, Alpha, AlphaShape, Mode};
 use clap::{ArgGroup, Args, ValueEnum};
 

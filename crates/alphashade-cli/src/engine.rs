@@ -4,7 +4,10 @@
 
 use alphashade::area_filter::AreaFilter;
 use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
-use alphashade::{Alpha, AlphaShape, Classification, MeshOptions, Mode, Shape, Triangulation};
+use alphashade::{
+    Alpha, AlphaShape, Batch, Classification, Classifier, Mesh, MeshOptions, Mode, Shape,
+    Triangulation,
+};
 use clap::ValueEnum;
 
 use crate::Failure;
@@ -84,28 +87,7 @@ impl Engine {
 
     /// Builds the filtration of `points`.
     pub fn build(&self, points: &[[f64; 2]]) -> Result<Family<'_>, Failure> {
-        self.family(Triangulation::new(points)?)
-    }
-
-    /// Whether there is no GPU: the filtrations are built on the CPU from the start.
-    pub fn is_cpu(&self) -> bool {
-        self.gpu.is_none()
-    }
-
-    /// [`Engine::build`] for shapes: with `beside` run on the triangles while the
-    /// triangulation finds their edges, and the triangles' input form and areas made there
-    /// (see [`Triangulation::new_beside`]).
-    pub fn build_beside<R: Send>(
-        &self,
-        points: &[[f64; 2]],
-        beside: impl Fn(&[[u32; 3]]) -> R + Sync,
-    ) -> Result<(Family<'_>, R), Failure> {
-        let (triangulation, beside_done) = Triangulation::new_beside(points, beside)?;
-        Ok((self.family(triangulation)?, beside_done))
-    }
-
-    /// The filtration of `triangulation` on this engine.
-    fn family(&self, triangulation: Triangulation) -> Result<Family<'_>, Failure> {
+        let triangulation = Triangulation::new(points)?;
         let Some(ctx) = &self.gpu else {
             return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
         };
@@ -128,61 +110,97 @@ pub enum Family<'e> {
     Gpu(GpuAlphaShape, &'e Engine),
 }
 
-impl Family<'_> {
-    pub fn triangulation(&self) -> &Triangulation {
-        match self {
-            Family::Cpu(f) => f.triangulation(),
-            Family::Gpu(f, _) => f.triangulation(),
+/// The GPU as the run classifies with it: a failure hands over to the CPU (`auto`, with a
+/// warning) or ends the run (`gpu`).
+struct WithFallback<'a> {
+    gpu: &'a GpuAlphaShape,
+    engine: &'a Engine,
+}
+
+impl Classifier for WithFallback<'_> {
+    type Error = Failure;
+
+    fn classify(
+        &self,
+        family: &AlphaShape,
+        alpha: Alpha,
+        mode: Mode,
+    ) -> Result<Classification, Failure> {
+        match self.gpu.classify(alpha, mode) {
+            Ok(c) => Ok(c),
+            Err(e) => {
+                self.engine.fall_back("to classify", e)?;
+                Ok(family.classify(alpha, mode))
+            }
         }
+    }
+
+    fn mirrors_the_values(&self) -> bool {
+        self.gpu.mirrors_the_values()
+    }
+}
+
+impl Family<'_> {
+    /// The core's family: the triangulation and the filtration values.
+    pub fn family(&self) -> &AlphaShape {
+        match self {
+            Family::Cpu(f) => f,
+            Family::Gpu(f, _) => f.family(),
+        }
+    }
+
+    pub fn triangulation(&self) -> &Triangulation {
+        self.family().triangulation()
     }
 
     pub fn filtration(&self) -> &alphashade::Filtration {
-        match self {
-            Family::Cpu(f) => f.filtration(),
-            Family::Gpu(f, _) => f.filtration(),
-        }
+        self.family().filtration()
     }
 
-    /// The classes at `alpha`: on the GPU, or (auto, after a GPU failure) from the same
-    /// filtration on the CPU — the same classes either way.
-    pub fn classify(&self, alpha: Alpha, mode: Mode) -> Result<Classification, Failure> {
-        match self {
-            Family::Cpu(f) => Ok(f.classify(alpha, mode)),
-            Family::Gpu(f, engine) => match f.classify(alpha, mode) {
-                Ok(c) => Ok(c),
-                Err(e) => {
-                    engine.fall_back("to classify", e)?;
-                    Ok(Classification::new(
-                        f.triangulation(),
-                        f.filtration(),
-                        alpha,
-                        mode,
-                    ))
-                }
-            },
-        }
-    }
-
-    /// The shape at `alpha` after the area filter and the mesh options.
+    /// The shape at `alpha` after the area filter and the mesh options: classified on the
+    /// GPU when there is one (the CPU's classes after a GPU failure under `auto`), from
+    /// `batch`'s steps and forest where it has them.
     pub fn at(
         &self,
+        batch: Option<&Batch<'_>>,
         alpha: Alpha,
         mode: Mode,
         filter: &AreaFilter,
         mesh: &MeshOptions,
     ) -> Result<Shape, Failure> {
-        if let Family::Cpu(f) = self {
-            // The CPU family keeps a region forest once many α have been asked.
-            return Ok(f.at_with(alpha, mode, filter, mesh)?);
+        match (self, batch) {
+            (Family::Cpu(_), Some(batch)) => Ok(batch.at_with(alpha, mode, filter, mesh)?),
+            (Family::Cpu(f), None) => Ok(f.at_with(alpha, mode, filter, mesh)?),
+            (Family::Gpu(gpu, engine), batch) => {
+                let classifier = WithFallback { gpu, engine };
+                match batch {
+                    Some(batch) => batch.shape_with(&classifier, alpha, mode, filter, mesh),
+                    None => gpu
+                        .family()
+                        .shape_with(&classifier, alpha, mode, filter, mesh),
+                }
+            }
         }
-        let mut c = self.classify(alpha, mode)?;
-        c.apply_options(self.triangulation(), self.filtration(), mode, filter, mesh)?;
-        Ok(Shape::from_classification(
-            self.triangulation(),
-            &c,
-            alpha,
-            mode,
-        ))
+    }
+
+    /// The mesh of the shape at `alpha` after the area filter and the mesh options (what
+    /// the OBJ and PLY outputs hold).
+    pub fn mesh(
+        &self,
+        alpha: Alpha,
+        mode: Mode,
+        filter: &AreaFilter,
+        mesh: &MeshOptions,
+    ) -> Result<Mesh, Failure> {
+        let classes = match self {
+            Family::Cpu(f) => f.classes_with(&alphashade::Cpu, alpha, mode, filter, mesh)?,
+            Family::Gpu(gpu, engine) => {
+                let classifier = WithFallback { gpu, engine };
+                gpu.family()
+                    .classes_with(&classifier, alpha, mode, filter, mesh)?
+            }
+        };
+        Ok(Mesh::from_classification(self.triangulation(), &classes))
     }
 
     /// Sorts the filtration on the GPU when there is one (the spectrum and persistence use
@@ -220,6 +238,7 @@ pub fn gpu_failure(e: GpuError) -> Failure {
         | GpuError::OutOfMemory(_)
         | GpuError::TooLarge(_)
         | GpuError::Lost(_) => Failure::Backend(e.to_string()),
+        GpuError::Shape(e) => Failure::from(e),
         GpuError::Validation(_) | GpuError::Wait(_) => Failure::Internal(e.to_string()),
     }
 }
@@ -256,7 +275,10 @@ mod tests {
             let family = engine.build(&points).unwrap();
             assert_eq!(family.backend(), "gpu");
             ctx.device().destroy();
-            match (backend, family.at(alpha, Mode::Regularized, &filter, &mesh)) {
+            match (
+                backend,
+                family.at(None, alpha, Mode::Regularized, &filter, &mesh),
+            ) {
                 (Backend::Auto, Ok(shape)) => assert_eq!(shape, cpu),
                 (Backend::Gpu, Err(Failure::Backend(m))) => assert!(!m.is_empty()),
                 (b, other) => panic!("{b:?}: {:?}", other.map(|s| s.area)),

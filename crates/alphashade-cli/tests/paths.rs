@@ -12,7 +12,7 @@ use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
 use std::process::{Command, Output};
 
-use alphashade::io::write::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
 use alphashade::{Alpha, AlphaShape, Classification, Mode, Shape};
 
 fn bin() -> Command {

@@ -11,6 +11,7 @@
 //! against the values of the [`Filtration`].
 
 use crate::alpha::Alpha;
+use crate::error::{Error, Result};
 use crate::filtration::Filtration;
 use crate::triangulation::{Triangulation, NONE};
 
@@ -168,6 +169,59 @@ impl Classification {
             edges,
             vertices,
         }
+    }
+}
+
+/// Who decides the class of every simplex of a family at an α: the CPU from the
+/// filtration's values ([`Cpu`]), or a GPU that holds the family resident
+/// (`alphashade_gpu::GpuAlphaShape`). Every shape is made from a classifier's classes by
+/// one pipeline ([`AlphaShape::shape_with`](crate::AlphaShape::shape_with)).
+///
+/// ```
+/// use alphashade_core::{Alpha, AlphaShape, Classifier, Cpu, Mode};
+/// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+/// let alpha = Alpha::radius(0.6).unwrap();
+/// assert_eq!(Cpu.classify(&family, alpha, Mode::General).unwrap(), family.classify(alpha, Mode::General));
+/// assert!(Cpu.mirrors_the_values());
+/// ```
+pub trait Classifier {
+    /// What a classification can fail with (the options' errors convert into it).
+    type Error: From<Error>;
+
+    /// The classes of `family`'s simplices at `alpha` in `mode`.
+    fn classify(
+        &self,
+        family: &crate::AlphaShape,
+        alpha: Alpha,
+        mode: Mode,
+    ) -> std::result::Result<Classification, Self::Error>;
+
+    /// True when the classes are always those of `family`'s own filtration values compared
+    /// with the α, as [`Classification::new`] compares them: then region forests built from
+    /// those values label them.
+    fn mirrors_the_values(&self) -> bool {
+        false
+    }
+}
+
+/// The CPU as a [`Classifier`]: [`Classification::new`] on the family's filtration.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Cpu;
+
+impl Classifier for Cpu {
+    type Error = Error;
+
+    fn classify(
+        &self,
+        family: &crate::AlphaShape,
+        alpha: Alpha,
+        mode: Mode,
+    ) -> Result<Classification> {
+        Ok(family.classify(alpha, mode))
+    }
+
+    fn mirrors_the_values(&self) -> bool {
+        true
     }
 }
 

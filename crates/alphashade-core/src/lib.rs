@@ -27,6 +27,7 @@
 pub mod alpha;
 pub mod alpha_shape;
 pub mod area_filter;
+pub mod batch;
 pub mod classification;
 pub mod disks;
 pub mod error;
@@ -50,7 +51,8 @@ pub mod union_find;
 
 pub use alpha::Alpha;
 pub use alpha_shape::AlphaShape;
-pub use classification::{Class, Classification, Mode};
+pub use batch::Batch;
+pub use classification::{Class, Classification, Classifier, Cpu, Mode};
 pub use disks::DiskUnion;
 pub use error::{Error, Result};
 pub use filtration::{Filtration, Simplex};

@@ -467,7 +467,11 @@ mod tests {
         sets.push(grid);
         for points in sets {
             let family = AlphaShape::new(&points).unwrap();
-            let forest = family.region_forest();
+            let forest = RegionForest::new(
+                family.triangulation(),
+                family.filtration().triangle_squared(),
+            );
+            let forest = &forest;
             for mode in [Mode::General, Mode::Regularized] {
                 let spectrum = family.spectrum(mode);
                 for k in (0..spectrum.len()).step_by(spectrum.len().div_ceil(40).max(1)) {

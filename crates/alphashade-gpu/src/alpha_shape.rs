@@ -1,9 +1,13 @@
 //! [`GpuAlphaShape`]: the triangulation uploaded once, the filtration computed by the
-//! `thresholds` kernel, and every α answered by one `classify` dispatch.
+//! `thresholds` kernel, and every α answered by one `classify` dispatch — a [`Classifier`]
+//! whose classes go through the core's one shape pipeline.
 
+use alphashade_core::area_filter::AreaFilter;
 use alphashade_core::classification::{Class, Classification};
 use alphashade_core::filtration::Filtration;
-use alphashade_core::{Alpha, Mesh, MeshOptions, Mode, Shape, Triangulation};
+use alphashade_core::{
+    Alpha, AlphaShape, Classifier, Mesh, MeshOptions, Mode, Shape, Triangulation,
+};
 use std::sync::{Mutex, MutexGuard, PoisonError};
 
 use crate::classify::Classify;
@@ -34,8 +38,8 @@ use crate::thresholds;
 #[derive(Debug)]
 pub struct GpuAlphaShape {
     ctx: GpuContext,
-    triangulation: Triangulation,
-    filtration: Filtration,
+    /// The triangulation and the GPU's filtration values, as the core's family.
+    family: AlphaShape,
     resident: Resident,
     classify: Classify,
     compact: Compact,
@@ -89,8 +93,7 @@ impl GpuAlphaShape {
                 ctx: ctx.clone(),
                 classify: Classify::new(ctx),
                 compact: Compact::new(ctx),
-                triangulation,
-                filtration,
+                family: AlphaShape::from_parts(triangulation, filtration),
                 resident,
                 refined_edges: values.refined_edges,
                 classes: Mutex::new(()),
@@ -115,7 +118,7 @@ impl GpuAlphaShape {
     /// assert_eq!(f.order(), cpu.order());
     /// ```
     pub fn sort_on_gpu(&self) -> Result<(), GpuError> {
-        if self.filtration.is_sorted() {
+        if self.filtration().is_sorted() {
             return Ok(());
         }
         let order = self.ctx.scoped(|| {
@@ -123,10 +126,10 @@ impl GpuAlphaShape {
                 &self.ctx,
                 &self.compact,
                 &self.resident,
-                &self.filtration,
+                self.filtration(),
             )
         })?;
-        self.filtration.install_order(order);
+        self.filtration().install_order(order);
         Ok(())
     }
 
@@ -142,7 +145,22 @@ impl GpuAlphaShape {
     /// assert_eq!(gpu.triangulation().unique_points(), 1000);
     /// ```
     pub fn triangulation(&self) -> &Triangulation {
-        &self.triangulation
+        self.family.triangulation()
+    }
+
+    /// The core's family of this triangulation with the GPU's values: what the spectrum,
+    /// persistence and the CPU's classes (at the same values) come from.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, Mode, Triangulation};
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&alphashade_core::generate::uniform(800, 5)).unwrap()).unwrap();
+    /// let alpha = Alpha::radius(0.05).unwrap();
+    /// assert_eq!(gpu.family().at(alpha, Mode::General), gpu.at(alpha, Mode::General).unwrap());
+    /// ```
+    pub fn family(&self) -> &AlphaShape {
+        &self.family
     }
 
     /// The filtration values (from the GPU, refined where flagged).
@@ -159,7 +177,7 @@ impl GpuAlphaShape {
     /// assert!((best.squared_radius() - cpu.squared_radius()).abs() <= 1e-3 * cpu.squared_radius());
     /// ```
     pub fn filtration(&self) -> &Filtration {
-        &self.filtration
+        self.family.filtration()
     }
 
     /// The GPU buffers (layouts in [`Resident`]), for hosts that draw from them.
@@ -191,7 +209,7 @@ impl GpuAlphaShape {
     /// assert_eq!(gpu.filtration().triangle_squared(), Filtration::new(&sliver).triangle_squared());
     /// ```
     pub fn refined(&self) -> (usize, usize) {
-        (self.filtration.refined_triangles(), self.refined_edges)
+        (self.filtration().refined_triangles(), self.refined_edges)
     }
 
     /// The context.
@@ -215,7 +233,7 @@ impl GpuAlphaShape {
     }
 
     fn counts(&self) -> [u32; 3] {
-        let t = &self.triangulation;
+        let t = self.triangulation();
         [
             t.triangles().len() as u32,
             t.edges().len() as u32,
@@ -335,7 +353,8 @@ impl GpuAlphaShape {
         })
     }
 
-    /// The α-shape at `alpha`: classified on the GPU, assembled on the CPU.
+    /// The α-shape at `alpha`: classified on the GPU, assembled on the CPU by the core's
+    /// pipeline.
     ///
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
@@ -349,13 +368,30 @@ impl GpuAlphaShape {
     /// assert_eq!(shape.betti, [1, 1]); // one ring around the annulus' hole
     /// ```
     pub fn at(&self, alpha: Alpha, mode: Mode) -> Result<Shape, GpuError> {
-        let c = self.classify(alpha, mode)?;
-        Ok(Shape::from_classification(
-            &self.triangulation,
-            &c,
-            alpha,
-            mode,
-        ))
+        self.at_with(alpha, mode, &AreaFilter::default(), &MeshOptions::default())
+    }
+
+    /// The shape at `alpha` after the area filter and the mesh options (see
+    /// `alphashade_core::AlphaShape::at_with`), classified on the GPU.
+    ///
+    /// ```
+    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, MeshOptions, Mode, Triangulation};
+    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
+    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let points = alphashade_core::generate::clusters(2000, 3, 0.1, 1);
+    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    /// let (alpha, big) = (Alpha::radius(0.03).unwrap(), AreaFilter { drop_regions_below: 0.1, ..Default::default() });
+    /// let kept = gpu.at_with(alpha, Mode::Regularized, &big, &MeshOptions::default()).unwrap();
+    /// assert_eq!(kept, AlphaShape::new(&points).unwrap().at_filtered(alpha, Mode::Regularized, &big).unwrap());
+    /// ```
+    pub fn at_with(
+        &self,
+        alpha: Alpha,
+        mode: Mode,
+        filter: &AreaFilter,
+        mesh: &MeshOptions,
+    ) -> Result<Shape, GpuError> {
+        self.family.shape_with(self, alpha, mode, filter, mesh)
     }
 
     /// The REGULARIZED α-shape at `alpha` as a mesh after `options`: classified on the GPU,
@@ -377,15 +413,7 @@ impl GpuAlphaShape {
     /// assert_eq!(mesh, AlphaShape::new(&points).unwrap().mesh(alpha, &options).unwrap());
     /// ```
     pub fn mesh(&self, alpha: Alpha, options: &MeshOptions) -> Result<Mesh, GpuError> {
-        let mut c = self.classify(alpha, Mode::Regularized)?;
-        c.apply_mesh_options(
-            &self.triangulation,
-            &self.filtration,
-            Mode::Regularized,
-            options,
-        )
-        .map_err(|e| GpuError::Validation(e.to_string()))?;
-        Ok(Mesh::from_classification(&self.triangulation, &c))
+        self.family.mesh_with(self, alpha, options)
     }
 
     /// Only the ids of the regular (boundary) edges at `alpha`, ascending: the edges'
@@ -424,5 +452,25 @@ impl GpuAlphaShape {
                 Class::Regular as u32,
             )
         })
+    }
+}
+
+/// The GPU as the core's [`Classifier`]: each classification one dispatch, read back.
+impl Classifier for GpuAlphaShape {
+    type Error = GpuError;
+
+    fn classify(
+        &self,
+        _family: &AlphaShape,
+        alpha: Alpha,
+        mode: Mode,
+    ) -> Result<Classification, GpuError> {
+        GpuAlphaShape::classify(self, alpha, mode)
+    }
+
+    /// In the f64 tier the kernel compares the very values the family holds (read back
+    /// from the GPU) as the CPU does; the f32 tier compares their f32 roundings.
+    fn mirrors_the_values(&self) -> bool {
+        self.ctx.precision() == crate::context::Precision::F64
     }
 }

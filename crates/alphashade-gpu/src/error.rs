@@ -33,4 +33,7 @@ pub enum GpuError {
     /// The input does not fit this adapter's limits.
     #[error("too large for this GPU: {0}")]
     TooLarge(String),
+    /// The shape's options were refused (mesh options in GENERAL mode, a negative area…).
+    #[error("{0}")]
+    Shape(#[from] alphashade_core::Error),
 }

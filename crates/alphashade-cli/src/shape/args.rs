@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use alphashade::area_filter::AreaFilter;
 use alphashade::io::read::InputFormat;
-use alphashade::io::write::OutputFormat;
+use alphashade::io::OutputFormat;
 use alphashade::{topology, Alpha, MeshOptions, Mode};
 use clap::{ArgGroup, Args};
 

@@ -9,10 +9,8 @@ use std::time::{Duration, Instant};
 use alphashade::area_filter::AreaFilter;
 use alphashade::io::output::{stage_file, StagedFile};
 use alphashade::io::read::{read_points_file_with, ReadOptions};
-use alphashade::io::write::{
-    write_json_sharing, write_shape, OutputFormat, ShapeDocument, TriangleText,
-};
-use alphashade::{Alpha, MeshOptions};
+use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::{Alpha, Batch as Prepared, MeshOptions};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
 
@@ -23,13 +21,12 @@ use crate::commands::emit;
 use crate::engine::{Engine, Family};
 use crate::Failure;
 
-/// The number of α of one input from which a run prepares for them
-/// (`AlphaShape::prepare_regions_beside`: every simplex's step among them and a region
-/// forest for exactly them, built beside the first shapes; with JSON output, the triangles'
-/// text formatted once, beside the triangulation's last pass). Each shape then skips most
-/// of its classification, its edge scan, its region labelling and its triangles'
-/// formatting: it pays from a handful of α.
-const PREPARE_FROM_ALPHAS: usize = 5;
+/// The number of α of one input from which a run makes them as one batch
+/// (`AlphaShape::batch`: every simplex's step among them, the edges on a boundary at some
+/// step, a region forest for exactly them — about three labellings' time — after which each
+/// shape skips most of its classification, its edge scan and its region labelling): it
+/// pays from a handful of α.
+const BATCH_FROM_ALPHAS: usize = 5;
 
 /// Where the outputs go.
 pub enum Destination {
@@ -170,13 +167,7 @@ impl Batch<'_> {
         self.progress
             .set_message(format!("{name}: {} points: triangulating", points.len()));
         let start = Instant::now();
-        // A run that will prepare its α (see below) formats the triangles' text while the
-        // triangulation finds its edges on one core.
-        let sharing_text = self.shares_text(self.choice.count());
-        let built = self.engine.build_beside(&points, |triangles| {
-            sharing_text.then(|| TriangleText::of_input_triangles(triangles))
-        });
-        let (family, text) = match built {
+        let family = match self.engine.build(&points) {
             Ok(f) => f,
             Err(e) => {
                 self.progress.inc(self.choice.count() as u64);
@@ -191,7 +182,12 @@ impl Batch<'_> {
                 return failed(e, Some(read_ms));
             }
         };
-        let one = |(index, &alpha): (usize, &Alpha), shared: Option<&TriangleText>| {
+        // Several α known up front, shapes the options do not change: one batch.
+        let batched = alphas.len() >= BATCH_FROM_ALPHAS
+            && self.filter.is_identity()
+            && self.mesh.is_identity();
+        let batch = batched.then(|| family.family().batch(&alphas));
+        let one = |(index, &alpha): (usize, &Alpha)| {
             self.progress
                 .set_message(format!("{name}: radius {}", number(alpha.radius_value())));
             let mut run = Run {
@@ -204,9 +200,14 @@ impl Batch<'_> {
                 build_ms: Some(build_ms),
                 ..Default::default()
             };
-            if let Err(failure) =
-                self.one_alpha(&family, &points, input, (alpha, index), shared, &mut run)
-            {
+            if let Err(failure) = self.one_alpha(
+                &family,
+                batch.as_ref(),
+                &points,
+                input,
+                (alpha, index),
+                &mut run,
+            ) {
                 run.error = Some(failure.message().to_string());
                 run.failure = Some(failure);
             }
@@ -217,42 +218,7 @@ impl Batch<'_> {
         // parallel and the writers not at all, so this keeps both cores busy. (In input
         // order in the summary, whatever finishes first.)
         use rayon::prelude::*;
-        let shapes = |shared: Option<&TriangleText>| {
-            alphas
-                .par_iter()
-                .enumerate()
-                .map(|item| one(item, shared))
-                .collect()
-        };
-        // Several α known up front share their simplices' steps and one region forest for
-        // exactly them (about three labellings' cost; then each α looks up only its
-        // boundary's regions), the forest built beside the first shapes, and the
-        // triangles' JSON, formatted once — the shapes the area filter or the mesh options
-        // change are labelled and written anyway.
-        match &family {
-            Family::Cpu(cpu) if self.prepares(alphas.len()) => {
-                cpu.prepare_regions_beside(&alphas, || {
-                    let prepared = alphas
-                        .first()
-                        .is_some_and(|&a| cpu.prepared_interior(a).is_some());
-                    // (Made here when the build did not make it: a GPU that failed.)
-                    let text = (prepared && self.format == OutputFormat::Json)
-                        .then(|| text.unwrap_or_else(|| TriangleText::new(cpu.triangulation())));
-                    shapes(text.as_ref())
-                })
-            }
-            _ => shapes(None),
-        }
-    }
-
-    /// Whether a run of `alphas` α on the CPU prepares for them.
-    fn prepares(&self, alphas: usize) -> bool {
-        alphas >= PREPARE_FROM_ALPHAS && self.filter.is_identity() && self.mesh.is_identity()
-    }
-
-    /// Whether a run of `alphas` α shares one text of the triangles between its outputs.
-    fn shares_text(&self, alphas: usize) -> bool {
-        self.engine.is_cpu() && self.prepares(alphas) && self.format == OutputFormat::Json
+        alphas.par_iter().enumerate().map(one).collect()
     }
 
     /// Where the output of `input` at the `index`th α goes in a directory, checked against
@@ -286,14 +252,22 @@ impl Batch<'_> {
     fn one_alpha(
         &self,
         family: &Family<'_>,
+        batch: Option<&Prepared<'_>>,
         points: &[[f64; 2]],
         input: &Path,
         (alpha, index): (Alpha, usize),
-        shared: Option<&TriangleText>,
         run: &mut Run,
     ) -> Result<(), Failure> {
         let start = Instant::now();
-        let shape = family.at(alpha, self.args.mode, &self.filter, &self.mesh)?;
+        let (mode, filter, options) = (self.args.mode, &self.filter, &self.mesh);
+        let shape = family.at(batch, alpha, mode, filter, options)?;
+        // The mesh formats are written from the mesh of the same triangles.
+        let mesh = match self.format {
+            OutputFormat::Obj | OutputFormat::Ply => {
+                Some(family.mesh(alpha, mode, filter, options)?)
+            }
+            _ => None,
+        };
         run.shape_ms = Some(ms(start.elapsed()));
         run.triangles = Some(shape.triangles.len());
         run.area = Some(shape.area);
@@ -310,16 +284,9 @@ impl Batch<'_> {
             duplicates: family.triangulation().duplicate_groups(),
             backend: family.backend(),
             adapter: adapter.as_deref(),
+            mesh: mesh.as_ref(),
         };
-        // The triangles copied from the run's shared text where there is one for this α.
-        let sharing = match (shared, family) {
-            (Some(text), Family::Cpu(cpu)) => cpu.prepared_interior(alpha).map(|f| (text, f)),
-            _ => None,
-        };
-        let write = |w: &mut dyn Write| match &sharing {
-            Some((text, in_shape)) => write_json_sharing(&doc, text, in_shape, w),
-            None => write_shape(&doc, self.format, w),
-        };
+        let write = |w: &mut dyn Write| write_shape(&doc, self.format, w);
         let start = Instant::now();
         match &self.destination {
             Destination::Single(output) => {

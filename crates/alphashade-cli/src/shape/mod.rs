@@ -12,7 +12,7 @@ mod summary;
 use std::path::PathBuf;
 use std::sync::Mutex;
 
-use alphashade::io::write::OutputFormat;
+use alphashade::io::OutputFormat;
 
 pub use args::ShapeArgs;
 use args::{expand_inputs, shape_options, AlphaChoice};

@@ -61,12 +61,15 @@ fn parse_coordinate(field: &str) -> std::result::Result<f64, Refused> {
     let value: f64 = field
         .parse()
         .map_err(|_| Refused::NotANumber(format!("'{}' is not a number", shown(field))))?;
+    if value != 0.0 {
+        return Ok(value);
+    }
     let mantissa = field
         .trim_start_matches(['+', '-'])
         .split(['e', 'E'])
         .next()
         .unwrap_or("");
-    if value == 0.0 && mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b)) {
+    if mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b)) {
         return Err(Refused::OutOfRange(format!(
             "coordinate {} is out of range: exact predicates need 0 or a magnitude between \
              2^-142 (about 1.8e-43) and 2^201 (about 3.2e60); scale the data into that range",

@@ -339,8 +339,18 @@ fn parse_text_block(block: &[u8], layout: &Layout, skip: usize) -> TextBlock {
     // One UTF-8 check for the whole block; if it fails, the lines before the bad one are
     // parsed (an error among them comes first) and the bad one is reported after them.
     let (text, bad_line_follows) = valid_lines(block);
+    // What few files have, looked for once a block: then on each line.
+    let bytes = text.as_bytes();
+    let (quotes, nul) = (bytes.contains(&b'"'), bytes.contains(&0));
     let mut scratch: Vec<&str> = Vec::with_capacity(layout.fields.max(2));
-    for line in lines(text) {
+    let mut plain = (!bytes.contains(&b'\r')).then(|| text.lines());
+    let mut general = plain.is_none().then(|| lines(text));
+    let mut next = || match (&mut plain, &mut general) {
+        (Some(l), _) => l.next(),
+        (_, Some(l)) => l.next(),
+        _ => None,
+    };
+    while let Some(line) = next() {
         out.lines += 1;
         let line_no = out.lines;
         if line_no <= skip {
@@ -350,7 +360,14 @@ fn parse_text_block(block: &[u8], layout: &Layout, skip: usize) -> TextBlock {
         if line.is_empty() || line.starts_with('#') {
             continue;
         }
-        let point = if line.contains('"') {
+        if nul && line.contains('\0') {
+            out.error = Some((
+                line_no,
+                BlockError::Parse("a NUL byte: binary data, not text".into()),
+            ));
+            return out;
+        }
+        let point = if quotes && line.contains('"') {
             match fields(line, layout.delimiter) {
                 Ok(owned) => {
                     let borrowed: Vec<&str> = owned.iter().map(String::as_str).collect();
@@ -381,13 +398,16 @@ fn parse_text_block(block: &[u8], layout: &Layout, skip: usize) -> TextBlock {
 }
 
 /// Where the last line of `bytes[from..]` ends (after LF, or after a CR that is not the last
-/// byte: one at the end may be half of a CRLF).
+/// byte: one at the end may be half of a CRLF). Only the bytes after the last LF are looked
+/// at for a CR.
 fn last_line_end(bytes: &[u8], from: usize) -> Option<usize> {
     let tail = &bytes[from..];
     let lf = tail.iter().rposition(|&b| b == b'\n');
-    let cr = tail[..tail.len().saturating_sub(1)]
+    let after = lf.map_or(0, |i| i + 1);
+    let cr = tail[after..tail.len().saturating_sub(1).max(after)]
         .iter()
-        .rposition(|&b| b == b'\r');
+        .rposition(|&b| b == b'\r')
+        .map(|i| after + i);
     lf.max(cr).map(|i| from + i + 1)
 }
 

@@ -1,5 +1,10 @@
-//! The picture of a shape, shared by the SVG and PNG writers: the data's bounding box fitted
-//! into a square of `size` units (y up, like the data), the colours, and the size of a dot.
+//! The picture of a shape, one [`View`] for the SVG and PNG writers: the data's bounding box
+//! fitted into a square of `size` units (y up, like the data), the colours, and the size of
+//! a dot.
+
+#[cfg(feature = "png")]
+pub mod png;
+pub(crate) mod svg;
 
 /// Fill of the interior (RGBA).
 ///

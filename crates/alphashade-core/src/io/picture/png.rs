@@ -5,17 +5,17 @@ use std::io::Write;
 
 use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
-use super::picture::{View, FILL, OUTLINE, POINT, SINGULAR};
-use super::write::ShapeDocument;
+use super::{View, FILL, OUTLINE, POINT, SINGULAR};
+use crate::io::document::ShapeDocument;
 
 /// Width (and height) in pixels of the data's bounding box in the picture.
 ///
 /// ```
-/// use alphashade_core::io::png::{render, PNG_SIZE};
-/// # use alphashade_core::{io::write::ShapeDocument, Alpha, AlphaShape, Mode};
+/// use alphashade_core::io::picture::png::{render, PNG_SIZE};
+/// # use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// # let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// # let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None };
+/// # let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None };
 /// // The unit square spans PNG_SIZE pixels, plus a margin of 20 on each side.
 /// assert_eq!(PNG_SIZE, 1000.0);
 /// assert_eq!(render(&doc).unwrap().width(), 1040);
@@ -32,11 +32,11 @@ fn paint(rgba: [u8; 4]) -> Paint<'static> {
 /// Renders `doc` into a pixmap `PNG_SIZE` pixels across (plus a margin).
 ///
 /// ```
-/// use alphashade_core::{io::write::ShapeDocument, Alpha, AlphaShape, Mode};
+/// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None };
-/// let pixmap = alphashade_core::io::png::render(&doc).unwrap();
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None };
+/// let pixmap = alphashade_core::io::picture::png::render(&doc).unwrap();
 /// assert_eq!((pixmap.width(), pixmap.height()), (1040, 1040));
 /// assert_eq!(pixmap.pixel(5, 5).unwrap().red(), 255); // the white margin
 /// assert!(pixmap.pixel(300, 300).unwrap().red() < 255); // the shape's fill
@@ -115,12 +115,12 @@ pub fn render(doc: &ShapeDocument<'_>) -> std::io::Result<Pixmap> {
 /// Writes `doc` as a PNG.
 ///
 /// ```
-/// use alphashade_core::{io::write::ShapeDocument, Alpha, AlphaShape, Mode};
+/// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None };
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None };
 /// let mut bytes = Vec::new();
-/// alphashade_core::io::png::write_png(&doc, &mut bytes).unwrap();
+/// alphashade_core::io::picture::png::write_png(&doc, &mut bytes).unwrap();
 /// assert!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"));
 /// ```
 pub fn write_png<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {

@@ -1,0 +1,128 @@
+//! [`ShapeDocument`]: a shape with what a file about it says besides (the input points,
+//! duplicates, the backend), and the [`OutputFormat`]s it is written in.
+
+use std::path::Path;
+
+use crate::mesh::Mesh;
+use crate::shape::Shape;
+use crate::triangulation::Triangulation;
+
+/// Output formats.
+///
+/// ```
+/// use alphashade_core::io::OutputFormat;
+/// assert_eq!("wkt".parse::<OutputFormat>(), Ok(OutputFormat::Wkt));
+/// assert!("xyz".parse::<OutputFormat>().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutputFormat {
+    /// The CLI contract's JSON document.
+    Json,
+    /// A GeoJSON FeatureCollection: the polygons (MultiPolygon) with the measures as
+    /// properties, plus singular edges and vertices in GENERAL mode.
+    GeoJson,
+    /// WKT: a MULTIPOLYGON (a GEOMETRYCOLLECTION with the singular parts in GENERAL mode).
+    Wkt,
+    /// An SVG picture (y up, like the data).
+    Svg,
+    /// A Wavefront OBJ mesh of the interior triangles (z = 0).
+    Obj,
+    /// An ascii PLY mesh of the interior triangles (z = 0).
+    Ply,
+    /// A PNG picture, the same as the SVG (feature `png`).
+    Png,
+}
+
+impl OutputFormat {
+    /// The format named by a file's extension, if any.
+    ///
+    /// ```
+    /// use alphashade_core::io::OutputFormat;
+    /// use std::path::Path;
+    /// assert_eq!(OutputFormat::from_path(Path::new("shape.SVG")), Some(OutputFormat::Svg));
+    /// assert_eq!(OutputFormat::from_path(Path::new("shape.txt")), None);
+    /// assert_eq!(OutputFormat::from_path(Path::new("shape")), None);
+    /// ```
+    pub fn from_path(path: &Path) -> Option<OutputFormat> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        ext.parse().ok()
+    }
+}
+
+impl std::str::FromStr for OutputFormat {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        Ok(match s {
+            "json" => OutputFormat::Json,
+            "geojson" => OutputFormat::GeoJson,
+            "wkt" => OutputFormat::Wkt,
+            "svg" => OutputFormat::Svg,
+            "obj" => OutputFormat::Obj,
+            "ply" => OutputFormat::Ply,
+            "png" => OutputFormat::Png,
+            _ => {
+                return Err(format!(
+                "unknown output format '{s}' (expected json, geojson, wkt, svg, obj, ply or png)"
+            ))
+            }
+        })
+    }
+}
+
+/// A shape with what a document about it needs besides: the input coordinates (by input
+/// index), the point counts and duplicate groups, and which backend computed it.
+///
+/// ```
+/// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
+/// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None };
+/// let mut wkt = Vec::new();
+/// alphashade_core::io::write_shape(&doc, alphashade_core::io::OutputFormat::Wkt, &mut wkt).unwrap();
+/// assert!(String::from_utf8(wkt).unwrap().starts_with("MULTIPOLYGON"));
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct ShapeDocument<'a> {
+    /// The shape.
+    pub shape: &'a Shape,
+    /// Input coordinates, by input index.
+    pub points: &'a [[f64; 2]],
+    /// Number of unique points.
+    pub unique_points: usize,
+    /// Groups of identical input points.
+    pub duplicates: &'a [Vec<u32>],
+    /// `"cpu"` or `"gpu"`.
+    pub backend: &'a str,
+    /// The GPU adapter's name, if the GPU computed it.
+    pub adapter: Option<&'a str>,
+    /// The shape's triangles as a mesh, for the mesh formats (OBJ, PLY).
+    pub mesh: Option<&'a Mesh>,
+}
+
+impl<'a> ShapeDocument<'a> {
+    /// The document of a shape the CPU computed from triangulation `t` of `points`.
+    ///
+    /// ```
+    /// use alphashade_core::io::{write_shape, OutputFormat, ShapeDocument};
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 0.0]];
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let shape = family.at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+    /// let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
+    /// assert_eq!((doc.unique_points, doc.duplicates.len(), doc.backend), (3, 1, "cpu"));
+    /// let mut json = Vec::new();
+    /// write_shape(&doc, OutputFormat::Json, &mut json).unwrap();
+    /// assert!(String::from_utf8(json).unwrap().contains(r#""duplicates":[[1,3]]"#));
+    /// ```
+    pub fn cpu(shape: &'a Shape, points: &'a [[f64; 2]], t: &'a Triangulation) -> Self {
+        ShapeDocument {
+            shape,
+            points,
+            unique_points: t.unique_points(),
+            duplicates: t.duplicate_groups(),
+            backend: "cpu",
+            adapter: None,
+            mesh: None,
+        }
+    }
+}
