@@ -10,9 +10,9 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use alphashade::area_filter::AreaFilter;
 use alphashade::io::output::write_file_atomically;
 use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::AreaFilter;
 use alphashade::{Alpha, AlphaShape, Mesh, MeshOptions, Mode};
 
 /// Points per map and the blog's α: BurstTriangulator's α is 1/r².

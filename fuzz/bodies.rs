@@ -16,7 +16,7 @@ pub fn read(data: &[u8], format: InputFormat) {
             for p in &points {
                 for &c in p {
                     assert!(
-                        alphashade::triangulation::check_coordinate(c).is_ok(),
+                        alphashade::internals::triangulation::check_coordinate(c).is_ok(),
                         "{c}"
                     );
                 }

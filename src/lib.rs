@@ -47,13 +47,17 @@
 //! - A shape: [`AlphaShape::at`] → [`Shape`] (triangles, regular and singular edges,
 //!   [`Polygon`]s with holes, area, perimeter, regions, Betti numbers). Hole and region
 //!   control: [`AlphaShape::at_filtered`]; point queries: [`AlphaShape::query`].
+//! - Several α known up front: [`AlphaShape::batch`] → [`Batch`] (cheaper together); many
+//!   α not known up front (a slider): [`AlphaShape::with_region_forest`].
 //! - All α at once: [`AlphaShape::spectrum`], [`AlphaShape::persistence`],
-//!   [`AlphaShape::optimal_alpha`], [`topology::betti_curve`].
+//!   [`AlphaShape::optimal_alpha`], [`AlphaShape::betti_curve`].
 //! - A mesh for a renderer: [`AlphaShape::mesh`] → [`Mesh`], with [`MeshOptions`]
 //!   (BurstTriangulator's `ProtectPoints`, `PreventWindmills`, and the largest region).
 //! - The union of disks of radius `r`: [`AlphaShape::union_of_disks`].
-//! - Files: [`io::read`] (text/CSV, GeoJSON, PLY) and [`io::write`] (JSON, GeoJSON, WKT,
-//!   SVG, PNG, OBJ, PLY; atomic writes).
+//! - Files: [`io::read`] (text/CSV, GeoJSON, PLY), [`io::write_shape`] (JSON, GeoJSON, WKT,
+//!   SVG, PNG, OBJ, PLY) and [`io::output`] (files written whole or not at all).
+//! - Your own classifier (a GPU of yours): implement [`Classifier`], then
+//!   [`AlphaShape::shape_with`] — the same pipeline every shape goes through.
 //!
 //! **CPU or GPU.** The CPU path is the reference and is fast (both cores where a stage
 //! parallelises). The GPU path (`gpu::GpuAlphaShape`, feature `gpu`) uploads the

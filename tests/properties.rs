@@ -6,7 +6,7 @@ mod support;
 
 use std::collections::BTreeSet;
 
-use alphashade::triangulation::NONE;
+use alphashade::internals::triangulation::NONE;
 use alphashade::{Alpha, AlphaShape, Class, Mode, Shape};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -337,7 +337,10 @@ fn lattice_holes_and_pinches() {
 fn betti_curve_matches_the_shapes_along_the_spectrum() {
     for (name, points) in point_sets() {
         let family = AlphaShape::new(&points).unwrap();
-        let curve = alphashade::topology::betti_curve(family.triangulation(), family.filtration());
+        let curve = alphashade::internals::topology::betti_curve(
+            family.triangulation(),
+            family.filtration(),
+        );
         assert_eq!(
             curve.len(),
             family.spectrum(Mode::General).len() + 1,
@@ -359,7 +362,7 @@ fn betti_curve_matches_the_shapes_along_the_spectrum() {
 
 #[test]
 fn hole_and_region_control() {
-    use alphashade::area_filter::AreaFilter;
+    use alphashade::AreaFilter;
     let points = alphashade::generate::letter_a(3000, 1);
     let family = AlphaShape::new(&points).unwrap();
     let alpha = Alpha::radius(0.02).unwrap();
@@ -469,7 +472,7 @@ fn ring_area(ring: &[u32], points: &[[f64; 2]]) -> f64 {
 
 #[test]
 fn point_queries_match_brute_force() {
-    use alphashade::geometry::orientation;
+    use alphashade::internals::geometry::orientation;
     let mut rng = ChaCha8Rng::seed_from_u64(77);
     for (name, points) in point_sets() {
         let family = AlphaShape::new(&points).unwrap();
@@ -571,7 +574,10 @@ fn persistence_agrees_with_the_betti_curve() {
             pairs.iter().all(|p| p.death.is_none_or(|d| p.birth <= d)),
             "{name}: birth after death"
         );
-        let curve = alphashade::topology::betti_curve(family.triangulation(), family.filtration());
+        let curve = alphashade::internals::topology::betti_curve(
+            family.triangulation(),
+            family.filtration(),
+        );
         for &(r, b0, b1) in curve.iter().step_by(curve.len() / 60 + 1) {
             // The classes alive at r: born at or before r, dying after r.
             let alive = |dim: usize| {

@@ -11,7 +11,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use alphashade::geometry::orientation;
+use alphashade::internals::geometry::orientation;
 use alphashade::{Alpha, AlphaShape, MeshOptions, Mode, Polygon, Shape};
 use proptest::collection::vec;
 use proptest::prelude::*;

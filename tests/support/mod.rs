@@ -176,7 +176,7 @@ fn rel_close(a: f64, b: f64, rel: f64) -> bool {
 fn twice_signed_area(ring: &[u32], points: &[[f64; 2]]) -> f64 {
     // Relative to the first vertex, so offsets such as 1e6 do not cancel the sum away.
     let o = points[ring[0] as usize];
-    let mut sum = alphashade::measure::CompensatedSum::default();
+    let mut sum = alphashade::internals::measure::CompensatedSum::default();
     for k in 0..ring.len() {
         let p = points[ring[k] as usize];
         let q = points[ring[(k + 1) % ring.len()] as usize];

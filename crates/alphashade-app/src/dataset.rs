@@ -121,8 +121,7 @@ impl Dataset {
                 Err(e) => (None, Some(e.to_string())),
             },
         };
-        let (t, f) = (family.triangulation(), family.filtration());
-        let betti_curve = alphashade::topology::betti_curve(t, f);
+        let betti_curve = family.betti_curve();
         // The slider asks for many α: the whole filtration's region forest makes each one
         // cheaper.
         let family = family.with_region_forest();

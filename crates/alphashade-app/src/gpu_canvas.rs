@@ -402,7 +402,7 @@ impl Scene {
 
 /// The middle of the bounding box.
 fn centre(points: &[[f64; 2]]) -> [f64; 2] {
-    match alphashade::geometry::bounding_box(points) {
+    match alphashade::internals::geometry::bounding_box(points) {
         Some((lo, hi)) => [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])],
         None => [0.0; 2],
     }

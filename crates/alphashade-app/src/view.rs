@@ -14,7 +14,7 @@ pub struct View {
 impl View {
     /// The view that shows all of `points` in `canvas` with a margin.
     pub fn fit(points: &[[f64; 2]], canvas: Rect) -> View {
-        let Some((lo, hi)) = alphashade::geometry::bounding_box(points) else {
+        let Some((lo, hi)) = alphashade::internals::geometry::bounding_box(points) else {
             return View {
                 centre: [0.0, 0.0],
                 scale: 1.0,

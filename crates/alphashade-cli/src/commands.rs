@@ -4,12 +4,13 @@
 use std::io::Write;
 use std::path::PathBuf;
 
+use alphashade::internals::topology;
 use alphashade::io::json::JsonObject;
 use alphashade::io::output::write_file_atomically;
 use alphashade::io::read::{read_points_file_with, InputFormat, ReadOptions};
 use alphashade::io::table::write_betti_curve;
 use alphashade::io::OutputFormat;
-use alphashade::{topology, Alpha, AlphaShape, Mode};
+use alphashade::{Alpha, AlphaShape, Mode};
 use clap::{ArgGroup, Args, ValueEnum};
 
 use crate::engine::{Backend, Engine};
@@ -159,7 +160,7 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
     family.sort()?;
     let (t, f) = (family.triangulation(), family.filtration());
     if args.betti_curve {
-        let curve = topology::betti_curve(t, f);
+        let curve = family.family().betti_curve();
         return emit(&args.output, &args.input.input, |w| {
             write_betti_curve(&curve, w)
         });

@@ -2,8 +2,8 @@
 //! filtration of one point set on it ([`Family`]), with the CPU as the fallback of
 //! `--backend auto` when the GPU fails.
 
-use alphashade::area_filter::AreaFilter;
 use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
+use alphashade::AreaFilter;
 use alphashade::{
     Alpha, AlphaShape, Batch, Classification, Classifier, Mesh, MeshOptions, Mode, Shape,
     Triangulation,
@@ -153,7 +153,7 @@ impl Family<'_> {
         self.family().triangulation()
     }
 
-    pub fn filtration(&self) -> &alphashade::Filtration {
+    pub fn filtration(&self) -> &alphashade::internals::filtration::Filtration {
         self.family().filtration()
     }
 

@@ -219,7 +219,7 @@ impl PartialOrd for Alpha {
 /// radius read off the spectrum and passed back as `--alpha` includes the simplex it names.
 ///
 /// ```
-/// use alphashade_core::alpha::covering_radius;
+/// use alphashade_core::internals::alpha::covering_radius;
 /// for v in [0.3125, 2.0, 1e-300, 7.0e20] {
 ///     let r = covering_radius(v);
 ///     assert!(r * r >= v && r <= v.sqrt() * (1.0 + 1e-15));

@@ -185,7 +185,7 @@ impl AlphaShape {
     /// (see [`AreaFilter`]); an error in GENERAL mode.
     ///
     /// ```
-    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, Mode};
+    /// use alphashade_core::{AreaFilter, Alpha, AlphaShape, Mode};
     /// let family = AlphaShape::new(&alphashade_core::generate::clusters(2000, 3, 0.1, 1)).unwrap();
     /// let alpha = Alpha::radius(0.03).unwrap();
     /// let shape = family.at(alpha, Mode::Regularized);
@@ -206,7 +206,7 @@ impl AlphaShape {
     /// numbers. An error in GENERAL mode unless both change nothing.
     ///
     /// ```
-    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, MeshOptions, Mode};
+    /// use alphashade_core::{AreaFilter, Alpha, AlphaShape, MeshOptions, Mode};
     /// let points = alphashade_core::generate::clusters(2000, 3, 0.1, 1);
     /// let family = AlphaShape::new(&points).unwrap();
     /// let alpha = Alpha::radius(0.03).unwrap();
@@ -230,7 +230,7 @@ impl AlphaShape {
     /// the regions when the classes are its own values' and no option changed them.
     ///
     /// ```
-    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, Classification, Classifier, Cpu, MeshOptions, Mode};
+    /// use alphashade_core::{AreaFilter, Alpha, AlphaShape, Classification, Classifier, Cpu, MeshOptions, Mode};
     /// // A classifier of one's own: the CPU's classes, counted.
     /// struct Counting(std::sync::atomic::AtomicUsize);
     /// impl Classifier for Counting {
@@ -275,7 +275,7 @@ impl AlphaShape {
     /// (those of [`Self::shape_with`]'s shape): what a mesh of that shape is made from.
     ///
     /// ```
-    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, Cpu, Mesh, MeshOptions, Mode};
+    /// use alphashade_core::{AreaFilter, Alpha, AlphaShape, Cpu, Mesh, MeshOptions, Mode};
     /// let family = AlphaShape::new(&alphashade_core::generate::clusters(2000, 3, 0.1, 1)).unwrap();
     /// let (alpha, big) = (Alpha::radius(0.03).unwrap(), AreaFilter { drop_regions_below: 0.1, ..Default::default() });
     /// let c = family.classes_with(&Cpu, alpha, Mode::Regularized, &big, &MeshOptions::default()).unwrap();
@@ -414,6 +414,20 @@ impl AlphaShape {
         topology::persistence(&self.triangulation, &self.filtration)
     }
 
+    /// The Betti numbers of the GENERAL filtration at every critical radius: `(radius, b0,
+    /// b1)` rows, ascending, one per radius at which they change.
+    ///
+    /// ```
+    /// use alphashade_core::AlphaShape;
+    /// let family = AlphaShape::new(&alphashade_core::generate::annulus(1000, 0.5, 1.0, 3)).unwrap();
+    /// let curve = family.betti_curve();
+    /// assert!(curve.windows(2).all(|w| w[0].0 < w[1].0));
+    /// assert_eq!(curve.last().map(|row| (row.1, row.2)), Some((1, 0))); // the hull: one piece
+    /// ```
+    pub fn betti_curve(&self) -> Vec<(f64, usize, usize)> {
+        topology::betti_curve(&self.triangulation, &self.filtration)
+    }
+
     /// The automatic α values: every point covered, and one region.
     ///
     /// ```
@@ -447,7 +461,7 @@ impl AlphaShape {
     }
 
     /// Area and perimeter of the union of the disks of radius `alpha` (as a radius) around
-    /// the points, exact by inclusion–exclusion over the α-complex (see [`disks`]).
+    /// the points, exact by inclusion–exclusion over the α-complex (see [`DiskUnion`]).
     ///
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape};

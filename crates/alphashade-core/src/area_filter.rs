@@ -14,7 +14,7 @@ use crate::union_find::DisjointSets;
 /// Area bounds for the regularized shape. The default changes nothing.
 ///
 /// ```
-/// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, Mode};
+/// use alphashade_core::{AreaFilter, Alpha, AlphaShape, Mode};
 /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
 /// let family = AlphaShape::new(&points).unwrap();
 /// let alpha = Alpha::radius(0.08).unwrap();
@@ -44,7 +44,7 @@ impl AreaFilter {
     /// True when it changes nothing.
     ///
     /// ```
-    /// use alphashade_core::area_filter::AreaFilter;
+    /// use alphashade_core::AreaFilter;
     /// assert!(AreaFilter::default().is_identity());
     /// assert!(!AreaFilter { drop_regions_below: 0.01, ..Default::default() }.is_identity());
     /// ```
@@ -64,7 +64,7 @@ impl Classification {
     /// from their triangles (CGAL's rules by count).
     ///
     /// ```
-    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, Mode, Shape};
+    /// use alphashade_core::{AreaFilter, Alpha, AlphaShape, Mode, Shape};
     /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
     /// let family = AlphaShape::new(&points).unwrap();
     /// let alpha = Alpha::radius(0.08).unwrap();

@@ -116,7 +116,7 @@ impl<'f> Batch<'f> {
     /// [`AlphaShape::at_with`]).
     ///
     /// ```
-    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, MeshOptions, Mode};
+    /// use alphashade_core::{AreaFilter, Alpha, AlphaShape, MeshOptions, Mode};
     /// let family = AlphaShape::new(&alphashade_core::generate::clusters(2000, 3, 0.1, 1)).unwrap();
     /// let alpha = Alpha::radius(0.03).unwrap();
     /// let batch = family.batch(&[alpha]);
@@ -155,7 +155,7 @@ impl<'f> Batch<'f> {
     /// batch's forest labels them when they are the family's values' own.
     ///
     /// ```
-    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, Cpu, MeshOptions, Mode};
+    /// use alphashade_core::{AreaFilter, Alpha, AlphaShape, Cpu, MeshOptions, Mode};
     /// let family = AlphaShape::new(&alphashade_core::generate::uniform(1500, 5)).unwrap();
     /// let alpha = Alpha::radius(0.03).unwrap();
     /// let batch = family.batch(&[alpha, Alpha::radius(0.05).unwrap()]);

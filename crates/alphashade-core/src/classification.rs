@@ -127,7 +127,7 @@ impl Classification {
     /// Classifies every simplex of `t` at `alpha` in `mode`.
     ///
     /// ```
-    /// use alphashade_core::{Alpha, Class, Classification, Filtration, Mode, Triangulation};
+    /// use alphashade_core::{Alpha, Class, Classification, internals::filtration::Filtration, Mode, Triangulation};
     /// // Edge values 0.15625, 0.25 and 0.28125; the triangle's 0.3125.
     /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
     /// let f = Filtration::new(&t);
@@ -228,7 +228,7 @@ impl Classifier for Cpu {
 /// A triangle of value `value` at squared radius `r2`.
 ///
 /// ```
-/// use alphashade_core::{classification::classify_triangle, Class};
+/// use alphashade_core::{internals::classification::classify_triangle, Class};
 /// assert_eq!(classify_triangle(0.25, 0.25), Class::Interior); // closed: value ≤ r²
 /// assert_eq!(classify_triangle(0.26, 0.25), Class::Exterior);
 /// ```
@@ -244,7 +244,7 @@ pub fn classify_triangle(value: f64, r2: f64) -> Class {
 /// An edge with `interior_triangles` interior neighbours and value `value`.
 ///
 /// ```
-/// use alphashade_core::{classification::classify_edge, Class, Mode};
+/// use alphashade_core::{internals::classification::classify_edge, Class, Mode};
 /// assert_eq!(classify_edge(2, 9.0, 1.0, Mode::Regularized), Class::Interior);
 /// assert_eq!(classify_edge(1, 9.0, 1.0, Mode::Regularized), Class::Regular);
 /// assert_eq!(classify_edge(0, 0.5, 1.0, Mode::General), Class::Singular);
@@ -266,7 +266,7 @@ pub fn classify_edge(interior_triangles: usize, value: f64, r2: f64, mode: Mode)
 /// REGULAR and a vertex without triangles SINGULAR, the limit of every finite α.
 ///
 /// ```
-/// use alphashade_core::{classification::finite_squared_radius, Alpha};
+/// use alphashade_core::{internals::classification::finite_squared_radius, Alpha};
 /// assert_eq!(finite_squared_radius(Alpha::radius(2.0).unwrap()), 4.0);
 /// assert_eq!(finite_squared_radius(Alpha::radius(f64::INFINITY).unwrap()), f64::MAX);
 /// ```
@@ -278,7 +278,7 @@ pub fn finite_squared_radius(alpha: Alpha) -> f64 {
 /// never reached, even by `r2 = +∞`).
 ///
 /// ```
-/// use alphashade_core::{classification::classify_vertex, Class, Mode};
+/// use alphashade_core::{internals::classification::classify_vertex, Class, Mode};
 /// let inf = f64::INFINITY;
 /// assert_eq!(classify_vertex(2.0, inf, 1.0, Mode::General), Class::Singular);
 /// assert_eq!(classify_vertex(2.0, inf, 1.0, Mode::Regularized), Class::Exterior);

@@ -64,7 +64,7 @@ pub struct DiskUnion {
 /// An infinite radius covers the plane: infinite area, no boundary.
 ///
 /// ```
-/// use alphashade_core::{disks::union_of_disks, Alpha, Filtration, Triangulation};
+/// use alphashade_core::{internals::disks::union_of_disks, Alpha, internals::filtration::Filtration, Triangulation};
 /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.5, 0.8]]).unwrap();
 /// let f = Filtration::new(&t);
 /// let apart = union_of_disks(&t, &f, Alpha::radius(0.1).unwrap()); // three separate disks

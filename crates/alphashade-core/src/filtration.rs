@@ -23,7 +23,7 @@ use crate::triangulation::{Triangulation, NONE};
 /// (vertices all enter first, at 0).
 ///
 /// ```
-/// use alphashade_core::{Filtration, Simplex, Triangulation};
+/// use alphashade_core::{internals::filtration::Filtration, internals::filtration::Simplex, Triangulation};
 /// assert!(Simplex::Edge(9) < Simplex::Triangle(0)); // edges first among equal values
 /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
 /// let kinds: Vec<Simplex> = Filtration::new(&t).order().iter().map(|o| o.1).collect();
@@ -40,7 +40,7 @@ pub enum Simplex {
 /// Per-simplex α values (squared radii) of a [`Triangulation`].
 ///
 /// ```
-/// use alphashade_core::{Filtration, Triangulation};
+/// use alphashade_core::{internals::filtration::Filtration, Triangulation};
 /// // An acute triangle: every edge is Gabriel and enters at (|ab|/2)².
 /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
 /// let f = Filtration::new(&t);
@@ -63,7 +63,7 @@ impl Filtration {
     /// Computes every simplex's value (in parallel with the `parallel` feature).
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 1)).unwrap();
     /// let f = Filtration::new(&t);
     /// assert_eq!(f.triangle_squared().len(), t.triangles().len());
@@ -87,8 +87,8 @@ impl Filtration {
     /// intervals are derived here. `refined_triangles` is how many were refined exactly.
     ///
     /// ```
-    /// use alphashade_core::filtration::{edge_values, triangle_values};
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::internals::filtration::{edge_values, triangle_values};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 3)).unwrap();
     /// let triangles: Vec<f64> = triangle_values(&t).into_iter().map(|v| v.0).collect();
     /// let edges = edge_values(&t, &triangles);
@@ -126,7 +126,7 @@ impl Filtration {
     /// Squared circumradius of each triangle.
     ///
     /// ```
-    /// use alphashade_core::{geometry::squared_circumradius, Filtration, Triangulation};
+    /// use alphashade_core::{internals::geometry::squared_circumradius, internals::filtration::Filtration, Triangulation};
     /// let t = Triangulation::new(&[[0.0, 0.0], [2.0, 0.0], [0.0, 2.0]]).unwrap();
     /// let [a, b, c] = t.triangle_points(0);
     /// assert_eq!(Filtration::new(&t).triangle_squared(), &[squared_circumradius(a, b, c)]);
@@ -137,7 +137,7 @@ impl Filtration {
     /// The value at which each edge enters the general α-complex.
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// // A right triangle: the legs enter at (2/2)² = 1, the hypotenuse at (√8/2)² = 2.
     /// let t = Triangulation::new(&[[0.0, 0.0], [2.0, 0.0], [0.0, 2.0]]).unwrap();
     /// let mut edges = Filtration::new(&t).edge_squared().to_vec();
@@ -151,7 +151,7 @@ impl Filtration {
     /// it touches the regularized shape.
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
     /// let f = Filtration::new(&t);
     /// assert!(f.vertex_first_triangle_squared().iter().all(|&v| v == f.triangle_squared()[0]));
@@ -165,7 +165,7 @@ impl Filtration {
     /// it is an interior vertex.
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// // A unit square and its centre: only the centre is off the hull.
     /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
     /// let t = Triangulation::new(&points).unwrap();
@@ -180,7 +180,7 @@ impl Filtration {
     /// How many triangles had an ill-conditioned determinant recomputed exactly.
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// let fat = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap();
     /// assert_eq!(Filtration::new(&fat).refined_triangles(), 0);
     /// // Nearly collinear: the two products of the determinant cancel.
@@ -195,7 +195,7 @@ impl Filtration {
     /// order (a face always precedes its cofaces). Sorted once, on first use.
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Simplex, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, internals::filtration::Simplex, Triangulation};
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(200, 2)).unwrap();
     /// let f = Filtration::new(&t);
     /// let order = f.order();
@@ -231,7 +231,7 @@ impl Filtration {
     /// neighbouring doubles).
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Mode, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Mode, Triangulation};
     /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
     /// let f = Filtration::new(&t);
     /// assert_eq!(f.spectrum(Mode::Regularized).len(), 1); // the triangle
@@ -273,7 +273,7 @@ impl Filtration {
     /// True once the order was computed (or installed).
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
     /// let f = Filtration::new(&t);
     /// assert!(!f.is_sorted());
@@ -288,7 +288,7 @@ impl Filtration {
     /// [`Self::order`] would compute; ignored if the order is already known.
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 4)).unwrap();
     /// let (sorted, fresh) = (Filtration::new(&t), Filtration::new(&t));
     /// fresh.install_order(sorted.order().to_vec());
@@ -305,7 +305,7 @@ impl Filtration {
     /// Heap memory held, in bytes (the order only once it was asked for).
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 5)).unwrap();
     /// let f = Filtration::new(&t);
     /// let before = f.heap_bytes();
@@ -352,7 +352,7 @@ fn equal_runs(order: &[(f64, Simplex)]) -> Vec<std::ops::Range<usize>> {
 /// The squared circumradius of triangle `tri`, and whether it needed the exact determinant.
 ///
 /// ```
-/// use alphashade_core::{filtration::triangle_value, Triangulation};
+/// use alphashade_core::{internals::filtration::triangle_value, Triangulation};
 /// // A right triangle: the circumradius is half the hypotenuse, √2.
 /// let t = Triangulation::new(&[[0.0, 0.0], [2.0, 0.0], [0.0, 2.0]]).unwrap();
 /// let (value, refined) = triangle_value(&t, 0);
@@ -379,7 +379,7 @@ pub fn triangle_value(t: &Triangulation, tri: u32) -> (f64, bool) {
 /// This is the CPU mirror of the GPU `thresholds` kernel's triangle half.
 ///
 /// ```
-/// use alphashade_core::{filtration::triangle_values, Filtration, Triangulation};
+/// use alphashade_core::{internals::filtration::triangle_values, internals::filtration::Filtration, Triangulation};
 /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 6)).unwrap();
 /// let values: Vec<f64> = triangle_values(&t).into_iter().map(|v| v.0).collect();
 /// assert_eq!(values, Filtration::new(&t).triangle_squared());
@@ -394,7 +394,7 @@ pub fn triangle_values(t: &Triangulation) -> Vec<(f64, bool)> {
 /// attaching triangle.
 ///
 /// ```
-/// use alphashade_core::filtration::{edge_value, triangle_value};
+/// use alphashade_core::internals::filtration::{edge_value, triangle_value};
 /// use alphashade_core::Triangulation;
 /// // Obtuse at (1, 0.2): the long edge is attached and enters with the triangle (6.76),
 /// // not at (2/2)² = 1; the short edges are Gabriel, at 1.04 / 4.
@@ -429,7 +429,7 @@ pub fn edge_value(t: &Triangulation, triangle_squared: &[f64], e: usize) -> f64 
 /// attaching triangle. The CPU mirror of the GPU `thresholds` kernel's edge half.
 ///
 /// ```
-/// use alphashade_core::{filtration::edge_values, Filtration, Triangulation};
+/// use alphashade_core::{internals::filtration::edge_values, internals::filtration::Filtration, Triangulation};
 /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 7)).unwrap();
 /// let f = Filtration::new(&t);
 /// assert_eq!(edge_values(&t, f.triangle_squared()), f.edge_squared());
@@ -443,7 +443,7 @@ pub fn edge_values(t: &Triangulation, triangle_squared: &[f64]) -> Vec<f64> {
 /// largest made ∞ on the convex hull (the outer face never enters).
 ///
 /// ```
-/// use alphashade_core::{filtration::vertex_intervals, Filtration, Triangulation};
+/// use alphashade_core::{internals::filtration::vertex_intervals, internals::filtration::Filtration, Triangulation};
 /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
 /// let f = Filtration::new(&t);
 /// let (first, last) = vertex_intervals(&t, f.triangle_squared());

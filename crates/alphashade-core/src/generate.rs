@@ -90,7 +90,7 @@ pub const LETTER_A_OUTLINE: [[f64; 2]; 8] = [
 ///
 /// ```
 /// use alphashade_core::generate::LETTER_A_HOLE as ring;
-/// use alphashade_core::geometry::orientation;
+/// use alphashade_core::internals::geometry::orientation;
 /// assert!(orientation(ring[0], ring[1], ring[2]) < 0.0); // clockwise
 /// ```
 pub const LETTER_A_HOLE: [[f64; 2]; 3] = [[0.36, 0.46], [0.5, 0.82], [0.64, 0.46]];

@@ -19,7 +19,7 @@
 /// error below `4·2⁻⁵³·2¹⁰ ≈ 4.5e-13`, inside the 1e-12 the filtration promises.
 ///
 /// ```
-/// use alphashade_core::geometry::{is_ill_conditioned, ILL_CONDITIONED_RATIO};
+/// use alphashade_core::internals::geometry::{is_ill_conditioned, ILL_CONDITIONED_RATIO};
 /// assert_eq!(ILL_CONDITIONED_RATIO, 2f64.powi(-10));
 /// assert!(is_ill_conditioned(0.5 * ILL_CONDITIONED_RATIO, 1.0, 0.0));
 /// ```
@@ -29,7 +29,7 @@ pub const ILL_CONDITIONED_RATIO: f64 = 1.0 / 1024.0;
 /// must be refined.
 ///
 /// ```
-/// use alphashade_core::geometry::is_ill_conditioned;
+/// use alphashade_core::internals::geometry::is_ill_conditioned;
 /// assert!(is_ill_conditioned(1e-6, 1.0, 1.0 - 1e-6)); // the products cancel
 /// assert!(!is_ill_conditioned(0.5, 1.0, 0.5));
 /// ```
@@ -42,7 +42,7 @@ pub fn is_ill_conditioned(det: f64, l: f64, r: f64) -> bool {
 /// value (one rounding) when ill-conditioned, within ~4.5e-13 relative otherwise.
 ///
 /// ```
-/// use alphashade_core::geometry::orientation;
+/// use alphashade_core::internals::geometry::orientation;
 /// assert_eq!(orientation([0.0, 0.0], [1.0, 0.0], [0.0, 1.0]), 1.0);
 /// // A sliver far from the origin keeps its exact value.
 /// let (a, b) = ([1e6, 1e6], [1e6 + 1.0, 1e6 + 1.0]);
@@ -66,7 +66,7 @@ pub fn orientation(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 /// The exact orientation determinant, rounded once to f64.
 ///
 /// ```
-/// use alphashade_core::geometry::exact_orientation;
+/// use alphashade_core::internals::geometry::exact_orientation;
 /// assert_eq!(exact_orientation([0.0, 0.0], [1.0, 0.0], [0.0, 1.0]), 1.0);
 /// let (a, b) = ([1e6, 1e6], [1e6 + 1.0, 1e6 + 1.0]);
 /// assert_eq!(exact_orientation(a, b, [1e6 + 0.5, 1e6 + 0.5]), 0.0); // collinear
@@ -97,7 +97,7 @@ pub fn exact_orientation(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 /// The squared circumradius of the (non-degenerate) triangle `abc`.
 ///
 /// ```
-/// use alphashade_core::geometry::squared_circumradius;
+/// use alphashade_core::internals::geometry::squared_circumradius;
 /// // Right triangle: the circumradius is half the hypotenuse.
 /// let r2 = squared_circumradius([0.0, 0.0], [2.0, 0.0], [0.0, 2.0]);
 /// assert!((r2 - 2.0).abs() < 1e-15);
@@ -111,7 +111,7 @@ pub fn squared_circumradius(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 /// The squared circumradius given the orientation determinant `d` (from [`orientation`]).
 ///
 /// ```
-/// use alphashade_core::geometry::{orientation, squared_circumradius, squared_circumradius_with};
+/// use alphashade_core::internals::geometry::{orientation, squared_circumradius, squared_circumradius_with};
 /// let (a, b, c) = ([0.0, 0.0], [2.0, 0.0], [0.0, 2.0]);
 /// let d = orientation(a, b, c);
 /// assert_eq!(squared_circumradius_with(a, b, c, d), 2.0);
@@ -131,7 +131,7 @@ pub fn squared_circumradius_with(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: f64) 
 /// `None` for no points.
 ///
 /// ```
-/// use alphashade_core::geometry::bounding_box;
+/// use alphashade_core::internals::geometry::bounding_box;
 /// assert_eq!(bounding_box(&[[1.0, 5.0], [-2.0, 3.0]]), Some(([-2.0, 3.0], [1.0, 5.0])));
 /// assert_eq!(bounding_box(&[]), None);
 /// ```
@@ -148,7 +148,7 @@ pub fn bounding_box(points: &[[f64; 2]]) -> Option<([f64; 2], [f64; 2])> {
 /// `|pq|²`.
 ///
 /// ```
-/// assert_eq!(alphashade_core::geometry::squared_distance([1.0, 2.0], [4.0, 6.0]), 25.0);
+/// assert_eq!(alphashade_core::internals::geometry::squared_distance([1.0, 2.0], [4.0, 6.0]), 25.0);
 /// ```
 #[inline]
 pub fn squared_distance(p: [f64; 2], q: [f64; 2]) -> f64 {
@@ -165,7 +165,7 @@ pub fn squared_distance(p: [f64; 2], q: [f64; 2]) -> f64 {
 /// triangle, not at `(|ab|/2)²`.
 ///
 /// ```
-/// use alphashade_core::geometry::in_diametral_circle;
+/// use alphashade_core::internals::geometry::in_diametral_circle;
 /// let (a, b) = ([0.0, 0.0], [2.0, 0.0]);
 /// assert!(in_diametral_circle(a, b, [1.0, 0.5])); // obtuse at c
 /// assert!(!in_diametral_circle(a, b, [1.0, 1.0])); // on the circle: not strictly inside
@@ -212,7 +212,7 @@ mod expansion {
     /// ```
     /// // Private; seen through `exact_orientation`, which takes `b − a` and `c − a` with it:
     /// // 1 − 1e-20 and 2 − 1e-20 round to 1 and 2, but the exact differences keep the sign.
-    /// use alphashade_core::geometry::exact_orientation;
+    /// use alphashade_core::internals::geometry::exact_orientation;
     /// assert_eq!(exact_orientation([1e-20, 0.0], [1.0, 1.0], [2.0, 2.0]), -1e-20);
     /// ```
     #[inline]
@@ -239,7 +239,7 @@ mod expansion {
     /// ```
     /// // Private; seen through `exact_orientation`: (1 + e)(1 − e) − 1 is −e², which a rounded
     /// // product (1 − e² → 1) loses.
-    /// use alphashade_core::geometry::exact_orientation;
+    /// use alphashade_core::internals::geometry::exact_orientation;
     /// let e = 2f64.powi(-30);
     /// assert_eq!(exact_orientation([0.0, 0.0], [1.0 + e, 1.0], [1.0, 1.0 - e]), -e * e);
     /// ```
@@ -258,7 +258,7 @@ mod expansion {
     /// // Private; seen through `exact_orientation`, which adds its product terms with it:
     /// // (1 + e)(1 − e) − (1 + e)·1 has the terms 1, −e² and −(1 + e), whose sum −e − e²
     /// // plain left-to-right addition rounds to −e.
-    /// use alphashade_core::geometry::exact_orientation;
+    /// use alphashade_core::internals::geometry::exact_orientation;
     /// let e = 2f64.powi(-30);
     /// assert_eq!(exact_orientation([0.0, 0.0], [1.0 + e, 1.0 + e], [1.0, 1.0 - e]), -e - e * e);
     /// ```

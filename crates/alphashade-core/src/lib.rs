@@ -4,9 +4,10 @@
 //! `alphashade-gpu` is tested against the functions here.
 //!
 //! Data flows one way: points → [`Triangulation`] (spade, exact predicates, duplicates
-//! merged) → [`Filtration`] (the α value of every simplex) → [`Classification`] at one α →
-//! [`Shape`] (triangles, boundary and singular edges, polygons with holes, measures, Betti
-//! numbers).
+//! merged) → the filtration (the α value of every simplex, in [`AlphaShape`]) → a
+//! [`Classification`] at one α, from a [`Classifier`] (the CPU, or a GPU) → [`Shape`]
+//! (triangles, boundary and singular edges, polygons with holes, measures, Betti numbers),
+//! or a [`Mesh`]. Several α known up front: a [`Batch`].
 //!
 //! **The α convention.** The public parameter is the *radius* `r` of the empty disk
 //! ([`Alpha::radius`]); values inside are *squared radii* `r²` (CGAL, GUDHI). Converters
@@ -22,43 +23,100 @@
 //! assert_eq!(shape.betti, [1, 1]);
 //! ```
 
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-pub mod alpha;
-pub mod alpha_shape;
-pub mod area_filter;
-pub mod batch;
-pub mod classification;
-pub mod disks;
-pub mod error;
+mod alpha;
+mod alpha_shape;
+mod area_filter;
+mod batch;
+mod classification;
+mod disks;
+mod error;
 mod exact;
-pub mod filtration;
+mod filtration;
 pub mod generate;
-pub mod geometry;
+mod geometry;
 pub mod io;
-pub mod measure;
-pub mod mesh;
-pub mod mesh_options;
+mod measure;
+mod mesh;
+mod mesh_options;
 mod parallel;
-pub mod polygons;
-pub mod query;
-pub mod radius_steps;
-pub mod region_forest;
-pub mod shape;
-pub mod topology;
-pub mod triangulation;
-pub mod union_find;
+mod polygons;
+mod query;
+mod radius_steps;
+mod region_forest;
+mod shape;
+mod topology;
+mod triangulation;
+mod union_find;
 
 pub use alpha::Alpha;
 pub use alpha_shape::AlphaShape;
+pub use area_filter::AreaFilter;
 pub use batch::Batch;
 pub use classification::{Class, Classification, Classifier, Cpu, Mode};
 pub use disks::DiskUnion;
 pub use error::{Error, Result};
-pub use filtration::{Filtration, Simplex};
 pub use mesh::Mesh;
 pub use mesh_options::MeshOptions;
 pub use polygons::Polygon;
+pub use query::{Hit, ShapeQuery};
 pub use shape::Shape;
 pub use topology::{OptimalAlpha, PersistencePair};
 pub use triangulation::Triangulation;
+
+/// What the sibling crates (`alphashade-gpu`, the command line, the app) and the tests use
+/// of the engine's parts: the CPU mirrors of the GPU kernels, the filtration and its
+/// values, the region forest and the steps, the exact geometry. Not a stable interface.
+#[doc(hidden)]
+pub mod internals {
+    /// The α conventions' conversions.
+    pub mod alpha {
+        pub use crate::alpha::*;
+    }
+    /// The classification of one simplex (the `classify` kernel's mirror).
+    pub mod classification {
+        pub use crate::classification::*;
+    }
+    /// The union of disks.
+    pub mod disks {
+        pub use crate::disks::*;
+    }
+    /// The filtration and the values of every simplex (the `thresholds` kernel's mirror).
+    pub mod filtration {
+        pub use crate::filtration::*;
+    }
+    /// Orientation, circumradius, the Gabriel test.
+    pub mod geometry {
+        pub use crate::geometry::*;
+    }
+    /// Compensated sums.
+    pub mod measure {
+        pub use crate::measure::*;
+    }
+    /// The regions and rings of a classification.
+    pub mod polygons {
+        pub use crate::polygons::*;
+    }
+    /// The steps of the simplices at a few radii.
+    pub mod radius_steps {
+        pub use crate::radius_steps::*;
+    }
+    /// The merge forest of the triangles.
+    pub mod region_forest {
+        pub use crate::region_forest::*;
+    }
+    /// Betti numbers, persistence, the optimal α.
+    pub mod topology {
+        pub use crate::topology::*;
+    }
+    /// The triangulation's input checks and its `NONE` index.
+    pub mod triangulation {
+        pub use crate::triangulation::*;
+    }
+    /// Disjoint sets.
+    pub mod union_find {
+        pub use crate::union_find::*;
+    }
+}

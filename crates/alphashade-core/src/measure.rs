@@ -4,7 +4,7 @@
 /// Compensated (Neumaier) summation: areas and lengths of millions of terms, to ~1 ulp.
 ///
 /// ```
-/// use alphashade_core::measure::CompensatedSum;
+/// use alphashade_core::internals::measure::CompensatedSum;
 /// let mut sum = CompensatedSum::default();
 /// sum.add(1.0);
 /// for _ in 0..10 {
@@ -22,7 +22,7 @@ impl CompensatedSum {
     /// Adds `x`.
     ///
     /// ```
-    /// let mut sum = alphashade_core::measure::CompensatedSum::default();
+    /// let mut sum = alphashade_core::internals::measure::CompensatedSum::default();
     /// for x in [1e16, 1.0, -1e16] {
     ///     sum.add(x);
     /// }
@@ -42,7 +42,7 @@ impl CompensatedSum {
     /// The sum so far.
     ///
     /// ```
-    /// let mut sum = alphashade_core::measure::CompensatedSum::default();
+    /// let mut sum = alphashade_core::internals::measure::CompensatedSum::default();
     /// assert_eq!(sum.value(), 0.0);
     /// (0..10).for_each(|_| sum.add(0.1));
     /// assert_eq!(sum.value(), 1.0); // plain f64: 0.9999999999999999

@@ -17,7 +17,7 @@ use crate::triangulation::{Triangulation, NONE};
 /// paths and in every run.
 ///
 /// ```
-/// use alphashade_core::{mesh_options::MeshOptions, Alpha, AlphaShape};
+/// use alphashade_core::{MeshOptions, Alpha, AlphaShape};
 /// // A unit square with its centre: four triangles around vertex 4.
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
 /// let family = AlphaShape::new(&points).unwrap();

@@ -22,7 +22,7 @@
 //!    It runs last: points off that region are dropped even with `protect_points`.
 //!
 //! ```
-//! use alphashade_core::{mesh_options::MeshOptions, Alpha, AlphaShape};
+//! use alphashade_core::{MeshOptions, Alpha, AlphaShape};
 //! let points = alphashade_core::generate::uniform(300, 7);
 //! let family = AlphaShape::new(&points).unwrap();
 //! let alpha = Alpha::inverse_squared(2000.0).unwrap(); // BurstTriangulator's α = 1/r²
@@ -147,7 +147,7 @@ impl Classification {
     /// protected point's triangle may be a small region.)
     ///
     /// ```
-    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, MeshOptions, Mode};
+    /// use alphashade_core::{AreaFilter, Alpha, AlphaShape, MeshOptions, Mode};
     /// let points = alphashade_core::generate::clusters(3000, 4, 0.08, 5);
     /// let family = AlphaShape::new(&points).unwrap();
     /// let (t, f) = (family.triangulation(), family.filtration());

@@ -40,7 +40,7 @@ pub struct Polygon {
 /// region ids follow the smallest triangle id in each region.
 ///
 /// ```
-/// use alphashade_core::{polygons::regions, triangulation::NONE, Alpha, AlphaShape, Class, Mode};
+/// use alphashade_core::{internals::polygons::regions, internals::triangulation::NONE, Alpha, AlphaShape, Class, Mode};
 /// // A bow tie: two triangles that touch at one vertex are two regions.
 /// let points = [[0.0, 0.0], [1.0, 0.3], [1.0, -0.3], [-1.0, 0.3], [-1.0, -0.3]];
 /// let family = AlphaShape::new(&points).unwrap();
@@ -138,7 +138,7 @@ impl HalfEdges<'_> {
 /// The half-edge of interior triangle `tri` that runs along edge `e` (`3·tri + k`).
 ///
 /// ```
-/// use alphashade_core::{polygons::half_edge_of, Triangulation};
+/// use alphashade_core::{internals::polygons::half_edge_of, Triangulation};
 /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
 /// for (tri, edges) in t.triangle_edges().iter().enumerate() {
 ///     for (k, &e) in edges.iter().enumerate() {
@@ -159,8 +159,8 @@ pub fn half_edge_of(t: &Triangulation, tri: u32, e: u32) -> u32 {
 /// ring, holes sorted, each ring starting at its smallest index.
 ///
 /// ```
-/// use alphashade_core::polygons::{half_edge_of, polygons, polygons_by_region, regions};
-/// use alphashade_core::{triangulation::NONE, Alpha, AlphaShape, Class, Mode};
+/// use alphashade_core::internals::polygons::{half_edge_of, polygons, polygons_by_region, regions};
+/// use alphashade_core::{internals::triangulation::NONE, Alpha, AlphaShape, Class, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.3], [1.0, -0.3], [-1.0, 0.3], [-1.0, -0.3]];
 /// let family = AlphaShape::new(&points).unwrap();
 /// let (t, alpha) = (family.triangulation(), Alpha::radius(1.0).unwrap());
@@ -191,8 +191,8 @@ pub fn polygons(
 /// [`polygons`], and for each region id the index of its polygon.
 ///
 /// ```
-/// # use alphashade_core::polygons::{half_edge_of, polygons, polygons_by_region, regions};
-/// # use alphashade_core::{triangulation::NONE, Alpha, AlphaShape, Class, Mode};
+/// # use alphashade_core::internals::polygons::{half_edge_of, polygons, polygons_by_region, regions};
+/// # use alphashade_core::{internals::triangulation::NONE, Alpha, AlphaShape, Class, Mode};
 /// # let points = [[0.0, 0.0], [1.0, 0.3], [1.0, -0.3], [-1.0, 0.3], [-1.0, -0.3]];
 /// # let family = AlphaShape::new(&points).unwrap();
 /// # let (t, alpha) = (family.triangulation(), Alpha::radius(1.0).unwrap());

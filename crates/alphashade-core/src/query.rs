@@ -107,7 +107,7 @@ impl ShapeQuery<'_> {
     /// from `hint`; `None` outside the convex hull.
     ///
     /// ```
-    /// use alphashade_core::{geometry::orientation, Alpha, AlphaShape, Mode};
+    /// use alphashade_core::{internals::geometry::orientation, Alpha, AlphaShape, Mode};
     /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
     /// let family = AlphaShape::new(&points).unwrap();
     /// let q = family.query(Alpha::radius(0.1).unwrap(), Mode::Regularized); // an empty shape

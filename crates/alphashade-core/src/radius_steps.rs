@@ -59,7 +59,7 @@ fn first_step(radii: &[f64], is_in: impl Fn(f64) -> bool) -> u8 {
 /// The step of every simplex of a filtration at a few squared radii (7 bytes a triangle).
 ///
 /// ```
-/// use alphashade_core::{radius_steps::RadiusSteps, Alpha, AlphaShape, Mode};
+/// use alphashade_core::{internals::radius_steps::RadiusSteps, Alpha, AlphaShape, Mode};
 /// let family = AlphaShape::new(&alphashade_core::generate::uniform(3000, 1)).unwrap();
 /// let (t, f) = (family.triangulation(), family.filtration());
 /// let radii = [0.02, 0.01, 0.03]; // any order

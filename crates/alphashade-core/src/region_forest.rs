@@ -24,7 +24,7 @@ use crate::triangulation::{Triangulation, NONE};
 /// (12 bytes a triangle).
 ///
 /// ```
-/// use alphashade_core::{region_forest::RegionForest, AlphaShape};
+/// use alphashade_core::{internals::region_forest::RegionForest, AlphaShape};
 /// // A unit square with its centre: four triangles of squared circumradius 0.25.
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
 /// let family = AlphaShape::new(&points).unwrap();
@@ -58,7 +58,7 @@ impl RegionForest {
     /// If `triangle_squared` does not hold one value a triangle.
     ///
     /// ```
-    /// use alphashade_core::{region_forest::RegionForest, AlphaShape};
+    /// use alphashade_core::{internals::region_forest::RegionForest, AlphaShape};
     /// let family = AlphaShape::new(&alphashade_core::generate::uniform(2000, 1)).unwrap();
     /// let forest = RegionForest::new(family.triangulation(), family.filtration().triangle_squared());
     /// assert_eq!(forest.heap_bytes(), 12 * family.triangulation().triangles().len());
@@ -101,7 +101,7 @@ impl RegionForest {
     /// known up front share.
     ///
     /// ```
-    /// use alphashade_core::{region_forest::RegionForest, AlphaShape};
+    /// use alphashade_core::{internals::region_forest::RegionForest, AlphaShape};
     /// let family = AlphaShape::new(&alphashade_core::generate::uniform(2000, 1)).unwrap();
     /// let (t, f) = (family.triangulation(), family.filtration());
     /// let radii = [4e-4, 1e-4];
@@ -272,7 +272,7 @@ impl RegionForest {
     /// equal.
     ///
     /// ```
-    /// use alphashade_core::{region_forest::RegionForest, AlphaShape};
+    /// use alphashade_core::{internals::region_forest::RegionForest, AlphaShape};
     /// // Two far triangles: never one region, however large α.
     /// let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [100.0, 0.0], [101.0, 0.0], [100.0, 1.0]];
     /// let family = AlphaShape::new(&points).unwrap();
@@ -296,7 +296,7 @@ impl RegionForest {
     /// Heap memory held, in bytes.
     ///
     /// ```
-    /// use alphashade_core::{region_forest::RegionForest, Triangulation};
+    /// use alphashade_core::{internals::region_forest::RegionForest, Triangulation};
     /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap();
     /// assert_eq!(RegionForest::new(&t, &[0.5]).heap_bytes(), 12);
     /// ```

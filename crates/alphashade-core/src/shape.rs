@@ -237,7 +237,7 @@ impl Shape {
     /// triangles on the boundary are looked up. The same shape.
     ///
     /// ```
-    /// use alphashade_core::{region_forest::RegionForest, Alpha, AlphaShape, Mode, Shape};
+    /// use alphashade_core::{internals::region_forest::RegionForest, Alpha, AlphaShape, Mode, Shape};
     /// let family = AlphaShape::new(&alphashade_core::generate::annulus(3000, 0.4, 1.0, 1)).unwrap();
     /// let (t, f) = (family.triangulation(), family.filtration());
     /// let forest = RegionForest::new(t, f.triangle_squared());

@@ -14,7 +14,7 @@ use crate::union_find::{unite_smallest, DisjointSets};
 /// is planar, so `b2 = 0`).
 ///
 /// ```
-/// use alphashade_core::{topology::betti, Alpha, AlphaShape, Mode};
+/// use alphashade_core::{internals::topology::betti, Alpha, AlphaShape, Mode};
 /// // Edges enter at 0.15625, 0.25 and 0.28125, the triangle at 0.3125 (squared radii).
 /// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
 /// let at = |r2: f64| betti(family.triangulation(), &family.classify(Alpha::squared(r2).unwrap(), Mode::General), Mode::General);
@@ -135,7 +135,7 @@ pub(crate) fn betti_from_regions(
 /// `b1 = b0 − V + E − T`.
 ///
 /// ```
-/// use alphashade_core::{topology, AlphaShape};
+/// use alphashade_core::{internals::topology, AlphaShape};
 /// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
 /// let curve = topology::betti_curve(family.triangulation(), family.filtration());
 /// assert_eq!(curve.first(), Some(&(0.0, 3, 0)));
@@ -209,7 +209,7 @@ pub struct PersistencePair {
 /// Zero-length pairs are dropped. Radii, not squared radii.
 ///
 /// ```
-/// use alphashade_core::{topology::persistence, AlphaShape};
+/// use alphashade_core::{internals::topology::persistence, AlphaShape};
 /// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
 /// let pairs = persistence(family.triangulation(), family.filtration());
 /// assert_eq!(pairs.iter().filter(|p| p.dimension == 0).count(), 3);
@@ -368,7 +368,7 @@ pub struct OptimalAlpha {
 /// sweep over the later triangles in filtration order.
 ///
 /// ```
-/// use alphashade_core::{topology::optimal_alpha_for_components, AlphaShape, Mode};
+/// use alphashade_core::{internals::topology::optimal_alpha_for_components, AlphaShape, Mode};
 /// let family = AlphaShape::new(&alphashade_core::generate::clusters(600, 3, 0.05, 1)).unwrap();
 /// let (t, f) = (family.triangulation(), family.filtration());
 /// let three = optimal_alpha_for_components(t, f, 3).unwrap();
@@ -433,7 +433,7 @@ pub fn optimal_alpha_for_components(t: &Triangulation, f: &Filtration, k: usize)
 /// sorted order, so they run side by side (with the `parallel` feature).
 ///
 /// ```
-/// use alphashade_core::{topology, AlphaShape};
+/// use alphashade_core::{internals::topology, AlphaShape};
 /// let family = AlphaShape::new(&alphashade_core::generate::uniform(300, 2)).unwrap();
 /// let (t, f) = (family.triangulation(), family.filtration());
 /// let (pairs, optimal) = topology::persistence_and_optimal(t, f);
@@ -451,7 +451,7 @@ pub fn persistence_and_optimal(
 /// Both optimal α values.
 ///
 /// ```
-/// use alphashade_core::{topology::optimal_alpha, AlphaShape, Mode};
+/// use alphashade_core::{internals::topology::optimal_alpha, AlphaShape, Mode};
 /// let family = AlphaShape::new(&alphashade_core::generate::uniform(300, 3)).unwrap();
 /// let best = optimal_alpha(family.triangulation(), family.filtration());
 /// let solid = family.at(best.all_points.unwrap(), Mode::Regularized);

@@ -4,7 +4,7 @@
 /// A forest of disjoint sets over `0..len`.
 ///
 /// ```
-/// use alphashade_core::union_find::DisjointSets;
+/// use alphashade_core::internals::union_find::DisjointSets;
 /// let mut sets = DisjointSets::new(5);
 /// sets.union(0, 1);
 /// sets.union(3, 4);
@@ -21,7 +21,7 @@ impl DisjointSets {
     /// `len` singleton sets.
     ///
     /// ```
-    /// let mut sets = alphashade_core::union_find::DisjointSets::new(3);
+    /// let mut sets = alphashade_core::internals::union_find::DisjointSets::new(3);
     /// assert_eq!((0..3).map(|x| sets.find(x)).collect::<Vec<_>>(), [0, 1, 2]); // singletons
     /// ```
     pub fn new(len: usize) -> Self {
@@ -34,7 +34,7 @@ impl DisjointSets {
     /// The representative of `x`'s set.
     ///
     /// ```
-    /// let mut sets = alphashade_core::union_find::DisjointSets::new(4);
+    /// let mut sets = alphashade_core::internals::union_find::DisjointSets::new(4);
     /// let root = sets.union(2, 3).unwrap();
     /// assert_eq!((sets.find(2), sets.find(3)), (root, root));
     /// assert_eq!(sets.find(0), 0);
@@ -52,7 +52,7 @@ impl DisjointSets {
     /// Merges the sets of `a` and `b`; returns the new root, or `None` if already one set.
     ///
     /// ```
-    /// let mut sets = alphashade_core::union_find::DisjointSets::new(3);
+    /// let mut sets = alphashade_core::internals::union_find::DisjointSets::new(3);
     /// assert!(sets.union(0, 1).is_some());
     /// assert_eq!(sets.union(1, 0), None); // already one set
     /// ```
@@ -74,7 +74,7 @@ impl DisjointSets {
     /// elder rule of persistence needs to choose who survives).
     ///
     /// ```
-    /// let mut sets = alphashade_core::union_find::DisjointSets::new(5);
+    /// let mut sets = alphashade_core::internals::union_find::DisjointSets::new(5);
     /// sets.union(3, 4);
     /// sets.attach(2, 4); // 2 survives, whatever the sizes
     /// assert_eq!((sets.find(3), sets.find(4)), (2, 2));
@@ -96,7 +96,7 @@ impl DisjointSets {
 /// labelling sets in id order needs one pass, as each element's parent is labelled first.
 ///
 /// ```
-/// use alphashade_core::union_find::{smallest_root, unite_smallest};
+/// use alphashade_core::internals::union_find::{smallest_root, unite_smallest};
 /// let mut parent: Vec<u32> = (10..16).collect(); // ids 10..16
 /// assert!(unite_smallest(&mut parent, 10, 15, 12));
 /// assert!(unite_smallest(&mut parent, 10, 12, 11));
@@ -119,7 +119,7 @@ pub fn smallest_root(parent: &mut [u32], base: u32, mut x: u32) -> u32 {
 /// Unites the sets of `a` and `b` (see [`smallest_root`]); `false` when already one set.
 ///
 /// ```
-/// use alphashade_core::union_find::{smallest_root, unite_smallest};
+/// use alphashade_core::internals::union_find::{smallest_root, unite_smallest};
 /// let mut parent: Vec<u32> = (0..4).collect();
 /// unite_smallest(&mut parent, 0, 3, 2);
 /// assert_eq!(smallest_root(&mut parent, 0, 3), 2);

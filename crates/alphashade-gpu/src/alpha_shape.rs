@@ -2,9 +2,9 @@
 //! `thresholds` kernel, and every α answered by one `classify` dispatch — a [`Classifier`]
 //! whose classes go through the core's one shape pipeline.
 
-use alphashade_core::area_filter::AreaFilter;
-use alphashade_core::classification::{Class, Classification};
-use alphashade_core::filtration::Filtration;
+use alphashade_core::internals::classification::{Class, Classification};
+use alphashade_core::internals::filtration::Filtration;
+use alphashade_core::AreaFilter;
 use alphashade_core::{
     Alpha, AlphaShape, Classifier, Mesh, MeshOptions, Mode, Shape, Triangulation,
 };
@@ -54,7 +54,7 @@ impl GpuAlphaShape {
     /// Uploads `triangulation` and computes its filtration on the GPU.
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
     /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(2000, 1)).unwrap();
@@ -105,7 +105,7 @@ impl GpuAlphaShape {
     /// the spectrum and persistence use it); a no-op if it is already sorted.
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
     /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&alphashade_core::generate::uniform(2000, 2)).unwrap()).unwrap();
@@ -166,7 +166,7 @@ impl GpuAlphaShape {
     /// The filtration values (from the GPU, refined where flagged).
     ///
     /// ```
-    /// use alphashade_core::{topology::optimal_alpha, AlphaShape, Triangulation};
+    /// use alphashade_core::{internals::topology::optimal_alpha, AlphaShape, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
     /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
     /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
@@ -199,7 +199,7 @@ impl GpuAlphaShape {
     /// How many (triangle, edge) values the CPU refined.
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
     /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
     /// // Nearly collinear: the determinant cancels, and the CPU recomputes it exactly.
@@ -375,7 +375,7 @@ impl GpuAlphaShape {
     /// `alphashade_core::AlphaShape::at_with`), classified on the GPU.
     ///
     /// ```
-    /// use alphashade_core::{area_filter::AreaFilter, Alpha, AlphaShape, MeshOptions, Mode, Triangulation};
+    /// use alphashade_core::{AreaFilter, Alpha, AlphaShape, MeshOptions, Mode, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
     /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
     /// let points = alphashade_core::generate::clusters(2000, 3, 0.1, 1);

@@ -22,16 +22,17 @@
 //! - Errors: validation and out-of-memory errors are caught in error scopes and waits time
 //!   out; every failure is a [`GpuError`], never a panic.
 
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-pub mod alpha_shape;
+mod alpha_shape;
 pub mod classify;
 pub mod compact;
-pub mod context;
-pub mod error;
+mod context;
+mod error;
 pub mod kernel;
 pub mod radix_sort;
-pub mod resident;
+mod resident;
 pub mod thresholds;
 
 pub use alpha_shape::GpuAlphaShape;

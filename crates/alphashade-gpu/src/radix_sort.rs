@@ -2,7 +2,7 @@
 //! value (f32 keys, 8 stable passes of 4 bits), then the few runs of equal f32 keys ordered by
 //! their f64 values on the CPU, which makes it exactly `Filtration::order()`.
 
-use alphashade_core::filtration::{Filtration, Simplex};
+use alphashade_core::internals::filtration::{Filtration, Simplex};
 
 use crate::compact::Compact;
 use crate::context::GpuContext;
@@ -142,7 +142,7 @@ impl RadixSort {
     /// The whole filtration order of the resident values, equal to [`Filtration::order`].
     ///
     /// ```
-    /// use alphashade_core::{Filtration, Triangulation};
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{compact::Compact, radix_sort::RadixSort, thresholds, ContextOptions, GpuContext, Resident};
     /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(2000, 3)).unwrap();

@@ -161,7 +161,8 @@ impl Resident {
 
 /// Centre of the bounding box and the factor that maps it onto [-1, 1]².
 fn normalisation(points: &[[f64; 2]]) -> ([f64; 2], f64) {
-    let (lo, hi) = alphashade_core::geometry::bounding_box(points).unwrap_or(([0.0; 2], [0.0; 2]));
+    let (lo, hi) =
+        alphashade_core::internals::geometry::bounding_box(points).unwrap_or(([0.0; 2], [0.0; 2]));
     let half = 0.5 * (hi[0] - lo[0]).max(hi[1] - lo[1]);
     let centre = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
     (centre, if half > 0.0 { 1.0 / half } else { 1.0 })

@@ -1,7 +1,7 @@
 //! `thresholds.wgsl`: the α value of every triangle and edge on the GPU; the CPU refines
 //! the flagged (ill-conditioned) ones with the exact reference (`alphashade_core::filtration`).
 
-use alphashade_core::filtration::{edge_value, triangle_value};
+use alphashade_core::internals::filtration::{edge_value, triangle_value};
 use alphashade_core::Triangulation;
 
 use crate::context::GpuContext;
@@ -12,7 +12,7 @@ use crate::resident::Resident;
 /// The source of the kernel.
 ///
 /// ```
-/// use alphashade_core::geometry::ILL_CONDITIONED_RATIO;
+/// use alphashade_core::internals::geometry::ILL_CONDITIONED_RATIO;
 /// // The kernel flags exactly what the CPU reference refines.
 /// let line = format!("const ILL_CONDITIONED_RATIO = {ILL_CONDITIONED_RATIO};");
 /// assert!(alphashade_gpu::thresholds::SOURCE.contains(&line));
@@ -23,7 +23,7 @@ pub const SOURCE: &str = include_str!("../shaders/thresholds.wgsl");
 /// adapters without contraction in the f64 tier), and how many were refined on the CPU.
 ///
 /// ```
-/// use alphashade_core::{Filtration, Triangulation};
+/// use alphashade_core::{internals::filtration::Filtration, Triangulation};
 /// use alphashade_gpu::{thresholds, ContextOptions, GpuContext, Resident};
 /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
 /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 2)).unwrap();
@@ -53,7 +53,7 @@ fn params(count: u32, grid_width: u32, points_split: u32, values_split: u32) -> 
 /// flagged ones on the CPU (and writes them back), and returns them.
 ///
 /// ```
-/// use alphashade_core::{Filtration, Triangulation};
+/// use alphashade_core::{internals::filtration::Filtration, Triangulation};
 /// use alphashade_gpu::{thresholds, ContextOptions, GpuContext, Resident};
 /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
 /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 2)).unwrap();

@@ -4,10 +4,10 @@
 
 use std::path::{Path, PathBuf};
 
-use alphashade::area_filter::AreaFilter;
 use alphashade::io::read::InputFormat;
 use alphashade::io::OutputFormat;
-use alphashade::{topology, Alpha, MeshOptions, Mode};
+use alphashade::AreaFilter;
+use alphashade::{Alpha, MeshOptions, Mode};
 use clap::{ArgGroup, Args};
 
 use crate::commands::{
@@ -201,12 +201,12 @@ fn read_radii(path: &Path) -> Result<Vec<Alpha>, Failure> {
 }
 
 fn auto_alpha(spec: &str, family: &Family<'_>) -> Result<Alpha, Failure> {
-    let (t, f) = (family.triangulation(), family.filtration());
+    let family = family.family();
     let found = match spec {
-        "one-region" => topology::optimal_alpha(t, f).one_region,
-        "all-points" => topology::optimal_alpha(t, f).all_points,
+        "one-region" => family.optimal_alpha().one_region,
+        "all-points" => family.optimal_alpha().all_points,
         _ => match spec.strip_prefix("components=").map(str::parse::<usize>) {
-            Some(Ok(k)) if k >= 1 => topology::optimal_alpha_for_components(t, f, k),
+            Some(Ok(k)) if k >= 1 => family.optimal_alpha_for_components(k),
             _ => {
                 return Err(Failure::User(format!(
                     "--auto {spec}: expected one-region, all-points or components=K (K ≥ 1)"

@@ -6,10 +6,10 @@ use std::path::{Path, PathBuf};
 use std::sync::{mpsc, Mutex};
 use std::time::{Duration, Instant};
 
-use alphashade::area_filter::AreaFilter;
 use alphashade::io::output::{stage_file, StagedFile};
 use alphashade::io::read::{read_points_file_with, ReadOptions};
 use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::AreaFilter;
 use alphashade::{Alpha, Batch as Prepared, MeshOptions};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;

@@ -7,7 +7,7 @@ use crate::error::Error;
 /// zero or `|c| ≥ 2⁻¹⁴²` (spade's documented range; squared values stay inside f64 too).
 ///
 /// ```
-/// use alphashade_core::triangulation::{check_coordinate, CoordinateError};
+/// use alphashade_core::internals::triangulation::{check_coordinate, CoordinateError};
 /// assert!(check_coordinate(0.0).is_ok() && check_coordinate(-1.5e60).is_ok());
 /// assert!(matches!(check_coordinate(f64::INFINITY), Err(CoordinateError::NonFinite(_))));
 /// assert!(matches!(check_coordinate(1e300), Err(CoordinateError::OutOfRange(_))));
@@ -27,7 +27,7 @@ pub fn check_coordinate(c: f64) -> std::result::Result<(), CoordinateError> {
 /// Why a coordinate was refused (see [`check_coordinate`]).
 ///
 /// ```
-/// use alphashade_core::triangulation::{check_coordinate, CoordinateError};
+/// use alphashade_core::internals::triangulation::{check_coordinate, CoordinateError};
 /// match check_coordinate(f64::NAN) {
 ///     Err(CoordinateError::NonFinite(v)) => assert!(v.is_nan()),
 ///     other => panic!("{other:?}"),
@@ -45,7 +45,7 @@ impl CoordinateError {
     /// The error, located at `line` of `source_name`.
     ///
     /// ```
-    /// use alphashade_core::triangulation::check_coordinate;
+    /// use alphashade_core::internals::triangulation::check_coordinate;
     /// let e = check_coordinate(f64::NAN).unwrap_err().at("points.txt", 3);
     /// assert_eq!(e.to_string(), "points.txt:3: coordinate NaN is not a finite number");
     /// ```

@@ -19,7 +19,7 @@ pub use input::{check_coordinate, CoordinateError};
 /// "No such element": a hull edge's missing triangle.
 ///
 /// ```
-/// use alphashade_core::{triangulation::NONE, Triangulation};
+/// use alphashade_core::{internals::triangulation::NONE, Triangulation};
 /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap();
 /// // One triangle: every edge is on the hull, with the outer face on one side.
 /// assert!(t.edge_triangles().iter().all(|&[a, b]| (a == NONE) != (b == NONE)));
@@ -121,7 +121,7 @@ impl Triangulation {
     /// Counter-clockwise vertex ids of each triangle.
     ///
     /// ```
-    /// use alphashade_core::{geometry::orientation, Triangulation};
+    /// use alphashade_core::{internals::geometry::orientation, Triangulation};
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 1)).unwrap();
     /// assert!(t.triangles().iter().all(|tri| {
     ///     let [a, b, c] = tri.map(|v| t.vertex(v));
@@ -161,7 +161,7 @@ impl Triangulation {
     /// The triangles beside each edge ([`NONE`] for the outer face).
     ///
     /// ```
-    /// use alphashade_core::{triangulation::NONE, Triangulation};
+    /// use alphashade_core::{internals::triangulation::NONE, Triangulation};
     /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
     /// let inner = t.edge_triangles().iter().filter(|s| !s.contains(&NONE)).count();
     /// assert_eq!(inner, 1); // the diagonal, between both triangles
@@ -191,7 +191,7 @@ impl Triangulation {
     /// the edges in windows without reading triangles at random.
     ///
     /// ```
-    /// use alphashade_core::{triangulation::NONE, Triangulation};
+    /// use alphashade_core::{internals::triangulation::NONE, Triangulation};
     /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
     /// let corners = t.edge_corners();
     /// let diagonal = t.edge_triangles().iter().position(|s| !s.contains(&NONE)).unwrap();
@@ -304,7 +304,7 @@ impl Triangulation {
     /// step across edges with it in one load).
     ///
     /// ```
-    /// use alphashade_core::{triangulation::NONE, Triangulation};
+    /// use alphashade_core::{internals::triangulation::NONE, Triangulation};
     /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
     /// let twins = t.half_edge_twins();
     /// assert_eq!(twins.len(), 6);
