@@ -81,12 +81,13 @@ fn assert_values_equal(name: &str, ctx: &GpuContext, cpu: &[f64], gpu: &[f64]) {
 
 #[test]
 fn every_shader_validates_with_the_capabilities_requested() {
-    for (name, source) in alphashade::gpu::SHADERS {
+    for kernel in alphashade::gpu::KERNELS {
+        let (name, source) = (kernel.file, kernel.source);
         for (precision, caps) in [
             (Precision::F64, naga::valid::Capabilities::FLOAT64),
             (Precision::F32, naga::valid::Capabilities::empty()),
         ] {
-            let text = alphashade::gpu::kernel::shader_source(source, precision);
+            let text = alphashade::gpu::wgsl::compose(source, precision, &[]);
             let module = naga::front::wgsl::parse_str(&text)
                 .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&text)));
             naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps)
@@ -532,5 +533,20 @@ fn arrays_larger_than_one_binding_are_walked_in_windows() {
         let want = compact_cpu(&classes, wanted);
         assert_eq!(scan.run(&small, &buffer, 10_000, wanted).unwrap(), want);
         assert_eq!(scan.marked(&small, &buffer, 10_000, wanted).unwrap(), want);
+    }
+}
+
+/// The kernel table names, for every kernel, a test of this file that exists.
+#[test]
+fn every_kernel_names_the_test_that_holds_it_to_its_cpu_mirror() {
+    let this = include_str!("gpu.rs");
+    for kernel in alphashade::gpu::KERNELS {
+        assert!(
+            this.contains(&format!("fn {}(", kernel.test)),
+            "{}: no test {}",
+            kernel.file,
+            kernel.test
+        );
+        assert!(!kernel.mirror.is_empty());
     }
 }

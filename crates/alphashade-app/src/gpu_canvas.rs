@@ -19,16 +19,31 @@ use wgpu::util::DeviceExt;
 
 use crate::view::View;
 
-/// The render shader (after the shared `canvas.wgsl`).
-pub const SOURCE: &str = concat!(
-    include_str!("../../../shaders/canvas.wgsl"),
-    include_str!("../../../shaders/draw.wgsl")
-);
-/// The coverage kernel (after the shared `canvas.wgsl`).
-pub const COVER_SOURCE: &str = concat!(
-    include_str!("../../../shaders/canvas.wgsl"),
-    include_str!("../../../shaders/cover.wgsl")
-);
+/// What the render shader and the coverage kernel share (`#import canvas`).
+pub const CANVAS: &str = include_str!("../shaders/canvas.wgsl");
+/// The render shader, before [`compose`].
+pub const DRAW_SOURCE: &str = include_str!("../shaders/draw.wgsl");
+/// The coverage kernel, before [`compose`].
+pub const COVER_SOURCE: &str = include_str!("../shaders/cover.wgsl");
+
+/// An app shader's WGSL with its imports (the canvas, the pipeline's class codes) in place.
+///
+/// ```
+/// use alphashade_app::gpu_canvas::{compose, COVER_SOURCE, DRAW_SOURCE};
+/// for source in [DRAW_SOURCE, COVER_SOURCE] {
+///     let text = compose(source);
+///     assert!(text.contains("const INTERIOR = 3u;") && text.contains("struct View"));
+///     assert!(text.lines().all(|l| !l.starts_with("#import")));
+/// }
+/// ```
+pub fn compose(source: &str) -> String {
+    // The drawing computes in f32 whatever the pipeline's tier.
+    alphashade::gpu::wgsl::compose(
+        source,
+        alphashade::gpu::Precision::F32,
+        &[("canvas", CANVAS)],
+    )
+}
 /// Threads per workgroup of the coverage kernel.
 const WORKGROUP: u32 = 256;
 
@@ -103,7 +118,7 @@ impl Renderer {
         use wgpu::ShaderStages as S;
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("draw"),
-            source: wgpu::ShaderSource::Wgsl(SOURCE.into()),
+            source: wgpu::ShaderSource::Wgsl(compose(DRAW_SOURCE).into()),
         });
         let read = Storage { read_only: true };
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
@@ -155,7 +170,7 @@ impl Renderer {
         };
         let cover_module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("cover"),
-            source: wgpu::ShaderSource::Wgsl(COVER_SOURCE.into()),
+            source: wgpu::ShaderSource::Wgsl(compose(COVER_SOURCE).into()),
         });
         let cover_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("cover"),
@@ -523,7 +538,7 @@ mod tests {
     /// The shaders' class codes are the core's `Class` values, and the bits above theirs.
     #[test]
     fn shared_constants_match_the_shaders() {
-        let canvas = include_str!("../../../shaders/canvas.wgsl");
+        let canvas = &compose(CANVAS);
         use alphashade::Class;
         for (name, value) in [
             ("SINGULAR", Class::Singular as u32),
@@ -546,7 +561,7 @@ mod tests {
         for (name, source, entries) in [
             (
                 "draw.wgsl",
-                SOURCE,
+                DRAW_SOURCE,
                 &[
                     "composite_vertex",
                     "composite_fragment",
@@ -560,6 +575,7 @@ mod tests {
                 &["cover_triangles", "cover_points", "cover_edges"][..],
             ),
         ] {
+            let source = &compose(source);
             let module = naga::front::wgsl::parse_str(source)
                 .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
             naga::valid::Validator::new(

@@ -1,7 +1,6 @@
-//! What every kernel module shares: WGSL sources for the precision tier, pipelines,
-//! buffers, 2-D dispatch sizes and read-backs.
+//! What every kernel module shares: compiled modules (their sources composed by
+//! [`crate::wgsl`]), pipelines, buffers, 2-D dispatch sizes and read-backs.
 
-use std::borrow::Cow;
 use std::sync::{Arc, Mutex};
 
 use crate::context::{GpuContext, Precision};
@@ -10,41 +9,13 @@ use crate::error::GpuError;
 /// Invocations per workgroup of every kernel (no subgroup size is assumed).
 pub(crate) const WORKGROUP: u32 = 256;
 
-/// The WGSL source for `precision`: kernels are written with `alias real = f64;`, which the
-/// f32 tier rewrites, together with the refinement thresholds: f32 flags every determinant
-/// below 1/16 of its terms (f64: 2⁻¹⁰) and every triangle flat enough for the rounding of
-/// its f32 coordinates to matter (see `thresholds.wgsl` and [`Precision::F32`]).
-///
-/// ```
-/// use alphashade_gpu::{kernel::shader_source, thresholds, Precision};
-/// use std::borrow::Cow;
-/// assert!(matches!(shader_source(thresholds::SOURCE, Precision::F64), Cow::Borrowed(s) if s == thresholds::SOURCE));
-/// let f32 = shader_source(thresholds::SOURCE, Precision::F32);
-/// assert!(f32.contains("alias real = f32;") && f32.contains("const ILL_CONDITIONED_RATIO = 0.0625;"));
-/// ```
-pub fn shader_source(source: &'static str, precision: Precision) -> Cow<'static, str> {
-    match precision {
-        Precision::F64 => Cow::Borrowed(source),
-        Precision::F32 => Cow::Owned(
-            source
-                .replace("alias real = f64;", "alias real = f32;")
-                .replace(
-                    "const ILL_CONDITIONED_RATIO = 0.0009765625;",
-                    "const ILL_CONDITIONED_RATIO = 0.0625;",
-                )
-                .replace(
-                    "const INPUT_ROUNDING = 0.0;",
-                    "const INPUT_ROUNDING = 0.001;",
-                ),
-        ),
-    }
-}
-
+/// The compiled kernel of `source` for the context's precision (see [`crate::wgsl::compose`]).
 pub(crate) fn module(ctx: &GpuContext, label: &str, source: &'static str) -> wgpu::ShaderModule {
+    let text = crate::wgsl::compose(source, ctx.precision(), &[]);
     ctx.device
         .create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(label),
-            source: wgpu::ShaderSource::Wgsl(shader_source(source, ctx.precision())),
+            source: wgpu::ShaderSource::Wgsl(text.into()),
         })
 }
 

@@ -34,29 +34,64 @@ pub mod kernel;
 pub mod radix_sort;
 mod resident;
 pub mod thresholds;
+pub mod wgsl;
 
 pub use alpha_shape::GpuAlphaShape;
 pub use context::{ContextOptions, GpuContext, Precision};
 pub use error::GpuError;
 pub use resident::Resident;
 
-/// Every kernel's WGSL source by file name, for validation and for hosts.
+/// A compute kernel: its WGSL file, its source (before [`wgsl::compose`]), the CPU function
+/// it mirrors and the test (in the workspace's `tests/gpu.rs`) that holds them equal.
+#[derive(Debug, Clone, Copy)]
+pub struct Kernel {
+    /// The file, in this crate's `shaders/`.
+    pub file: &'static str,
+    /// Its text, with its `#import` lines.
+    pub source: &'static str,
+    /// The CPU mirror.
+    pub mirror: &'static str,
+    /// The test comparing the two.
+    pub test: &'static str,
+}
+
+/// Every kernel of the pipeline with its CPU mirror and the test that holds them equal.
 ///
 /// ```
-/// use alphashade_gpu::{kernel::shader_source, Precision, SHADERS};
+/// use alphashade_gpu::{wgsl::compose, Precision, KERNELS};
 /// use naga::valid::{Capabilities, ValidationFlags, Validator};
-/// for (name, source) in SHADERS {
-///     assert!(name.ends_with(".wgsl") && source.contains("@compute"));
+/// for kernel in KERNELS {
+///     assert!(kernel.file.ends_with(".wgsl") && kernel.source.contains("@compute"));
 ///     // Both tiers parse and validate, the f64 one with only the FLOAT64 capability.
 ///     for (precision, caps) in [(Precision::F64, Capabilities::FLOAT64), (Precision::F32, Capabilities::empty())] {
-///         let module = naga::front::wgsl::parse_str(&shader_source(source, precision)).unwrap();
+///         let module = naga::front::wgsl::parse_str(&compose(kernel.source, precision, &[])).unwrap();
 ///         assert!(Validator::new(ValidationFlags::all(), caps).validate(&module).is_ok());
 ///     }
 /// }
 /// ```
-pub const SHADERS: [(&str, &str); 4] = [
-    ("thresholds.wgsl", thresholds::SOURCE),
-    ("radix_sort.wgsl", radix_sort::SOURCE),
-    ("classify.wgsl", classify::SOURCE),
-    ("compact.wgsl", compact::SOURCE),
+pub const KERNELS: [Kernel; 4] = [
+    Kernel {
+        file: "thresholds.wgsl",
+        source: thresholds::SOURCE,
+        mirror: "alphashade_core::internals::filtration::{triangle_values, edge_values}",
+        test: "thresholds_equal_the_cpu_filtration",
+    },
+    Kernel {
+        file: "radix_sort.wgsl",
+        source: radix_sort::SOURCE,
+        mirror: "alphashade_gpu::radix_sort::sort_cpu (the filtration's order: Filtration::order)",
+        test: "radix_sort_is_a_stable_sort_on_odd_sizes",
+    },
+    Kernel {
+        file: "classify.wgsl",
+        source: classify::SOURCE,
+        mirror: "alphashade_core::Classification::new",
+        test: "classify_and_compact_equal_the_cpu",
+    },
+    Kernel {
+        file: "compact.wgsl",
+        source: compact::SOURCE,
+        mirror: "alphashade_gpu::compact::compact_cpu",
+        test: "classify_and_compact_equal_the_cpu",
+    },
 ];

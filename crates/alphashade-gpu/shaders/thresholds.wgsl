@@ -3,23 +3,17 @@
 // arithmetic line for line the same (same operations, same order) so that an adapter without
 // contraction (lavapipe) gives bit-identical values.
 //
-// `real` is f64 where the adapter has SHADER_F64, else f32 on re-centred, rescaled
-// coordinates (the host rewrites the alias). A value whose determinant or Gabriel dot product
-// is ill-conditioned is flagged; the CPU recomputes exactly those.
+// `real` and the refinement thresholds come from the precision tier's prelude
+// (`shared/real_f64.wgsl`, `shared/real_f32.wgsl`). A value whose determinant or Gabriel dot
+// product is ill-conditioned is flagged; the CPU recomputes exactly those.
 //
 // Arrays larger than one storage binding are walked in windows: each dispatch binds one
 // window of every per-element array (indices here are within the window), while the points
 // and, for the edges, the triangle values are read at random: bound whole, in up to two
 // bindings each.
-alias real = f64;
+#import precision
+#import classes
 
-const ILL_CONDITIONED_RATIO = 0.0009765625; // 2^-10, as geometry::ILL_CONDITIONED_RATIO
-// f64 sees the input doubles exactly; the f32 tier's coordinates are rounded (by up to 2^-24
-// on [-1, 1]²), which moves a flat triangle's determinant by ~2^-23 · Σ|components|: the host
-// sets this to 1e-3 there, flagging every triangle whose value that rounding could move by
-// more than ~1e-4.
-const INPUT_ROUNDING = 0.0;
-const NONE = 0xffffffffu;
 const WORKGROUP = 256u;
 
 struct Params {

@@ -4,14 +4,10 @@
 // Arrays larger than one storage binding are walked in windows (indices here are within the
 // window); only the triangle values, which the edges read at random, are bound whole for
 // them, in up to two bindings.
-alias real = f64;
+#import precision
+#import classes
 
-const NONE = 0xffffffffu;
 const WORKGROUP = 256u;
-const EXTERIOR = 0u;
-const SINGULAR = 1u;
-const REGULAR = 2u;
-const INTERIOR = 3u;
 
 struct Params {
     squared_radius: real,

@@ -10,7 +10,10 @@
 //   pack_matches   → ids[first / 32 + w] = bit k set where element 32·w + k matches: the
 //                    same answer as a bitmask (one bit an element), no scan and no barrier
 //                    (which software rasterizers pay most for); the host expands it.
+#import scan
+
 const WORKGROUP = 256u;
+const SCAN_WIDTH = WORKGROUP;
 // 16 elements a thread: few workgroups, so few barriers (they are what software
 // rasterizers pay most for).
 const PER_THREAD = 16u;
@@ -48,16 +51,7 @@ fn matches(i: u32) -> u32 {
 
 // Exclusive scan of `partial` (Hillis–Steele, 8 steps); returns the workgroup total.
 fn scan_partial(lid: u32) -> u32 {
-    for (var offset = 1u; offset < WORKGROUP; offset = offset * 2u) {
-        workgroupBarrier();
-        var add = 0u;
-        if (lid >= offset) {
-            add = partial[lid - offset];
-        }
-        workgroupBarrier();
-        partial[lid] = partial[lid] + add;
-    }
-    workgroupBarrier();
+    scan_inclusive(lid);
     let inclusive = partial[lid];
     let total = partial[WORKGROUP - 1u];
     workgroupBarrier();

@@ -9,6 +9,7 @@
 // every edge of the triangulation (hidden ones collapsed), which on lavapipe was more than
 // the rest of the frame's shape. draw.wgsl's `composite` paints the marked pixels.
 // The view, the class codes and the coverage bits are canvas.wgsl's (put in front).
+#import canvas
 
 const WORKGROUP = 256u;
 // Pixel coordinates up to which f32 still tells pixels apart.

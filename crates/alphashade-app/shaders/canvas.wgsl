@@ -1,12 +1,8 @@
-// canvas: what the app's two drawing shaders share, put in front of draw.wgsl and
-// cover.wgsl when they are loaded (alphashade-app `gpu_canvas`), so the view, the class
-// codes and the coverage bits cannot drift apart. `ViewUniform` in gpu_canvas.rs mirrors
-// `View`.
-
-// Class codes as in classify.wgsl: 0 EXTERIOR, 1 SINGULAR, 2 REGULAR, 3 INTERIOR.
-const SINGULAR = 1u;
-const REGULAR = 2u;
-const INTERIOR = 3u;
+// canvas: what the app's two drawing shaders share (`#import canvas` in draw.wgsl and
+// cover.wgsl, composed by alphashade-gpu's `wgsl::compose`), so the view, the class codes
+// (the pipeline's own, imported) and the coverage bits cannot drift apart. `ViewUniform` in
+// gpu_canvas.rs mirrors `View`.
+#import classes
 
 // Bits of a coverage pixel (cover.wgsl marks them, draw.wgsl's `composite` paints them).
 const FILL_BIT = 1u;

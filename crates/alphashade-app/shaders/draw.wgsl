@@ -4,6 +4,7 @@
 // (grey, under the fill, off by default) is lines, by vertex pulling: no vertex buffers,
 // each vertex reads its edge and its end's position.
 // The view, the class codes and the coverage bits are canvas.wgsl's (put in front).
+#import canvas
 
 @group(0) @binding(0) var<uniform> view: View;
 @group(0) @binding(1) var<storage, read> positions: array<vec2<f32>>;

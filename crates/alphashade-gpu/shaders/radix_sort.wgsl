@@ -15,9 +15,11 @@
 // `make_keys` run once a window (indices within it, `first_tile` placing its counts), and
 // `scatter` once a (source, destination) pair of windows, writing only the elements whose
 // position falls in the destination (one window: one dispatch, as without windows).
-alias real = f64;
+#import precision
+#import scan
 
 const THREADS = 128u;
+const SCAN_WIDTH = THREADS;
 const PER_THREAD = 8u;
 const TILE = 1024u; // THREADS * PER_THREAD
 const DIGITS = 16u;
@@ -135,16 +137,7 @@ fn scatter(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_inde
         sum += ranks[lid * DIGITS + j];
     }
     partial[lid] = sum;
-    for (var offset = 1u; offset < THREADS; offset = offset * 2u) {
-        workgroupBarrier();
-        var add = 0u;
-        if (lid >= offset) {
-            add = partial[lid - offset];
-        }
-        workgroupBarrier();
-        partial[lid] = partial[lid] + add;
-    }
-    workgroupBarrier();
+    scan_inclusive(lid);
     let before = partial[lid] - sum;
     for (var j = 0u; j < DIGITS; j++) {
         ranks[lid * DIGITS + j] = before + own[j];
