@@ -26,12 +26,7 @@ fn inputs() -> Vec<(String, Vec<[f64; 2]>)> {
             )
         })
         .collect();
-    out.push((
-        "grid".into(),
-        (0..900)
-            .map(|i| [(i % 30) as f64, (i / 30) as f64])
-            .collect(),
-    ));
+    out.push(("grid".into(), alphashade::generate::grid(30)));
     out.push((
         "collinear".into(),
         (0..50).map(|i| [i as f64, 2.0 * i as f64 + 1.0]).collect(),

@@ -236,9 +236,7 @@ fn degenerate_inputs_give_empty_or_whole_meshes() {
         .mesh(Alpha::radius(1.0).unwrap(), &options(true, true, true))
         .unwrap();
     assert!(mesh.vertices.is_empty());
-    let grid: Vec<[f64; 2]> = (0..100)
-        .map(|i| [(i % 10) as f64, (i / 10) as f64])
-        .collect();
+    let grid = alphashade::generate::grid(10);
     let family = AlphaShape::new(&grid).unwrap();
     let mesh = family
         .mesh(Alpha::radius(0.75).unwrap(), &options(true, true, true))

@@ -12,9 +12,7 @@ fn r(radius: f64) -> Alpha {
 #[test]
 fn integer_grid_has_two_critical_radii() {
     let side = 150;
-    let grid: Vec<[f64; 2]> = (0..side * side)
-        .map(|i| [(i % side) as f64, (i / side) as f64])
-        .collect();
+    let grid = alphashade::generate::grid(side);
     let family = AlphaShape::new(&grid).unwrap();
     let squares = (side - 1) * (side - 1);
     // Edges at half the spacing, every square's two triangles at √2/2.
@@ -40,10 +38,8 @@ fn integer_grid_has_two_critical_radii() {
 #[test]
 fn points_on_one_circle() {
     let n = 20_000;
+    let circle = alphashade::generate::circle(n);
     let step = std::f64::consts::TAU / n as f64;
-    let circle: Vec<[f64; 2]> = (0..n)
-        .map(|i| [(i as f64 * step).cos(), (i as f64 * step).sin()])
-        .collect();
     let family = AlphaShape::new(&circle).unwrap();
     let t = family.triangulation();
     assert_eq!(
@@ -71,7 +67,7 @@ fn points_on_one_circle() {
 #[test]
 fn collinear_points_have_edges_and_no_triangles() {
     let n = 200_000;
-    let line: Vec<[f64; 2]> = (0..n).map(|i| [3.0 * i as f64, -2.0 * i as f64]).collect();
+    let line = alphashade::generate::collinear(n);
     let family = AlphaShape::new(&line).unwrap();
     assert_eq!(family.triangulation().dimension(), 1);
     let shape = family.at(r(10.0), Mode::General);
@@ -83,8 +79,7 @@ fn collinear_points_have_edges_and_no_triangles() {
 
 #[test]
 fn copies_of_three_points_are_three_points() {
-    let three = [[0.0, 0.0], [1.0, 0.0], [0.3, 0.8]];
-    let copies: Vec<[f64; 2]> = (0..300_000).map(|i| three[i % 3]).collect();
+    let copies = alphashade::generate::copies(300_000);
     let family = AlphaShape::new(&copies).unwrap();
     let t = family.triangulation();
     assert_eq!((t.input_points(), t.unique_points()), (300_000, 3));

@@ -25,9 +25,7 @@ fn point_sets() -> Vec<(&'static str, Vec<[f64; 2]>)> {
             ]
         })
         .collect();
-    let exact_grid: Vec<[f64; 2]> = (0..225)
-        .map(|i| [(i % 15) as f64, (i / 15) as f64])
-        .collect();
+    let exact_grid = alphashade::generate::grid(15);
     vec![
         ("uniform", alphashade::generate::uniform(1000, 1)),
         ("clusters", alphashade::generate::clusters(800, 5, 0.1, 2)),

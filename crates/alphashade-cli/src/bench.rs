@@ -64,37 +64,20 @@ pub enum Case {
 }
 
 impl Case {
-    /// The points and their typical spacing.
+    /// The points (`alphashade::generate`'s) and their typical spacing.
     fn points(self, n: usize, seed: u64) -> (Vec<[f64; 2]>, f64) {
+        use alphashade::generate;
+        let uniform_spacing = 1.0 / (n as f64).sqrt();
         match self {
-            Case::Uniform => (
-                alphashade::generate::uniform(n, seed),
-                1.0 / (n as f64).sqrt(),
+            Case::Uniform => (generate::uniform(n, seed), uniform_spacing),
+            Case::Grid => (
+                generate::grid(((n as f64).sqrt().round() as usize).max(1)),
+                1.0,
             ),
-            Case::Grid => {
-                let side = ((n as f64).sqrt().round() as usize).max(1);
-                let grid = (0..side * side)
-                    .map(|i| [(i % side) as f64, (i / side) as f64])
-                    .collect();
-                (grid, 1.0)
-            }
-            Case::Circle => {
-                let step = std::f64::consts::TAU / n as f64;
-                let circle = (0..n)
-                    .map(|i| [(i as f64 * step).cos(), (i as f64 * step).sin()])
-                    .collect();
-                (circle, step)
-            }
-            Case::Collinear => ((0..n).map(|i| [i as f64, 2.0 * i as f64]).collect(), 2.3),
-            Case::Copies => {
-                let three = [[0.0, 0.0], [1.0, 0.0], [0.3, 0.8]];
-                ((0..n).map(|i| three[i % 3]).collect(), 1.0)
-            }
-            Case::Outlier => {
-                let mut points = alphashade::generate::uniform(n.saturating_sub(1).max(1), seed);
-                points.push([1e6, 1e6]);
-                (points, 1.0 / (n as f64).sqrt())
-            }
+            Case::Circle => (generate::circle(n), std::f64::consts::TAU / n as f64),
+            Case::Collinear => (generate::collinear(n), 2.3),
+            Case::Copies => (generate::copies(n), 1.0),
+            Case::Outlier => (generate::outlier(n, seed), uniform_spacing),
         }
     }
 }

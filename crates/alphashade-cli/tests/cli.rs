@@ -41,15 +41,30 @@ fn json_of(o: &Output) -> Value {
 
 #[test]
 fn the_four_alpha_conventions_agree() {
+    // The same shape, field for field — lists, polygons, measures, Betti numbers — whatever
+    // the convention α is given in (a golden radius, between critical values).
     let f = data("cgal_fin");
-    let a = json_of(&run(&["shape", &f, "--alpha", "30"]));
+    let shape = |flag: &str, v: &str| {
+        let mut doc = json_of(&run(&["shape", &f, flag, v, "--mode", "general"]));
+        let alpha = doc.as_object_mut().unwrap().remove("alpha").unwrap();
+        (doc, alpha)
+    };
+    let (a, alpha) = shape("--alpha", "30");
+    assert!(a["triangles"].as_array().unwrap().len() > 100 && a["singular_edges"].is_array());
     for (flag, v) in [
         ("--alpha-squared", "900"),
         ("--alpha-inverse", "0.0333333333333333333"),
         ("--alpha-inverse-squared", "0.00111111111111111111"),
     ] {
-        let b = json_of(&run(&["shape", &f, flag, v]));
-        assert_eq!(a["triangles"], b["triangles"], "{flag}");
+        let (b, b_alpha) = shape(flag, v);
+        assert_eq!(a, b, "{flag}");
+        let close = |k: &str| {
+            (alpha[k].as_f64().unwrap() / b_alpha[k].as_f64().unwrap() - 1.0).abs() < 1e-15
+        };
+        assert!(
+            close("radius") && close("squared"),
+            "{flag}: {b_alpha} vs {alpha}"
+        );
     }
 }
 

@@ -127,3 +127,64 @@ fn inside(ring: &[[f64; 2]], p: [f64; 2]) -> bool {
     }
     inside
 }
+
+/// A `side` × `side` integer grid (`(i % side, i / side)`): every square's four corners
+/// cocircular, the triangulation CGAL's choice among many.
+///
+/// ```
+/// let g = alphashade_core::generate::grid(3);
+/// assert_eq!(g.len(), 9);
+/// assert_eq!((g[0], g[4], g[8]), ([0.0, 0.0], [1.0, 1.0], [2.0, 2.0]));
+/// ```
+pub fn grid(side: usize) -> Vec<[f64; 2]> {
+    (0..side * side)
+        .map(|i| [(i % side) as f64, (i / side) as f64])
+        .collect()
+}
+
+/// `n` points evenly spaced on the unit circle: all (nearly) cocircular, so every triangle's
+/// circumcircle is about the circle itself.
+///
+/// ```
+/// let c = alphashade_core::generate::circle(8);
+/// assert!(c.iter().all(|p| (p[0].hypot(p[1]) - 1.0).abs() < 1e-15));
+/// ```
+pub fn circle(n: usize) -> Vec<[f64; 2]> {
+    let step = std::f64::consts::TAU / n as f64;
+    (0..n)
+        .map(|i| [(i as f64 * step).cos(), (i as f64 * step).sin()])
+        .collect()
+}
+
+/// `n` points on one line, `(i, 2i)`: no triangle at all.
+///
+/// ```
+/// assert_eq!(alphashade_core::generate::collinear(3), vec![[0.0, 0.0], [1.0, 2.0], [2.0, 4.0]]);
+/// ```
+pub fn collinear(n: usize) -> Vec<[f64; 2]> {
+    (0..n).map(|i| [i as f64, 2.0 * i as f64]).collect()
+}
+
+/// `n` points, copies of three: `(0, 0)`, `(1, 0)` and `(0.3, 0.8)` in turn.
+///
+/// ```
+/// let p = alphashade_core::generate::copies(7);
+/// assert_eq!((p[0], p[3], p[6]), (p[6], p[0], [0.0, 0.0]));
+/// ```
+pub fn copies(n: usize) -> Vec<[f64; 2]> {
+    let three = [[0.0, 0.0], [1.0, 0.0], [0.3, 0.8]];
+    (0..n).map(|i| three[i % 3]).collect()
+}
+
+/// `n` points: `n − 1` uniform in the unit square ([`uniform`], `seed`) and one outlier a
+/// million units away.
+///
+/// ```
+/// let p = alphashade_core::generate::outlier(100, 1);
+/// assert_eq!((p.len(), p[99]), (100, [1e6, 1e6]));
+/// ```
+pub fn outlier(n: usize, seed: u64) -> Vec<[f64; 2]> {
+    let mut points = uniform(n.saturating_sub(1).max(1), seed);
+    points.push([1e6, 1e6]);
+    points
+}

@@ -26,7 +26,7 @@ use crate::thresholds;
 /// ```
 /// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
 /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let Some(ctx) = GpuContext::for_examples() else { return };
 /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
 /// let family = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
 /// let alpha = Alpha::radius(0.06).unwrap();
@@ -56,7 +56,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(2000, 1)).unwrap();
     /// let cpu = Filtration::new(&t);
     /// let gpu = GpuAlphaShape::new(&ctx, t).unwrap();
@@ -107,7 +107,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&alphashade_core::generate::uniform(2000, 2)).unwrap()).unwrap();
     /// assert!(!gpu.filtration().is_sorted());
     /// gpu.sort_on_gpu().unwrap();
@@ -138,7 +138,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::Triangulation;
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 3)).unwrap();
     /// let gpu = GpuAlphaShape::new(&ctx, t.clone()).unwrap();
     /// assert_eq!(gpu.triangulation().triangles(), t.triangles());
@@ -154,7 +154,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{Alpha, Mode, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&alphashade_core::generate::uniform(800, 5)).unwrap()).unwrap();
     /// let alpha = Alpha::radius(0.05).unwrap();
     /// assert_eq!(gpu.family().at(alpha, Mode::General), gpu.at(alpha, Mode::General).unwrap());
@@ -168,7 +168,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{internals::topology::optimal_alpha, AlphaShape, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
     /// // The core's topology runs on the GPU's values.
@@ -185,7 +185,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::Triangulation;
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&alphashade_core::generate::uniform(1000, 4)).unwrap()).unwrap();
     /// let (r, t) = (gpu.resident(), gpu.triangulation());
     /// assert_eq!(r.triangles.size(), 3 * 4 * t.triangles().len() as u64); // 3 u32 each
@@ -201,7 +201,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// // Nearly collinear: the determinant cancels, and the CPU recomputes it exactly.
     /// let sliver = Triangulation::new(&[[0.0, 0.0], [1.0, 1.0], [0.5, 0.5 + 1e-9]]).unwrap();
     /// let gpu = GpuAlphaShape::new(&ctx, sliver.clone()).unwrap();
@@ -217,7 +217,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::Triangulation;
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]).unwrap()).unwrap();
     /// assert_eq!(gpu.context().adapter_name(), ctx.adapter_name());
     /// assert_eq!(gpu.context().precision(), ctx.precision());
@@ -249,7 +249,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
     /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
     /// let alpha = Alpha::radius(0.06).unwrap();
@@ -274,7 +274,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
     /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
     /// let alpha = Alpha::radius(0.06).unwrap();
@@ -307,7 +307,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{Alpha, Mode, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&alphashade_core::generate::uniform(5000, 1)).unwrap()).unwrap();
     /// gpu.wait().unwrap(); // nothing in flight: returns at once
     /// let start = std::time::Instant::now();
@@ -324,7 +324,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
     /// let cpu = AlphaShape::new(&points).unwrap();
@@ -359,7 +359,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
     /// let alpha = Alpha::radius(0.06).unwrap();
@@ -377,7 +377,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{AreaFilter, Alpha, AlphaShape, MeshOptions, Mode, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let points = alphashade_core::generate::clusters(2000, 3, 0.1, 1);
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
     /// let (alpha, big) = (Alpha::radius(0.03).unwrap(), AreaFilter { drop_regions_below: 0.1, ..Default::default() });
@@ -403,7 +403,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, MeshOptions, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// // A unit square with its centre: four triangles of circumradius 0.5.
     /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
@@ -426,7 +426,7 @@ impl GpuAlphaShape {
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
     /// let alpha = Alpha::radius(0.06).unwrap();

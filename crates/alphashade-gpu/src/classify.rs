@@ -22,7 +22,7 @@ pub const SOURCE: &str = include_str!("../shaders/classify.wgsl");
 /// ```
 /// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
 /// use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
-/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let Some(ctx) = GpuContext::for_examples() else { return };
 /// // A unit square with its centre (four triangles of r² = 0.25) and a far point (r² ≈ 1.13).
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
 /// let t = Triangulation::new(&points).unwrap();
@@ -50,7 +50,7 @@ impl Classify {
     /// ```
     /// # use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
     /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
-    /// # let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// # let Some(ctx) = GpuContext::for_examples() else { return };
     /// # // A unit square with its centre (four triangles of r² = 0.25) and a far point (r² ≈ 1.13).
     /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
     /// # let t = Triangulation::new(&points).unwrap();
@@ -80,7 +80,7 @@ impl Classify {
     /// ```
     /// # use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
     /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
-    /// # let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// # let Some(ctx) = GpuContext::for_examples() else { return };
     /// # // A unit square with its centre (four triangles of r² = 0.25) and a far point (r² ≈ 1.13).
     /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
     /// # let t = Triangulation::new(&points).unwrap();
@@ -117,7 +117,7 @@ impl Classify {
     /// ```
     /// # use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
     /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
-    /// # let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// # let Some(ctx) = GpuContext::for_examples() else { return };
     /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
     /// # let t = Triangulation::new(&points).unwrap();
     /// # let r = Resident::upload(&ctx, &t).unwrap();

@@ -41,7 +41,7 @@ pub fn compact_cpu(classes: &[u32], wanted: u32) -> Vec<u32> {
 /// #     buffer
 /// # }
 /// use alphashade_gpu::{compact::{compact_cpu, Compact}, ContextOptions, GpuContext};
-/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let Some(ctx) = GpuContext::for_examples() else { return };
 /// // Several blocks of 4096, so the block sums are scanned too.
 /// let classes: Vec<u32> = (0..10_000u32).map(|i| i.wrapping_mul(2_654_435_761) >> 30).collect();
 /// let buffer = upload(&ctx, &classes); // a storage buffer of u32 (hidden helper)
@@ -79,7 +79,7 @@ impl Compact {
     /// #     buffer
     /// # }
     /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let compact = Compact::new(&ctx); // its scratch buffers grow on demand, then are reused
     /// let buffer = upload(&ctx, &[1, 2, 1]);
     /// assert_eq!(compact.run(&ctx, &buffer, 3, 1).unwrap(), vec![0, 2]);
@@ -120,7 +120,7 @@ impl Compact {
     /// #     view.chunks_exact(4).map(|w| u32::from_le_bytes([w[0], w[1], w[2], w[3]])).collect()
     /// # }
     /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let buffer = upload(&ctx, &[3, 1, 4, 1, 5, 0]); // 5 words and room for the total
     /// Compact::new(&ctx).scan_in_place(&ctx, &buffer, 5).unwrap();
     /// assert_eq!(read(&ctx, &buffer, 6), vec![0, 3, 4, 8, 9, 14]); // (hidden read-back helper)
@@ -154,7 +154,7 @@ impl Compact {
     /// #     buffer
     /// # }
     /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let buffer = upload(&ctx, &[2, 2, 0, 2, 3]); // hidden helper: a storage buffer of u32
     /// let compact = Compact::new(&ctx);
     /// assert_eq!(compact.run(&ctx, &buffer, 5, 2).unwrap(), vec![0, 1, 3]);
@@ -227,7 +227,7 @@ impl Compact {
     /// #     buffer
     /// # }
     /// use alphashade_gpu::{compact::{compact_cpu, Compact}, ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let classes: Vec<u32> = (0..10_001u32).map(|i| i.wrapping_mul(2_654_435_761) >> 30).collect();
     /// let buffer = upload(&ctx, &classes); // a storage buffer of u32 (hidden helper)
     /// let compact = Compact::new(&ctx);

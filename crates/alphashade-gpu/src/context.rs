@@ -13,7 +13,7 @@ use crate::error::GpuError;
 /// ```
 /// use alphashade_core::{Alpha, Mode, Triangulation};
 /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext, Precision};
-/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let Some(ctx) = GpuContext::for_examples() else { return };
 /// let f32_ctx = GpuContext::new(&ContextOptions { force_f32: true, ..Default::default() }).unwrap();
 /// assert_eq!(f32_ctx.precision(), Precision::F32);
 /// // A unit square with its centre (four triangles of r² = 0.25) and a far point (r² ≈ 1.13).
@@ -43,7 +43,7 @@ const MIN_BINDING_BYTES: u64 = 8192;
 /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
 /// let nothing = ContextOptions { adapter_name: Some("no such adapter".into()), ..Default::default() };
 /// assert!(matches!(GpuContext::new(&nothing), Err(GpuError::NoAdapter(_))));
-/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let Some(ctx) = GpuContext::for_examples() else { return };
 /// // A 2-D dispatch (at most 2 workgroups a row) gives the same classes as a wide one.
 /// let narrow = GpuContext::new(&ContextOptions { max_workgroups_per_dimension: Some(2), ..Default::default() }).unwrap();
 /// let t = Triangulation::new(&alphashade_core::generate::uniform(5000, 1)).unwrap();
@@ -73,7 +73,7 @@ pub struct ContextOptions {
 /// ```
 /// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
 /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let Some(ctx) = GpuContext::for_examples() else { return };
 /// let points = alphashade_core::generate::uniform(1000, 1);
 /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
 /// let cpu = AlphaShape::new(&points).unwrap();
@@ -102,11 +102,35 @@ impl GpuContext {
     ///
     /// ```
     /// use alphashade_gpu::{ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let backend = ctx.adapter_name().rsplit(" / ").next().unwrap().to_string();
     /// assert!(["Vulkan", "Metal", "Dx12"].contains(&backend.as_str()));
     /// ```
     pub fn new(options: &ContextOptions) -> Result<Self, GpuError> {
+        Self::open(options)
+    }
+
+    /// The default adapter's context for an example or a test, or `None` when there is no
+    /// adapter — then the example has nothing to show. Where `ALPHASHADE_REQUIRE_GPU=1` is
+    /// set (the project's CI), a missing adapter panics instead: no example passes by
+    /// skipping there.
+    ///
+    /// ```
+    /// use alphashade_gpu::GpuContext;
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
+    /// assert!(!ctx.adapter_name().is_empty());
+    /// ```
+    pub fn for_examples() -> Option<GpuContext> {
+        match Self::open(&ContextOptions::default()) {
+            Ok(ctx) => Some(ctx),
+            Err(e) if std::env::var("ALPHASHADE_REQUIRE_GPU").is_ok_and(|v| v == "1") => {
+                panic!("ALPHASHADE_REQUIRE_GPU=1 but {e}")
+            }
+            Err(_) => None,
+        }
+    }
+
+    fn open(options: &ContextOptions) -> Result<Self, GpuError> {
         let wanted = options
             .adapter_name
             .clone()
@@ -230,7 +254,7 @@ impl GpuContext {
     ///
     /// ```
     /// use alphashade_gpu::{ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let name = ctx.adapter_name(); // e.g. "llvmpipe (LLVM 15.0.6, 256 bits) / Vulkan"
     /// let adapter = name.rsplit_once(" / ").unwrap().0;
     /// // The name selects the same adapter again.
@@ -245,7 +269,7 @@ impl GpuContext {
     ///
     /// ```
     /// use alphashade_gpu::{ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// if ctx.adapter_name().starts_with("llvmpipe") {
     ///     assert!(ctx.is_software()); // lavapipe
     /// }
@@ -258,7 +282,7 @@ impl GpuContext {
     ///
     /// ```
     /// use alphashade_gpu::{ContextOptions, GpuContext, Precision};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// // F64 exactly where the device was opened with SHADER_F64.
     /// let f64_device = ctx.device().features().contains(wgpu::Features::SHADER_F64);
     /// assert_eq!(ctx.precision() == Precision::F64, f64_device);
@@ -272,7 +296,7 @@ impl GpuContext {
     ///
     /// ```
     /// use alphashade_gpu::{ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let limit = ctx.device().limits().max_storage_buffer_binding_size;
     /// // (lower when ALPHASHADE_MAX_BINDING_BYTES is set)
     /// assert!(ctx.max_binding_bytes() <= limit.min(ctx.device().limits().max_buffer_size));
@@ -287,7 +311,7 @@ impl GpuContext {
     ///
     /// ```
     /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
     /// let classes = ctx.device().create_buffer(&wgpu::BufferDescriptor { label: None, size: 16, usage, mapped_at_creation: false });
     /// // Zero-initialised: all four entries are class 0.
@@ -301,7 +325,7 @@ impl GpuContext {
     ///
     /// ```
     /// use alphashade_gpu::{compact::Compact, ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let usage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
     /// let classes = ctx.device().create_buffer(&wgpu::BufferDescriptor { label: None, size: 16, usage, mapped_at_creation: false });
     /// let words: Vec<u8> = [3u32, 0, 3, 2].iter().flat_map(|w| w.to_le_bytes()).collect();
@@ -318,7 +342,7 @@ impl GpuContext {
     /// ```
     /// use alphashade_core::Triangulation;
     /// use alphashade_gpu::{ContextOptions, GpuContext, Resident};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
     /// let _buffers = Resident::upload(&ctx, &t).unwrap();
     /// ctx.wait().unwrap(); // the uploads have landed
@@ -352,7 +376,7 @@ impl GpuContext {
     ///
     /// ```
     /// use alphashade_gpu::{ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let made = ctx.scoped(|| {
     ///     Ok(ctx.device().create_buffer(&wgpu::BufferDescriptor {
     ///         label: None,

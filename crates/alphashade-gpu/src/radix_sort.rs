@@ -75,7 +75,7 @@ pub fn sort_cpu(pairs: &mut [(u32, u32)]) {
 ///
 /// ```
 /// use alphashade_gpu::{compact::Compact, radix_sort::{sort_cpu, RadixSort}, ContextOptions, GpuContext};
-/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let Some(ctx) = GpuContext::for_examples() else { return };
 /// // Keys over all 32 bits, with repeats.
 /// let pairs: Vec<(u32, u32)> = (0..5000u32).map(|i| ((i % 1000).wrapping_mul(2_654_435_761), i)).collect();
 /// let sorted = RadixSort::new(&ctx).sort_pairs(&ctx, &Compact::new(&ctx), &pairs).unwrap();
@@ -98,7 +98,7 @@ impl RadixSort {
     ///
     /// ```
     /// use alphashade_gpu::{compact::Compact, radix_sort::RadixSort, ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let (sort, scan) = (RadixSort::new(&ctx), Compact::new(&ctx)); // compiled once, reused
     /// assert_eq!(sort.sort_pairs(&ctx, &scan, &[(2, 0), (1, 1)]).unwrap(), vec![(1, 1), (2, 0)]);
     /// assert_eq!(sort.sort_pairs(&ctx, &scan, &[]).unwrap(), vec![]);
@@ -118,7 +118,7 @@ impl RadixSort {
     ///
     /// ```
     /// use alphashade_gpu::{compact::Compact, radix_sort::RadixSort, ContextOptions, GpuContext};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let pairs = [(u32::MAX, 0), (5, 1), (0, 2), (5, 3)];
     /// let sorted = RadixSort::new(&ctx).sort_pairs(&ctx, &Compact::new(&ctx), &pairs).unwrap();
     /// assert_eq!(sorted, vec![(0, 2), (5, 1), (5, 3), (u32::MAX, 0)]); // stable
@@ -144,7 +144,7 @@ impl RadixSort {
     /// ```
     /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{compact::Compact, radix_sort::RadixSort, thresholds, ContextOptions, GpuContext, Resident};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(2000, 3)).unwrap();
     /// let r = Resident::upload(&ctx, &t).unwrap();
     /// let v = thresholds::run(&ctx, &t, &r).unwrap();

@@ -21,7 +21,7 @@ use crate::kernel;
 /// ```
 /// use alphashade_core::Triangulation;
 /// use alphashade_gpu::{ContextOptions, GpuContext, Precision, Resident};
-/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let Some(ctx) = GpuContext::for_examples() else { return };
 /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]]).unwrap();
 /// let r = Resident::upload(&ctx, &t).unwrap();
 /// assert_eq!(r.triangles.size(), 4 * 3 * 4); // 4 triangles of 3 u32
@@ -67,7 +67,7 @@ impl Resident {
     /// ```
     /// use alphashade_core::Triangulation;
     /// use alphashade_gpu::{ContextOptions, GpuContext, Precision, Resident};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
     /// let r = Resident::upload(&ctx, &t).unwrap();
     /// let real = if ctx.precision() == Precision::F64 { 8 } else { 4 };
@@ -130,7 +130,7 @@ impl Resident {
     /// ```
     /// use alphashade_core::Triangulation;
     /// use alphashade_gpu::{ContextOptions, GpuContext, Resident};
-    /// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+    /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
     /// assert!(Resident::upload(&ctx, &t).unwrap().fits_one_binding(&ctx));
     /// // With 8 KiB bindings, 480 points' coordinates fit (7.7 KB in f64) but not the

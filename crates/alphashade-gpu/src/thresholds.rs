@@ -9,13 +9,14 @@ use crate::error::GpuError;
 use crate::kernel::{self, WORKGROUP};
 use crate::resident::Resident;
 
-/// The source of the kernel.
+/// The source of the kernel (before [`crate::wgsl::compose`]).
 ///
 /// ```
 /// use alphashade_core::internals::geometry::ILL_CONDITIONED_RATIO;
-/// // The kernel flags exactly what the CPU reference refines.
+/// use alphashade_gpu::{thresholds, wgsl::compose, Precision};
+/// // In the f64 tier the kernel flags exactly what the CPU reference refines.
 /// let line = format!("const ILL_CONDITIONED_RATIO = {ILL_CONDITIONED_RATIO};");
-/// assert!(alphashade_gpu::thresholds::SOURCE.contains(&line));
+/// assert!(compose(thresholds::SOURCE, Precision::F64, &[]).contains(&line));
 /// ```
 pub const SOURCE: &str = include_str!("../shaders/thresholds.wgsl");
 
@@ -25,7 +26,7 @@ pub const SOURCE: &str = include_str!("../shaders/thresholds.wgsl");
 /// ```
 /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
 /// use alphashade_gpu::{thresholds, ContextOptions, GpuContext, Resident};
-/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let Some(ctx) = GpuContext::for_examples() else { return };
 /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 2)).unwrap();
 /// let v = thresholds::run(&ctx, &t, &Resident::upload(&ctx, &t).unwrap()).unwrap();
 /// let cpu = Filtration::new(&t);
@@ -55,7 +56,7 @@ fn params(count: u32, grid_width: u32, points_split: u32, values_split: u32) -> 
 /// ```
 /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
 /// use alphashade_gpu::{thresholds, ContextOptions, GpuContext, Resident};
-/// let Ok(ctx) = GpuContext::new(&ContextOptions::default()) else { return };
+/// let Some(ctx) = GpuContext::for_examples() else { return };
 /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 2)).unwrap();
 /// let v = thresholds::run(&ctx, &t, &Resident::upload(&ctx, &t).unwrap()).unwrap();
 /// let cpu = Filtration::new(&t);
