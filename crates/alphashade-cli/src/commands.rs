@@ -166,7 +166,7 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
         });
     }
     let adapter = family.adapter();
-    // The CLI.md document, field by field: millions of values and pairs, formatted on
+    // The document of docs/CLI.md, field by field: millions of values and pairs, formatted on
     // every core, no intermediate JSON tree. The values are found and go out while the
     // persistence sweeps run (they leave a core idle part of the time).
     emit(&args.output, &args.input.input, |w| {

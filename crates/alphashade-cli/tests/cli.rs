@@ -1,4 +1,4 @@
-//! The `alphashade` binary end to end: the CLI.md contract, every output format, exit codes,
+//! The `alphashade` binary end to end: docs/CLI.md, every output format, exit codes,
 //! and bad input (exit 2, a message naming the file and line, nothing written).
 
 #[path = "../../../tests/support/mod.rs"]

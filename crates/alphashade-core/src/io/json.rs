@@ -164,7 +164,7 @@ impl<'w, W: Write + ?Sized> JsonObject<'w, W> {
         })
     }
 
-    /// The persistence pairs as CLI.md has them, `{"dim":…,"birth":…,"death":…}` (`death`
+    /// The persistence pairs as docs/CLI.md has them, `{"dim":…,"birth":…,"death":…}` (`death`
     /// `null` when infinite), written directly: the same bytes as serde_json's.
     ///
     /// ```
