@@ -93,30 +93,6 @@ fn every_shader_validates_with_the_capabilities_requested() {
 }
 
 #[test]
-fn thresholds_equal_the_cpu_filtration() {
-    let Some(ctx) = context(false) else { return };
-    for (name, points) in inputs() {
-        let cpu = AlphaShape::new(&points).unwrap();
-        let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
-        assert_values_equal(
-            &name,
-            &ctx,
-            cpu.filtration().triangle_squared(),
-            gpu.filtration().triangle_squared(),
-        );
-        assert_values_equal(
-            &name,
-            &ctx,
-            cpu.filtration().edge_squared(),
-            gpu.filtration().edge_squared(),
-        );
-        if name == "slivers" {
-            assert!(gpu.refined().0 > 0, "slivers must be flagged and refined");
-        }
-    }
-}
-
-#[test]
 fn classify_and_compact_equal_the_cpu() {
     let Some(ctx) = context(false) else { return };
     for (name, points) in inputs() {

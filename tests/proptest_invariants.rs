@@ -526,12 +526,23 @@ fn gaps(len: usize, offset: Index) -> impl Iterator<Item = usize> {
     (offset.index(step)..gaps).step_by(step)
 }
 
+/// A radius in `[a, b)`: their middle, or `a` where they are neighbouring doubles (distinct
+/// exact values can be).
+fn middle(a: f64, b: f64) -> f64 {
+    let m = 0.5 * (a + b);
+    if m < b {
+        m
+    } else {
+        a
+    }
+}
+
 proptest! {
     #![proptest_config(config(48, 0x0A1F_0005))]
 
     /// The spectrum is strictly ascending and positive, and the shape changes exactly at its
     /// values: it is constant inside each gap (the middle and the double just below the
-    /// gap's end, below the 4-ulp group it stands for, agree) and different at the gap's end; below the first value it is the
+    /// gap's end agree) and different at the gap's end; below the first value it is the
     /// shape at 0, and just above the last value it no longer changes (checked at 10⁶ times
     /// it; α = ∞ itself is `infinite_alpha_is_the_limit`).
     #[test]
@@ -557,13 +568,10 @@ proptest! {
             prop_assert_eq!(view(&above), view(&beyond), "{:?} above {}", mode, last);
             for k in gaps(s.len(), offset) {
                 let (a, b) = (s[k], s[k + 1]);
-                let mid = 0.5 * (a + b);
-                // Values within 4 ulps are one critical value, reported as the group's largest
-                // (its members come out of the formulas as neighbouring doubles): just below b
-                // means below the whole group.
+                let mid = middle(a, b);
                 let (sm, sj, sb) = (
                     at(&family, mid, mode),
-                    at(&family, (b * (1.0 - 8.0 * f64::EPSILON)).max(mid), mode),
+                    at(&family, b.next_down(), mode),
                     at(&family, b, mode),
                 );
                 prop_assert_eq!(view(&sm), view(&sj), "{:?}: changes inside ({}, {})", mode, a, b);
@@ -590,7 +598,7 @@ proptest! {
             prop_assert_eq!(view(&at_last), view(&beyond), "{:?} at the last value {}", mode, last);
             for k in gaps(s.len(), offset) {
                 let (a, b) = (s[k], s[k + 1]);
-                let (sa, sm) = (at(&family, a, mode), at(&family, 0.5 * (a + b), mode));
+                let (sa, sm) = (at(&family, a, mode), at(&family, middle(a, b), mode));
                 prop_assert_eq!(view(&sa), view(&sm), "{:?}: changes inside ({}, {})", mode, a, b);
             }
         }
@@ -682,7 +690,8 @@ proptest! {
         let below = Alpha::squared(v.next_down()).unwrap();
         prop_assert!(!covers_all(&family.at(below, Mode::Regularized), &reps));
         let s = family.spectrum(Mode::Regularized);
-        if let Some(&previous) = s.iter().rev().find(|&&r| r * r < v) {
+        let squared = |r: f64| Alpha::radius(r).unwrap().squared_radius();
+        if let Some(&previous) = s.iter().rev().find(|&&r| squared(r) < v) {
             prop_assert!(!covers_all(&at(&family, previous, Mode::Regularized), &reps));
         }
         let one = best.one_region.unwrap();

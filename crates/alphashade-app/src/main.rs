@@ -146,8 +146,8 @@ fn main() -> ExitCode {
 }
 
 /// eframe's device with the adapter's full limits (the triangulation's buffers are large)
-/// and f64 shaders where the adapter has them (the thresholds are then computed in f64, as on
-/// the CPU).
+/// and f64 shaders where the adapter has them (the classes are then decided on the CPU's exact
+/// values, as on the CPU).
 fn wgpu_setup() -> egui_wgpu::WgpuSetup {
     let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
     setup.device_descriptor = Arc::new(|adapter: &wgpu::Adapter| wgpu::DeviceDescriptor {

@@ -164,7 +164,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
             };
             let triang = ms(t);
             let t = Instant::now();
-            let family = AlphaShape::from_triangulation(tri);
+            let family = AlphaShape::from_triangulation(tri)?;
             let filtr = ms(t);
             let t = Instant::now();
             let c = Classification::new(
@@ -255,8 +255,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
 /// the device: no timestamp queries, so a stage includes its submit and read-back).
 struct GpuRow {
     adapter: String,
-    upload: f64,
-    thresholds: f64,
+    build: f64,
     sort: f64,
     classify: f64,
     read_classes: f64,
@@ -274,22 +273,16 @@ fn gpu_row(
     cpu_classify: f64,
     cpu_new_alpha: f64,
 ) -> Result<GpuRow, Failure> {
-    use alphashade::gpu::{thresholds, ContextOptions, GpuAlphaShape, GpuContext, Resident};
+    use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext};
     let ctx =
         GpuContext::new(&ContextOptions::default()).map_err(|e| Failure::Backend(e.to_string()))?;
     let fail = |e: alphashade::gpu::GpuError| Failure::Internal(e.to_string());
     let triangulation = family.triangulation();
-    // The upload and the thresholds on their own (the thresholds include compiling them
-    // and reading the values back for the CPU's refinement), then the whole build again.
+    // The build: the filtration on the CPU and the upload of both.
     let t = Instant::now();
-    let resident = Resident::upload(&ctx, triangulation).map_err(fail)?;
-    ctx.wait().map_err(fail)?;
-    let upload = ms(t);
-    let t = Instant::now();
-    std::hint::black_box(thresholds::run(&ctx, triangulation, &resident).map_err(fail)?);
-    let thresholds = ms(t);
-    drop(resident);
     let gpu = GpuAlphaShape::new(&ctx, triangulation.clone()).map_err(fail)?;
+    ctx.wait().map_err(fail)?;
+    let build = ms(t);
     let t = Instant::now();
     gpu.sort_on_gpu().map_err(fail)?;
     let sort = ms(t);
@@ -314,8 +307,7 @@ fn gpu_row(
     }
     Ok(GpuRow {
         adapter: ctx.adapter_name(),
-        upload,
-        thresholds,
+        build,
         sort,
         classify: median(c),
         read_classes: median(read),
@@ -334,10 +326,9 @@ fn print_gpu_table(sizes: &[usize], rows: &[GpuRow]) {
         );
     }
     println!(
-        "{:>9} {:>8} {:>8} {:>8} {:>9} {:>11} {:>13} {:>9} {:>12} {:>11}",
+        "{:>9} {:>8} {:>8} {:>9} {:>11} {:>13} {:>9} {:>12} {:>11}",
         "points",
-        "upload",
-        "thresh",
+        "build",
         "sort",
         "classify",
         "read-class",
@@ -348,9 +339,8 @@ fn print_gpu_table(sizes: &[usize], rows: &[GpuRow]) {
     );
     for (n, r) in sizes.iter().zip(rows) {
         println!(
-            "{n:>9} {:>8.1} {:>8.1} {:>8.1} {:>9.2} {:>11.2} {:>13.2} {:>9.1} {:>12.2} {:>11.1}",
-            r.upload,
-            r.thresholds,
+            "{n:>9} {:>8.1} {:>8.1} {:>9.2} {:>11.2} {:>13.2} {:>9.1} {:>12.2} {:>11.1}",
+            r.build,
             r.sort,
             r.classify,
             r.read_classes,
@@ -360,5 +350,5 @@ fn print_gpu_table(sizes: &[usize], rows: &[GpuRow]) {
             r.cpu_new_alpha
         );
     }
-    println!("(upload = the triangulation's buffers; thresh = the threshold kernels, their read-back and the CPU's refinement; sort = the GPU radix sort of the filtration; classify = one α's classification on the GPU; read-class = a classification with every class read back, less classify (so noisier); class+edges = the edges classified and their regular ones read back as a bitmask: a new α for a host that needs the boundary; shape = the whole shape, assembled on the CPU)");
+    println!("(build = the filtration on the CPU and the upload of the triangulation and its values; sort = the GPU radix sort of the filtration; classify = one α's classification on the GPU; read-class = a classification with every class read back, less classify (so noisier); class+edges = the edges classified and their regular ones read back as a bitmask: a new α for a host that needs the boundary; shape = the whole shape, assembled on the CPU)");
 }

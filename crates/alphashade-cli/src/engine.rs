@@ -89,13 +89,15 @@ impl Engine {
     pub fn build(&self, points: &[[f64; 2]]) -> Result<Family<'_>, Failure> {
         let triangulation = Triangulation::new(points)?;
         let Some(ctx) = &self.gpu else {
-            return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)));
+            return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)?));
         };
         match GpuAlphaShape::new(ctx, triangulation.clone()) {
             Ok(gpu) => Ok(Family::Gpu(gpu, self)),
+            // The points themselves are refused: no backend would take them.
+            Err(GpuError::Shape(e)) => Err(e.into()),
             Err(e) => {
                 self.fall_back("to build the filtration", e)?;
-                Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)))
+                Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)?))
             }
         }
     }

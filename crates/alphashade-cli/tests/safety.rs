@@ -1,8 +1,8 @@
 //! A run never destroys what it does not own, and never reads an input wrong in silence:
 //! outputs through links, devices and FIFOs, planted temporary names and permissions; every
 //! path checked against every other before anything is written; names from α; signals;
-//! `--jobs`; a failing summary; contradicting options; pictures of degenerate input; and
-//! the everyday files read right or refused. The commands are the ones a careless user or
+//! `--jobs`; a failing summary; contradicting options; exact ties and values beyond the
+//! doubles; pictures of degenerate input; and the everyday files read right or refused. The commands are the ones a careless user or
 //! an attacker would type.
 
 use std::collections::BTreeMap;
@@ -515,6 +515,77 @@ fn jobs_summary_and_options() {
 }
 
 /// One point, copies of one point, collinear points: valid pictures.
+#[test]
+fn exact_at_ties_and_refused_beyond_the_doubles() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    // The circumcircle of (0, 0), (7, 0), (5, 2) has r² = 29/2 exactly.
+    std::fs::write(d.join("t.txt"), "0 0\n7 0\n5 2\n").unwrap();
+    for backend in ["cpu", "gpu"] {
+        let shape = |flag: &str, value: &str| {
+            let o = run_in(
+                d,
+                &["shape", "t.txt", flag, value, "--backend", backend, "-q"],
+            );
+            ok(&o);
+            json(&o.stdout)["triangles"].as_array().unwrap().len()
+        };
+        assert_eq!(
+            shape("--alpha-squared", "14.5"),
+            1,
+            "{backend}: at the value it is in"
+        );
+        assert_eq!(
+            shape("--alpha-squared", "14.499999999999998"),
+            0,
+            "{backend}: one double below it is out"
+        );
+        // The spectrum's radius, given back, selects that step; the double below does not.
+        let o = run_in(
+            d,
+            &[
+                "spectrum",
+                "t.txt",
+                "--mode",
+                "regularized",
+                "--backend",
+                backend,
+            ],
+        );
+        ok(&o);
+        let r = json(&o.stdout)["values"][0].as_f64().unwrap();
+        assert_eq!(
+            shape("--alpha", &format!("{r:?}")),
+            1,
+            "{backend}: the spectrum's radius {r}"
+        );
+        assert_eq!(
+            shape("--alpha", &format!("{:?}", r.next_down())),
+            0,
+            "{backend}: below {r}"
+        );
+    }
+    // A sliver across 2e60, 1e-40 high: its squared circumradius is beyond the doubles.
+    std::fs::write(d.join("far.txt"), "-1e60 0\n1e60 0\n0 1e-40\n").unwrap();
+    for command in [
+        vec!["shape", "far.txt", "--alpha", "inf", "--mode", "general"],
+        vec!["spectrum", "far.txt"],
+    ] {
+        for backend in ["cpu", "gpu"] {
+            let mut args = command.clone();
+            args.extend(["--backend", backend]);
+            let o = run_in(d, &args);
+            assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+            assert!(
+                stderr(&o).contains("exceeds the largest double"),
+                "{}",
+                stderr(&o)
+            );
+            assert!(o.stdout.is_empty());
+        }
+    }
+}
+
 #[test]
 fn pictures_of_degenerate_input() {
     let dir = tempfile::tempdir().unwrap();

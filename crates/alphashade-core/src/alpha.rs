@@ -7,7 +7,7 @@
 use std::cmp::Ordering;
 
 use crate::error::{Error, Result};
-use crate::exact::{cmp_ratio, Dyadic, Ratio};
+use crate::exact::{cmp_ratio, round_up, Dyadic, Ratio};
 
 /// An α value, kept exactly as given in its convention (so `Alpha::radius(1e-200)` stays
 /// 1e-200 though its square is below the smallest double), with the squared radius the
@@ -101,17 +101,35 @@ impl Alpha {
     }
 
     /// The squared radius `r²` the simplices' values are compared with: the given one, or
-    /// the nearest double (within an ulp or two) to the exact square of what was given.
+    /// the exact square of what was given rounded up to a double. A simplex is in the
+    /// complex exactly when its exact value is at most this double (values are rounded up
+    /// too), so a radius and its squared radius select the same shape.
     ///
     /// ```
-    /// assert_eq!(alphashade_core::Alpha::radius(3.0).unwrap().squared_radius(), 9.0);
+    /// use alphashade_core::Alpha;
+    /// assert_eq!(Alpha::radius(3.0).unwrap().squared_radius(), 9.0);
+    /// // 0.7² is no double; 0.7 · 0.7 rounds it down, α² is the double above.
+    /// assert_eq!(Alpha::radius(0.7).unwrap().squared_radius(), (0.7f64 * 0.7).next_up());
+    /// assert_eq!(Alpha::inverse_squared(3.0).unwrap().squared_radius(), (1.0f64 / 3.0).next_up());
     /// ```
     pub fn squared_radius(self) -> f64 {
         match self.given {
-            Given::Radius(r) => r * r,
             Given::Squared(s) => s,
-            Given::Inverse(a) => 1.0 / (a * a),
-            Given::InverseSquared(b) => 1.0 / b,
+            Given::Radius(r) if r.is_infinite() => f64::INFINITY,
+            // r·r = p + e exactly (away from the subnormals): p rounded up is p, or the next
+            // double where e is positive.
+            Given::Radius(r) if (1e-290..1e150).contains(&r) => {
+                let p = r * r;
+                if r.mul_add(r, -p) > 0.0 {
+                    p.next_up()
+                } else {
+                    p
+                }
+            }
+            _ => match self.exact_squared() {
+                Some((num, den)) => round_up(&num, &den),
+                None => f64::INFINITY,
+            },
         }
     }
 
@@ -214,21 +232,27 @@ impl PartialOrd for Alpha {
     }
 }
 
-/// The radius that covers a squared radius: `√v` rounded so that `r · r ≥ v`. Every radius
-/// the library reports (spectrum, Betti curve, persistence, optimal α) is one of these, so a
-/// radius read off the spectrum and passed back as `--alpha` includes the simplex it names.
+/// The radius that covers a squared radius: the smallest `r` whose α includes the value `v`
+/// (`Alpha::radius(r).squared_radius() ≥ v`). Every radius the library reports (spectrum,
+/// Betti curve, persistence, optimal α) is one of these, so a radius read off the spectrum
+/// and passed back as `--alpha` selects exactly the step it names.
 ///
 /// ```
-/// use alphashade_core::internals::alpha::covering_radius;
-/// for v in [0.3125, 2.0, 1e-300, 7.0e20] {
+/// use alphashade_core::{internals::alpha::covering_radius, Alpha};
+/// for v in [0.3125, 2.0, 14.5, 1e-300, 7.0e20] {
 ///     let r = covering_radius(v);
-///     assert!(r * r >= v && r <= v.sqrt() * (1.0 + 1e-15));
+///     assert!(Alpha::radius(r).unwrap().squared_radius() >= v);
+///     assert!(Alpha::radius(r.next_down()).unwrap().squared_radius() < v);
 /// }
 /// ```
 pub fn covering_radius(v: f64) -> f64 {
+    let covers = |r: f64| Alpha::radius(r).is_ok_and(|a| a.squared_radius() >= v);
     let mut r = v.sqrt();
-    while r.is_finite() && r * r < v {
+    while !covers(r) && r.is_finite() {
         r = r.next_up();
+    }
+    while r > 0.0 && covers(r.next_down()) {
+        r = r.next_down();
     }
     r
 }

@@ -9,7 +9,7 @@ use crate::area_filter::AreaFilter;
 use crate::batch::Batch;
 use crate::classification::{Classification, Classifier, Cpu, Mode};
 use crate::disks::{self, DiskUnion};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::filtration::Filtration;
 use crate::mesh::Mesh;
 use crate::mesh_options::MeshOptions;
@@ -53,7 +53,7 @@ impl AlphaShape {
     /// assert!(AlphaShape::new(&[]).is_err());
     /// ```
     pub fn new(points: &[[f64; 2]]) -> Result<Self> {
-        Ok(Self::from_triangulation(Triangulation::new(points)?))
+        Self::from_triangulation(Triangulation::new(points)?)
     }
 
     /// Computes the filtration of an existing triangulation.
@@ -61,25 +61,42 @@ impl AlphaShape {
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Mode, Triangulation};
     /// let points = alphashade_core::generate::uniform(500, 1);
-    /// let family = AlphaShape::from_triangulation(Triangulation::new(&points).unwrap());
+    /// let family = AlphaShape::from_triangulation(Triangulation::new(&points).unwrap()).unwrap();
     /// let alpha = Alpha::radius(0.05).unwrap();
     /// let direct = AlphaShape::new(&points).unwrap();
     /// assert_eq!(family.at(alpha, Mode::General), direct.at(alpha, Mode::General));
+    /// // A sliver across 2e60, 1e-40 high: its squared circumradius is beyond the doubles.
+    /// let sliver = Triangulation::new(&[[-1e60, 0.0], [1e60, 0.0], [0.0, 1e-40]]).unwrap();
+    /// assert!(AlphaShape::from_triangulation(sliver).is_err());
     /// ```
-    pub fn from_triangulation(triangulation: Triangulation) -> Self {
+    pub fn from_triangulation(triangulation: Triangulation) -> Result<Self> {
         let filtration = Filtration::new(&triangulation);
         Self::from_parts(triangulation, filtration)
     }
 
-    /// The family of a triangulation and its filtration computed elsewhere (a GPU's values:
-    /// what `alphashade_gpu` builds its family from).
+    /// The family of a triangulation and its filtration (what `alphashade_gpu` builds its
+    /// family from). Refused when a value is beyond the doubles: no α could then be
+    /// compared with it exactly, and at α = ∞ the shape would not be the whole triangulation.
     #[doc(hidden)]
-    pub fn from_parts(triangulation: Triangulation, filtration: Filtration) -> Self {
-        AlphaShape {
+    pub fn from_parts(triangulation: Triangulation, filtration: Filtration) -> Result<Self> {
+        let beyond = filtration
+            .triangle_squared()
+            .iter()
+            .position(|v| v.is_infinite());
+        if let Some(tri) = beyond {
+            let [a, b, c] = triangulation.triangle_points(tri as u32);
+            return Err(Error::ValueBeyondRange(format!(
+                "the triangle ({}, {}), ({}, {}), ({}, {}) is so thin across so large a span \
+                 that its squared circumradius exceeds the largest double (about 1.8e308): \
+                 its α-filtration cannot be represented; remove the far points or scale the data",
+                a[0], a[1], b[0], b[1], c[0], c[1]
+            )));
+        }
+        Ok(AlphaShape {
             triangulation,
             filtration,
             forest: None,
-        }
+        })
     }
 
     /// The same family with the whole filtration's region forest built (12 bytes a
@@ -381,9 +398,9 @@ impl AlphaShape {
 
     /// The ascending distinct positive critical **radii** at which the shape in `mode`
     /// changes: GENERAL, the triangle and edge values; REGULARIZED, the triangle values.
-    /// Values that differ by no more than 4 ulps are one value (exactly equal values, such
-    /// as the two triangles of a cocircular square, come out of the circumradius formula as
-    /// neighbouring doubles).
+    /// Each is the smallest radius whose α includes its value, so a radius read off the
+    /// spectrum and given back as α selects exactly that step (values are exact, rounded up:
+    /// the two triangles of a cocircular square are one value).
     ///
     /// ```
     /// use alphashade_core::{Alpha, AlphaShape, Mode};

@@ -49,6 +49,9 @@ pub enum Error {
         /// The offending value.
         value: f64,
     },
+    /// A simplex's value (a squared radius) beyond the largest double.
+    #[error("{0}")]
+    ValueBeyondRange(String),
     /// An α that is not a non-negative number.
     #[error("invalid alpha: {0}")]
     InvalidAlpha(String),

@@ -70,6 +70,23 @@ impl Dyadic {
         }
     }
 
+    /// `self + other`, exactly.
+    pub(crate) fn add(&self, other: &Dyadic) -> Dyadic {
+        let (a, b, exponent) = self.aligned(other);
+        Dyadic {
+            mantissa: a + b,
+            exponent,
+        }
+    }
+
+    /// `self · 2^k`, exactly.
+    pub(crate) fn times_power_of_two(&self, k: i64) -> Dyadic {
+        Dyadic {
+            mantissa: self.mantissa.clone(),
+            exponent: self.exponent + k,
+        }
+    }
+
     /// `self · other`, exactly.
     pub(crate) fn mul(&self, other: &Dyadic) -> Dyadic {
         Dyadic {
@@ -95,6 +112,47 @@ impl Dyadic {
 
 /// `(numerator, denominator)` with a positive denominator: an exact rational of dyadics.
 pub(crate) type Ratio = (Dyadic, Dyadic);
+
+/// The smallest double `≥ num / den` (`num ≥ 0`, `den > 0`): `+∞` beyond the largest
+/// finite double, the smallest subnormal for a positive value below it.
+pub(crate) fn round_up(num: &Dyadic, den: &Dyadic) -> f64 {
+    debug_assert!(num.signum() >= 0 && den.signum() > 0);
+    if num.signum() == 0 {
+        return 0.0;
+    }
+    let (n, d) = (num.mantissa.magnitude(), den.mantissa.magnitude());
+    // A quotient of at least 55 bits (the double's 53 and a guard), the rest in `sticky`.
+    let shift = (55 + d.bits() as i64 - n.bits() as i64).max(0);
+    let shifted = n << shift as usize;
+    let (q, sticky) = (
+        &shifted / d,
+        &shifted % d != num_bigint::BigUint::from(0u32),
+    );
+    // num / den = (q + r/d) · 2^scale, and q has `bits` bits.
+    let scale = num.exponent - den.exponent - shift;
+    let top = q.bits() as i64 - 1 + scale; // the value lies in [2^top, 2^(top+1))
+    if top > 1023 {
+        return f64::INFINITY;
+    }
+    // The last bit a double keeps: 52 below the top, or 2^-1074 among the subnormals.
+    let dropped = (top - 52).max(-1074) - scale;
+    let mut m = &q >> dropped as usize;
+    if sticky || (&m << dropped as usize) != q {
+        m += 1u32;
+    }
+    let m = u64::try_from(&m).expect("at most 2^53");
+    times_power_of_two(m as f64, scale + dropped)
+}
+
+/// `x · 2^k` for a product a double holds exactly, in steps that stay in range.
+fn times_power_of_two(mut x: f64, mut k: i64) -> f64 {
+    while k != 0 {
+        let step = k.clamp(-1000, 1000);
+        x *= f64::from_bits(((1023 + step) as u64) << 52);
+        k -= step;
+    }
+    x
+}
 
 /// The exact order of `a` and `b` (denominators positive).
 pub(crate) fn cmp_ratio(a: &Ratio, b: &Ratio) -> Ordering {

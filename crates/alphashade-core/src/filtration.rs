@@ -14,9 +14,7 @@
 
 use std::sync::OnceLock;
 
-use crate::geometry::{
-    in_diametral_circle, is_ill_conditioned, squared_circumradius_with, squared_distance,
-};
+use crate::geometry::in_diametral_circle;
 use crate::triangulation::{Triangulation, NONE};
 
 /// A simplex of the triangulation in the filtration order: an edge or a triangle
@@ -80,39 +78,7 @@ impl Filtration {
             || edge_values(t, &triangle_squared),
             || vertex_intervals(t, &triangle_squared),
         );
-        Self::with_intervals(triangle_squared, edge_squared, intervals, refined_triangles)
-    }
-
-    /// A filtration from values computed elsewhere (the GPU `thresholds` kernel): the vertex
-    /// intervals are derived here. `refined_triangles` is how many were refined exactly.
-    ///
-    /// ```
-    /// use alphashade_core::internals::filtration::{edge_values, triangle_values};
-    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
-    /// let t = Triangulation::new(&alphashade_core::generate::uniform(100, 3)).unwrap();
-    /// let triangles: Vec<f64> = triangle_values(&t).into_iter().map(|v| v.0).collect();
-    /// let edges = edge_values(&t, &triangles);
-    /// let f = Filtration::from_values(&t, triangles, edges, 0);
-    /// let reference = Filtration::new(&t);
-    /// assert_eq!(f.vertex_first_triangle_squared(), reference.vertex_first_triangle_squared());
-    /// assert_eq!(f.order(), reference.order());
-    /// ```
-    pub fn from_values(
-        t: &Triangulation,
-        triangle_squared: Vec<f64>,
-        edge_squared: Vec<f64>,
-        refined_triangles: usize,
-    ) -> Self {
-        let intervals = vertex_intervals(t, &triangle_squared);
-        Self::with_intervals(triangle_squared, edge_squared, intervals, refined_triangles)
-    }
-
-    fn with_intervals(
-        triangle_squared: Vec<f64>,
-        edge_squared: Vec<f64>,
-        (first, last): (Vec<f64>, Vec<f64>),
-        refined_triangles: usize,
-    ) -> Self {
+        let (first, last) = intervals;
         Filtration {
             triangle_squared,
             edge_squared,
@@ -123,13 +89,12 @@ impl Filtration {
         }
     }
 
-    /// Squared circumradius of each triangle.
+    /// Squared circumradius of each triangle, rounded up exactly (`+∞` beyond the doubles).
     ///
     /// ```
-    /// use alphashade_core::{internals::geometry::squared_circumradius, internals::filtration::Filtration, Triangulation};
-    /// let t = Triangulation::new(&[[0.0, 0.0], [2.0, 0.0], [0.0, 2.0]]).unwrap();
-    /// let [a, b, c] = t.triangle_points(0);
-    /// assert_eq!(Filtration::new(&t).triangle_squared(), &[squared_circumradius(a, b, c)]);
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
+    /// let t = Triangulation::new(&[[0.0, 0.0], [7.0, 0.0], [5.0, 2.0]]).unwrap();
+    /// assert_eq!(Filtration::new(&t).triangle_squared(), &[14.5]); // 29/2, not 14.500000000000002
     /// ```
     pub fn triangle_squared(&self) -> &[f64] {
         &self.triangle_squared
@@ -226,9 +191,11 @@ impl Filtration {
 
     /// The ascending distinct positive critical **radii** at which the shape in `mode`
     /// changes: GENERAL, the triangle and edge values; REGULARIZED, the triangle values.
-    /// Values that differ by no more than 4 ulps are one value (exactly equal values, such
-    /// as the two triangles of a cocircular square, come out of the circumradius formula as
-    /// neighbouring doubles).
+    /// Each is the smallest radius whose α includes its value ([`covering_radius`]), so a
+    /// radius read off the spectrum and given back as α selects exactly that step; values
+    /// equal exactly (the two triangles of a cocircular square) are equal doubles, one step.
+    ///
+    /// [`covering_radius`]: crate::internals::alpha::covering_radius
     ///
     /// ```
     /// use alphashade_core::{internals::filtration::Filtration, Mode, Triangulation};
@@ -240,31 +207,13 @@ impl Filtration {
     /// assert_eq!(general[1], 0.5); // the edge of length 1
     /// ```
     pub fn spectrum(&self, mode: crate::Mode) -> Vec<f64> {
-        let squared: Vec<f64> = self
+        let mut radii: Vec<f64> = self
             .order()
             .iter()
             .filter(|(v, s)| {
                 *v > 0.0 && (mode == crate::Mode::General || matches!(s, Simplex::Triangle(_)))
             })
-            .map(|&(v, _)| v)
-            .collect();
-        // A group of values within 4 ulps of its first is one critical value, reported as
-        // the group's largest: at that radius every simplex of the group is in (the Betti
-        // curve steps there too).
-        let mut merged: Vec<f64> = Vec::with_capacity(squared.len());
-        let mut anchor = f64::NAN;
-        for v in squared {
-            match merged.last_mut() {
-                Some(last) if v <= anchor * (1.0 + 4.0 * f64::EPSILON) => *last = v,
-                _ => {
-                    anchor = v;
-                    merged.push(v);
-                }
-            }
-        }
-        let mut radii: Vec<f64> = merged
-            .into_iter()
-            .map(crate::alpha::covering_radius)
+            .map(|&(v, _)| crate::alpha::covering_radius(v))
             .collect();
         radii.dedup();
         radii
@@ -362,21 +311,10 @@ fn equal_runs(order: &[(f64, Simplex)]) -> Vec<std::ops::Range<usize>> {
 #[inline]
 pub fn triangle_value(t: &Triangulation, tri: u32) -> (f64, bool) {
     let [a, b, c] = t.triangle_points(tri);
-    let (ux, uy) = (b[0] - a[0], b[1] - a[1]);
-    let (vx, vy) = (c[0] - a[0], c[1] - a[1]);
-    let (l, r) = (ux * vy, uy * vx);
-    let det = l - r;
-    let refine = is_ill_conditioned(det, l, r);
-    let d = if refine {
-        crate::geometry::exact_orientation(a, b, c)
-    } else {
-        det
-    };
-    (squared_circumradius_with(a, b, c, d), refine)
+    crate::squared_radius::triangle(a, b, c)
 }
 
 /// The squared circumradius of every triangle, and whether it needed the exact determinant.
-/// This is the CPU mirror of the GPU `thresholds` kernel's triangle half.
 ///
 /// ```
 /// use alphashade_core::{internals::filtration::triangle_values, internals::filtration::Filtration, Triangulation};
@@ -421,12 +359,12 @@ pub fn edge_value(t: &Triangulation, triangle_squared: &[f64], e: usize) -> f64 
     if attached.is_finite() {
         attached
     } else {
-        squared_distance(a, b) / 4.0
+        crate::squared_radius::half_edge(a, b)
     }
 }
 
 /// The value of every edge: `(|ab|/2)²` for a Gabriel edge, else the (smaller) value of the
-/// attaching triangle. The CPU mirror of the GPU `thresholds` kernel's edge half.
+/// attaching triangle.
 ///
 /// ```
 /// use alphashade_core::{internals::filtration::edge_values, internals::filtration::Filtration, Triangulation};

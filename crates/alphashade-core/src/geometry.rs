@@ -10,13 +10,13 @@
 //! All differences are taken from one vertex of the simplex, so nothing depends on where
 //! the point set sits: translating it by 1e6 or scaling it by 1e-6 changes no decision.
 //!
-//! The GPU `thresholds` kernel uses the same test to flag the simplices whose value the
-//! CPU must refine, so both paths agree value for value.
+//! The filtration's values themselves are rounded up exactly in `squared_radius`.
 
 /// A determinant is *ill-conditioned* when `|D| < ILL_CONDITIONED_RATIO · (|ux·vy| + |uy·vx|)`.
 ///
 /// Plain f64 gets `D` to about `4·ε·(|ux·vy| + |uy·vx|)`; above this ratio that is a relative
-/// error below `4·2⁻⁵³·2¹⁰ ≈ 4.5e-13`, inside the 1e-12 the filtration promises.
+/// error below `4·2⁻⁵³·2¹⁰ ≈ 4.5e-13` (and `squared_radius`'s double-double determinant
+/// within about 2⁻⁹³ of the exact one).
 ///
 /// ```
 /// use alphashade_core::internals::geometry::{is_ill_conditioned, ILL_CONDITIONED_RATIO};
@@ -206,7 +206,7 @@ fn exact_dot_sign(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 }
 
 /// Error-free transformations (Dekker, Knuth, Shewchuk) for the rare exact refinements.
-mod expansion {
+pub(crate) mod expansion {
     /// `a - b = hi + lo` exactly.
     ///
     /// ```
@@ -226,7 +226,7 @@ mod expansion {
 
     /// `a + b = hi + lo` exactly.
     #[inline]
-    fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    pub fn two_sum(a: f64, b: f64) -> (f64, f64) {
         let hi = a + b;
         let bv = hi - a;
         let av = hi - bv;

@@ -47,6 +47,7 @@ mod query;
 mod radius_steps;
 mod region_forest;
 mod shape;
+mod squared_radius;
 mod topology;
 mod triangulation;
 mod union_find;
@@ -83,9 +84,13 @@ pub mod internals {
     pub mod disks {
         pub use crate::disks::*;
     }
-    /// The filtration and the values of every simplex (the `thresholds` kernel's mirror).
+    /// The filtration and the values of every simplex.
     pub mod filtration {
         pub use crate::filtration::*;
+    }
+    /// The values rounded up exactly.
+    pub mod squared_radius {
+        pub use crate::squared_radius::*;
     }
     /// Orientation, circumradius, the Gabriel test.
     pub mod geometry {

@@ -130,7 +130,7 @@ pub(crate) fn betti_from_regions(
 }
 
 /// The Betti curve of the GENERAL α-complex: `(radius, b0, b1)` at radius 0 and after each
-/// distinct value of the filtration (values within 4 ulps are one, as in the spectrum), by
+/// step of the spectrum (values with one covering radius are one step), by
 /// one union-find sweep: b0 drops when an edge joins two components, and
 /// `b1 = b0 − V + E − T`.
 ///
@@ -150,8 +150,8 @@ pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)
     let mut out = vec![(0.0, v, 0)];
     let mut i = 0;
     while i < order.len() {
-        let group = order[i].0;
-        while i < order.len() && order[i].0 <= group * (1.0 + 4.0 * f64::EPSILON) {
+        let group = covering_radius(order[i].0);
+        while i < order.len() && covering_radius(order[i].0) == group {
             match order[i].1 {
                 Simplex::Edge(e) => {
                     edges += 1;
@@ -165,7 +165,7 @@ pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)
             i += 1;
         }
         let b1 = (b0 + edges) - (v + triangles);
-        out.push((covering_radius(order[i - 1].0), b0, b1));
+        out.push((group, b0, b1));
     }
     out
 }
@@ -279,11 +279,13 @@ fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<Per
         let Some(death) = dual.union(a, b) else {
             continue; // an edge of the minimum spanning tree: it merged vertex components
         };
-        if death > value && death.is_finite() {
+        // A pair whose ends share their covering radius has no length in radius.
+        let (birth, death) = (covering_radius(value), covering_radius(death));
+        if death > birth && death.is_finite() {
             out.push(PersistencePair {
                 dimension: 1,
-                birth: covering_radius(value),
-                death: Some(covering_radius(death)),
+                birth,
+                death: Some(death),
             });
         }
     }

@@ -1,5 +1,5 @@
-//! [`GpuAlphaShape`]: the triangulation uploaded once, the filtration computed by the
-//! `thresholds` kernel, and every α answered by one `classify` dispatch — a [`Classifier`]
+//! [`GpuAlphaShape`]: the triangulation and its filtration's values uploaded once, and every
+//! α answered by one `classify` dispatch — a [`Classifier`]
 //! whose classes go through the core's one shape pipeline.
 
 use alphashade_core::internals::classification::{Class, Classification};
@@ -17,7 +17,6 @@ use crate::error::GpuError;
 use crate::kernel;
 use crate::radix_sort::RadixSort;
 use crate::resident::Resident;
-use crate::thresholds;
 
 /// The α-filtration of a point set on the GPU. The same [`Shape`] as
 /// `alphashade_core::AlphaShape` for every α (polygons are assembled on the CPU from the
@@ -43,7 +42,6 @@ pub struct GpuAlphaShape {
     resident: Resident,
     classify: Classify,
     compact: Compact,
-    refined_edges: usize,
     /// The resident class buffers hold one α at a time: a classification holds this from its
     /// dispatch until it has read them (two α asked side by side, as a batch does, would
     /// otherwise read each other's classes).
@@ -51,7 +49,9 @@ pub struct GpuAlphaShape {
 }
 
 impl GpuAlphaShape {
-    /// Uploads `triangulation` and computes its filtration on the GPU.
+    /// Computes the filtration of `triangulation` (on the CPU: its values rounded up
+    /// exactly) and uploads both. Refused, as [`AlphaShape::from_triangulation`] refuses,
+    /// when a value is beyond the doubles.
     ///
     /// ```
     /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
@@ -60,42 +60,20 @@ impl GpuAlphaShape {
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(2000, 1)).unwrap();
     /// let cpu = Filtration::new(&t);
     /// let gpu = GpuAlphaShape::new(&ctx, t).unwrap();
-    /// // Bit for bit in the f64 tier on adapters without contraction; close in any tier.
-    /// let close = |gpu: &[f64], cpu: &[f64]| gpu.iter().zip(cpu).all(|(g, c)| (g - c).abs() <= 1e-3 * c);
-    /// assert!(close(gpu.filtration().triangle_squared(), cpu.triangle_squared()));
-    /// assert!(close(gpu.filtration().edge_squared(), cpu.edge_squared()));
+    /// assert_eq!(gpu.filtration().triangle_squared(), cpu.triangle_squared());
+    /// let sliver = Triangulation::new(&[[-1e60, 0.0], [1e60, 0.0], [0.0, 1e-40]]).unwrap();
+    /// assert!(GpuAlphaShape::new(&ctx, sliver).is_err());
     /// ```
     pub fn new(ctx: &GpuContext, triangulation: Triangulation) -> Result<Self, GpuError> {
+        let filtration = Filtration::new(&triangulation);
         ctx.scoped(|| {
-            let resident = Resident::upload(ctx, &triangulation)?;
-            let values = thresholds::run(ctx, &triangulation, &resident)?;
-            let filtration = Filtration::from_values(
-                &triangulation,
-                values.triangle_squared,
-                values.edge_squared,
-                values.refined_triangles,
-            );
-            let precision = ctx.precision();
-            let s2 = resident.scale * resident.scale;
-            let first = kernel::real_bytes(
-                filtration.vertex_first_triangle_squared().iter().copied(),
-                precision,
-                s2,
-            );
-            let last = kernel::real_bytes(
-                filtration.vertex_last_triangle_squared().iter().copied(),
-                precision,
-                s2,
-            );
-            ctx.queue.write_buffer(&resident.vertex_first, 0, &first);
-            ctx.queue.write_buffer(&resident.vertex_last, 0, &last);
+            let resident = Resident::upload(ctx, &triangulation, &filtration)?;
             Ok(GpuAlphaShape {
                 ctx: ctx.clone(),
                 classify: Classify::new(ctx),
                 compact: Compact::new(ctx),
-                family: AlphaShape::from_parts(triangulation, filtration),
+                family: AlphaShape::from_parts(triangulation, filtration)?,
                 resident,
-                refined_edges: values.refined_edges,
                 classes: Mutex::new(()),
             })
         })
@@ -108,14 +86,12 @@ impl GpuAlphaShape {
     /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
     /// let Some(ctx) = GpuContext::for_examples() else { return };
-    /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&alphashade_core::generate::uniform(2000, 2)).unwrap()).unwrap();
+    /// let t = Triangulation::new(&alphashade_core::generate::uniform(2000, 2)).unwrap();
+    /// let gpu = GpuAlphaShape::new(&ctx, t.clone()).unwrap();
     /// assert!(!gpu.filtration().is_sorted());
     /// gpu.sort_on_gpu().unwrap();
     /// assert!(gpu.filtration().is_sorted());
-    /// // The order the CPU sort gives for the same values.
-    /// let f = gpu.filtration();
-    /// let cpu = Filtration::from_values(gpu.triangulation(), f.triangle_squared().to_vec(), f.edge_squared().to_vec(), 0);
-    /// assert_eq!(f.order(), cpu.order());
+    /// assert_eq!(gpu.filtration().order(), Filtration::new(&t).order()); // the CPU's sort
     /// ```
     pub fn sort_on_gpu(&self) -> Result<(), GpuError> {
         if self.filtration().is_sorted() {
@@ -163,7 +139,8 @@ impl GpuAlphaShape {
         &self.family
     }
 
-    /// The filtration values (from the GPU, refined where flagged).
+    /// The filtration values the GPU classifies with (in the f64 tier; the f32 tier holds
+    /// their f32 roundings).
     ///
     /// ```
     /// use alphashade_core::{internals::topology::optimal_alpha, AlphaShape, Triangulation};
@@ -171,10 +148,9 @@ impl GpuAlphaShape {
     /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
-    /// // The core's topology runs on the GPU's values.
     /// let best = optimal_alpha(gpu.triangulation(), gpu.filtration()).all_points.unwrap();
     /// let cpu = AlphaShape::new(&points).unwrap().optimal_alpha().all_points.unwrap();
-    /// assert!((best.squared_radius() - cpu.squared_radius()).abs() <= 1e-3 * cpu.squared_radius());
+    /// assert_eq!(best, cpu);
     /// ```
     pub fn filtration(&self) -> &Filtration {
         self.family.filtration()
@@ -194,22 +170,6 @@ impl GpuAlphaShape {
     /// ```
     pub fn resident(&self) -> &Resident {
         &self.resident
-    }
-
-    /// How many (triangle, edge) values the CPU refined.
-    ///
-    /// ```
-    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
-    /// use alphashade_gpu::{ContextOptions, GpuAlphaShape, GpuContext};
-    /// let Some(ctx) = GpuContext::for_examples() else { return };
-    /// // Nearly collinear: the determinant cancels, and the CPU recomputes it exactly.
-    /// let sliver = Triangulation::new(&[[0.0, 0.0], [1.0, 1.0], [0.5, 0.5 + 1e-9]]).unwrap();
-    /// let gpu = GpuAlphaShape::new(&ctx, sliver.clone()).unwrap();
-    /// assert_eq!(gpu.refined().0, 1);
-    /// assert_eq!(gpu.filtration().triangle_squared(), Filtration::new(&sliver).triangle_squared());
-    /// ```
-    pub fn refined(&self) -> (usize, usize) {
-        (self.filtration().refined_triangles(), self.refined_edges)
     }
 
     /// The context.
@@ -431,7 +391,7 @@ impl GpuAlphaShape {
     /// let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
     /// let alpha = Alpha::radius(0.06).unwrap();
     /// let ids = gpu.regular_edge_ids(alpha, Mode::Regularized).unwrap();
-    /// let cpu = AlphaShape::from_triangulation(gpu.triangulation().clone()).classify(alpha, Mode::Regularized);
+    /// let cpu = AlphaShape::from_triangulation(gpu.triangulation().clone()).unwrap().classify(alpha, Mode::Regularized);
     /// let expected: Vec<u32> = (0..).zip(&cpu.edges).filter(|(_, &k)| k == Class::Regular).map(|(e, _)| e).collect();
     /// assert_eq!(ids, expected); // ascending
     /// ```

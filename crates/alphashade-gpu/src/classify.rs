@@ -20,19 +20,18 @@ pub const SOURCE: &str = include_str!("../shaders/classify.wgsl");
 /// The three classification pipelines, compiled once.
 ///
 /// ```
-/// use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
-/// use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
+/// use alphashade_core::{internals::filtration::Filtration, Alpha, AlphaShape, Class, Mode, Triangulation};
+/// use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, ContextOptions, GpuContext, Resident};
 /// let Some(ctx) = GpuContext::for_examples() else { return };
 /// // A unit square with its centre (four triangles of r² = 0.25) and a far point (r² ≈ 1.13).
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
 /// let t = Triangulation::new(&points).unwrap();
-/// let r = Resident::upload(&ctx, &t).unwrap();
-/// thresholds::run(&ctx, &t, &r).unwrap(); // the values the classes are decided from
+/// let r = Resident::upload(&ctx, &t, &Filtration::new(&t)).unwrap();
 /// let (nt, alpha) = (t.triangles().len() as u32, Alpha::radius(1.0).unwrap());
-/// // Triangles only (the vertices would need their intervals uploaded too).
+/// // Triangles only.
 /// Classify::new(&ctx).run(&ctx, &r, [nt, 0, 0], alpha, Mode::Regularized).unwrap();
 /// let interior = Compact::new(&ctx).run(&ctx, &r.triangle_class, nt, Class::Interior as u32).unwrap();
-/// let cpu = AlphaShape::from_triangulation(t).classify(alpha, Mode::Regularized);
+/// let cpu = AlphaShape::from_triangulation(t).unwrap().classify(alpha, Mode::Regularized);
 /// let cpu_classes: Vec<u32> = cpu.triangles.iter().map(|&c| c as u32).collect();
 /// assert_eq!(interior, compact_cpu(&cpu_classes, Class::Interior as u32));
 /// assert_eq!(interior.len(), 4);
@@ -48,14 +47,13 @@ impl Classify {
     /// Compiles the kernel.
     ///
     /// ```
-    /// # use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
-    /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
+    /// # use alphashade_core::{internals::filtration::Filtration, Alpha, AlphaShape, Class, Mode, Triangulation};
+    /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, ContextOptions, GpuContext, Resident};
     /// # let Some(ctx) = GpuContext::for_examples() else { return };
     /// # // A unit square with its centre (four triangles of r² = 0.25) and a far point (r² ≈ 1.13).
     /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
     /// # let t = Triangulation::new(&points).unwrap();
-    /// # let r = Resident::upload(&ctx, &t).unwrap();
-    /// # thresholds::run(&ctx, &t, &r).unwrap(); // the values the classes are decided from
+    /// # let r = Resident::upload(&ctx, &t, &Filtration::new(&t)).unwrap();
     /// # let (nt, alpha) = (t.triangles().len() as u32, Alpha::radius(1.0).unwrap());
     /// // (the setup of `Classify`: the uploaded values of six points)
     /// let (classify, compact) = (Classify::new(&ctx), Compact::new(&ctx)); // compiled once
@@ -78,20 +76,19 @@ impl Classify {
     /// (each kind on its own: a zero count skips it).
     ///
     /// ```
-    /// # use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
-    /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
+    /// # use alphashade_core::{internals::filtration::Filtration, Alpha, AlphaShape, Class, Mode, Triangulation};
+    /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, ContextOptions, GpuContext, Resident};
     /// # let Some(ctx) = GpuContext::for_examples() else { return };
     /// # // A unit square with its centre (four triangles of r² = 0.25) and a far point (r² ≈ 1.13).
     /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
     /// # let t = Triangulation::new(&points).unwrap();
-    /// # let r = Resident::upload(&ctx, &t).unwrap();
-    /// # thresholds::run(&ctx, &t, &r).unwrap(); // the values the classes are decided from
+    /// # let r = Resident::upload(&ctx, &t, &Filtration::new(&t)).unwrap();
     /// # let (nt, alpha) = (t.triangles().len() as u32, Alpha::radius(1.0).unwrap());
     /// // (the setup of `Classify`: the uploaded values of six points)
     /// let ne = t.edges().len() as u32; // the edges alone: no triangle pass needed
     /// Classify::new(&ctx).run(&ctx, &r, [0, ne, 0], alpha, Mode::Regularized).unwrap();
     /// let regular = Compact::new(&ctx).run(&ctx, &r.edge_class, ne, Class::Regular as u32).unwrap();
-    /// let cpu = AlphaShape::from_triangulation(t).classify(alpha, Mode::Regularized);
+    /// let cpu = AlphaShape::from_triangulation(t).unwrap().classify(alpha, Mode::Regularized);
     /// let cpu_edges: Vec<u32> = cpu.edges.iter().map(|&c| c as u32).collect();
     /// assert_eq!(regular, compact_cpu(&cpu_edges, Class::Regular as u32));
     /// assert_eq!(regular.len(), 4); // the square's sides
@@ -115,13 +112,12 @@ impl Classify {
     /// one submission, with no wait and no read-back.
     ///
     /// ```
-    /// # use alphashade_core::{Alpha, AlphaShape, Class, Mode, Triangulation};
-    /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, thresholds, ContextOptions, GpuContext, Resident};
+    /// # use alphashade_core::{internals::filtration::Filtration, Alpha, AlphaShape, Class, Mode, Triangulation};
+    /// # use alphashade_gpu::{classify::Classify, compact::{compact_cpu, Compact}, ContextOptions, GpuContext, Resident};
     /// # let Some(ctx) = GpuContext::for_examples() else { return };
     /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5], [3.0, 0.5]];
     /// # let t = Triangulation::new(&points).unwrap();
-    /// # let r = Resident::upload(&ctx, &t).unwrap();
-    /// # thresholds::run(&ctx, &t, &r).unwrap();
+    /// # let r = Resident::upload(&ctx, &t, &Filtration::new(&t)).unwrap();
     /// let nt = t.triangles().len() as u32;
     /// let mut encoder = ctx.device().create_command_encoder(&Default::default());
     /// Classify::new(&ctx).record(&ctx, &r, [nt, 0, 0], Alpha::radius(1.0).unwrap(), Mode::Regularized, &mut encoder);

@@ -5,10 +5,10 @@ use std::time::Duration;
 
 use crate::error::GpuError;
 
-/// How the kernels compute: in f64 where the adapter has `SHADER_F64` (values then agree with
-/// the CPU reference bit for bit on adapters that do not contract `a·b + c`, such as
-/// lavapipe), else in f32 on coordinates re-centred and scaled to the unit box in f64 before
-/// the cast. Either way, ill-conditioned values are flagged and refined on the CPU.
+/// How the kernels compute: in f64 where the adapter has `SHADER_F64` (they hold the CPU's
+/// values, exact and rounded up, and compare them as the CPU does: the same shape at every
+/// α, ties included), else in f32 on coordinates and values re-centred and scaled in f64
+/// before the cast.
 ///
 /// ```
 /// use alphashade_core::{Alpha, Mode, Triangulation};
@@ -26,10 +26,9 @@ use crate::error::GpuError;
 pub enum Precision {
     /// `f64` kernels.
     F64,
-    /// `f32` kernels on coordinates normalised to [-1, 1]²; flagged values are refined in f64
-    /// on the CPU. The others carry the f32 rounding of the coordinates: a relative error of
-    /// about 2⁻²⁴ · (extent of the data / size of the triangle) — 1e-6 to 1e-3 in practice —
-    /// so classifications agree with f64 at α away from ties closer than that.
+    /// `f32` kernels on coordinates normalised to [-1, 1]² and values scaled alike, each
+    /// rounded to f32 (a relative error of 2⁻²⁴): classifications agree with f64 at α away
+    /// from every value by more than that.
     F32,
 }
 
@@ -340,11 +339,11 @@ impl GpuContext {
     /// timeout (a hung dispatch is an error, not a hang).
     ///
     /// ```
-    /// use alphashade_core::Triangulation;
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuContext, Resident};
     /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
-    /// let _buffers = Resident::upload(&ctx, &t).unwrap();
+    /// let _buffers = Resident::upload(&ctx, &t, &Filtration::new(&t)).unwrap();
     /// ctx.wait().unwrap(); // the uploads have landed
     /// ```
     pub fn wait(&self) -> Result<(), GpuError> {

@@ -344,20 +344,6 @@ pub(crate) fn real_bytes(
     }
 }
 
-/// The inverse of [`real_bytes`].
-pub(crate) fn reals_from(bytes: &[u32], precision: Precision, scale: f64) -> Vec<f64> {
-    match precision {
-        Precision::F64 => bytes
-            .chunks_exact(2)
-            .map(|w| f64::from_bits((w[0] as u64) | ((w[1] as u64) << 32)))
-            .collect(),
-        Precision::F32 => bytes
-            .iter()
-            .map(|&w| f32::from_bits(w) as f64 / scale)
-            .collect(),
-    }
-}
-
 /// Size in bytes of one `real`.
 pub(crate) fn real_size(precision: Precision) -> u64 {
     match precision {

@@ -1,15 +1,17 @@
 //! # alphashade-gpu — the WGSL compute pipeline
 //!
-//! The triangulation (built on the CPU by `alphashade-core`) is uploaded once; WGSL compute
-//! kernels evaluate the α value of every simplex (`thresholds`), sort the simplices into the
-//! filtration order (`radix_sort`), classify every simplex at an α (`classify`) and compact
-//! the marked ones for a small read-back (`compact`). One Rust
+//! The triangulation and its filtration values (built on the CPU by `alphashade-core`, the
+//! values rounded up exactly, which takes double-double arithmetic and big integers no
+//! shader can be trusted with) are uploaded once; WGSL compute kernels sort the simplices
+//! into the filtration order (`radix_sort`), classify every simplex at an α (`classify`) and
+//! compact the marked ones for a small read-back (`compact`). One Rust
 //! module per kernel, named like its `.wgsl`; each kernel's CPU mirror lives in
 //! `alphashade-core` and the tests hold them equal.
 //!
 //! - Adapter: Vulkan first; `ALPHASHADE_ADAPTER` (a substring of the name) overrides.
-//! - Precision: f64 kernels where the adapter has `SHADER_F64`, else f32 on normalised
-//!   coordinates; ill-conditioned values are flagged and refined on the CPU.
+//! - Precision: f64 kernels where the adapter has `SHADER_F64` (they compare the very values
+//!   the CPU does: exact at ties), else f32 on normalised coordinates and values (exact away
+//!   from ties).
 //! - Bring your own device: [`GpuContext::from_device`] takes the host's device and queue
 //!   (eframe's, a game engine's) and [`GpuAlphaShape::resident`] exposes the buffers.
 //! - Size: arrays larger than one storage binding (128 MiB on lavapipe) are walked in
@@ -33,7 +35,6 @@ mod error;
 pub mod kernel;
 pub mod radix_sort;
 mod resident;
-pub mod thresholds;
 pub mod wgsl;
 
 pub use alpha_shape::GpuAlphaShape;
@@ -69,13 +70,7 @@ pub struct Kernel {
 ///     }
 /// }
 /// ```
-pub const KERNELS: [Kernel; 4] = [
-    Kernel {
-        file: "thresholds.wgsl",
-        source: thresholds::SOURCE,
-        mirror: "alphashade_core::internals::filtration::{triangle_values, edge_values}",
-        test: "thresholds_equal_the_cpu_filtration",
-    },
+pub const KERNELS: [Kernel; 3] = [
     Kernel {
         file: "radix_sort.wgsl",
         source: radix_sort::SOURCE,

@@ -143,12 +143,11 @@ impl RadixSort {
     ///
     /// ```
     /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
-    /// use alphashade_gpu::{compact::Compact, radix_sort::RadixSort, thresholds, ContextOptions, GpuContext, Resident};
+    /// use alphashade_gpu::{compact::Compact, radix_sort::RadixSort, ContextOptions, GpuContext, Resident};
     /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(2000, 3)).unwrap();
-    /// let r = Resident::upload(&ctx, &t).unwrap();
-    /// let v = thresholds::run(&ctx, &t, &r).unwrap();
-    /// let f = Filtration::from_values(&t, v.triangle_squared, v.edge_squared, v.refined_triangles);
+    /// let f = Filtration::new(&t);
+    /// let r = Resident::upload(&ctx, &t, &f).unwrap();
     /// let order = RadixSort::new(&ctx).filtration_order(&ctx, &Compact::new(&ctx), &r, &f).unwrap();
     /// assert_eq!(order, f.order()); // the CPU sort of the same values
     /// ```

@@ -1,5 +1,6 @@
 //! The triangulation and its filtration as GPU buffers, uploaded once; every α reuses them.
 
+use alphashade_core::internals::filtration::Filtration;
 use alphashade_core::Triangulation;
 
 use crate::context::{GpuContext, Precision};
@@ -19,11 +20,11 @@ use crate::kernel;
 /// | `triangle_class`, `edge_class`, `vertex_class` | `array<u32>`: 0 exterior, 1 singular, 2 regular, 3 interior | simplex |
 ///
 /// ```
-/// use alphashade_core::Triangulation;
+/// use alphashade_core::{internals::filtration::Filtration, Triangulation};
 /// use alphashade_gpu::{ContextOptions, GpuContext, Precision, Resident};
 /// let Some(ctx) = GpuContext::for_examples() else { return };
 /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]]).unwrap();
-/// let r = Resident::upload(&ctx, &t).unwrap();
+/// let r = Resident::upload(&ctx, &t, &Filtration::new(&t)).unwrap();
 /// assert_eq!(r.triangles.size(), 4 * 3 * 4); // 4 triangles of 3 u32
 /// assert_eq!(r.edge_triangles.size(), 8 * 2 * 4); // 8 edges of 2 u32
 /// match ctx.precision() {
@@ -65,16 +66,16 @@ impl Resident {
     /// Uploads `t` (values are filled by the thresholds kernel).
     ///
     /// ```
-    /// use alphashade_core::Triangulation;
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuContext, Precision, Resident};
     /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
-    /// let r = Resident::upload(&ctx, &t).unwrap();
+    /// let r = Resident::upload(&ctx, &t, &Filtration::new(&t)).unwrap();
     /// let real = if ctx.precision() == Precision::F64 { 8 } else { 4 };
     /// assert_eq!(r.points.size(), 2 * real * t.unique_points() as u64);
     /// assert_eq!(r.edge_value.size(), real * t.edges().len() as u64);
     /// ```
-    pub fn upload(ctx: &GpuContext, t: &Triangulation) -> Result<Self, GpuError> {
+    pub fn upload(ctx: &GpuContext, t: &Triangulation, f: &Filtration) -> Result<Self, GpuError> {
         let precision = ctx.precision();
         let (centre, scale) = match precision {
             // The f64 kernels see the very doubles the CPU reference sees.
@@ -101,6 +102,13 @@ impl Resident {
         // (Implied by the coordinates' check — fewer than 2 triangles a point, half the
         // bytes each — and kept as the kernels' own precondition.)
         kernel::check_random_access(ctx, "the triangle-value array", nt, real)?;
+        let values = |name: &str, v: &[f64]| {
+            kernel::storage(
+                ctx,
+                name,
+                &kernel::real_bytes(v.iter().copied(), precision, scale * scale),
+            )
+        };
         Ok(Resident {
             points: kernel::storage(ctx, "points", &points)?,
             triangles: kernel::storage(ctx, "triangles", &flat(t.triangles()))?,
@@ -110,10 +118,10 @@ impl Resident {
                 "edge_triangles",
                 bytemuck::cast_slice(t.edge_triangles()),
             )?,
-            triangle_value: kernel::scratch(ctx, "triangle_value", nt * real)?,
-            edge_value: kernel::scratch(ctx, "edge_value", ne * real)?,
-            vertex_first: kernel::scratch(ctx, "vertex_first", nv * real)?,
-            vertex_last: kernel::scratch(ctx, "vertex_last", nv * real)?,
+            triangle_value: values("triangle_value", f.triangle_squared())?,
+            edge_value: values("edge_value", f.edge_squared())?,
+            vertex_first: values("vertex_first", f.vertex_first_triangle_squared())?,
+            vertex_last: values("vertex_last", f.vertex_last_triangle_squared())?,
             triangle_class: kernel::scratch(ctx, "triangle_class", nt * 4)?,
             edge_class: kernel::scratch(ctx, "edge_class", ne * 4)?,
             vertex_class: kernel::scratch(ctx, "vertex_class", nv * 4)?,
@@ -128,17 +136,17 @@ impl Resident {
     /// (a draw shader pulling vertices) need it; the kernels walk larger ones in windows.
     ///
     /// ```
-    /// use alphashade_core::Triangulation;
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
     /// use alphashade_gpu::{ContextOptions, GpuContext, Resident};
     /// let Some(ctx) = GpuContext::for_examples() else { return };
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(1000, 1)).unwrap();
-    /// assert!(Resident::upload(&ctx, &t).unwrap().fits_one_binding(&ctx));
+    /// assert!(Resident::upload(&ctx, &t, &Filtration::new(&t)).unwrap().fits_one_binding(&ctx));
     /// // With 8 KiB bindings, 480 points' coordinates fit (7.7 KB in f64) but not the
     /// // corner ids of their ≈ 940 triangles (12 bytes each).
     /// let small = GpuContext::new(&ContextOptions { max_binding_bytes: Some(8192), ..Default::default() }).unwrap();
     /// let t = Triangulation::new(&alphashade_core::generate::uniform(480, 1)).unwrap();
     /// assert!(t.triangles().len() * 12 > 8192);
-    /// assert!(!Resident::upload(&small, &t).unwrap().fits_one_binding(&small));
+    /// assert!(!Resident::upload(&small, &t, &Filtration::new(&t)).unwrap().fits_one_binding(&small));
     /// ```
     pub fn fits_one_binding(&self, ctx: &GpuContext) -> bool {
         [

@@ -1,6 +1,5 @@
 //! The WGSL sources as the GPU gets them: a kernel's file names what it shares with
-//! `#import NAME` lines — the precision tier's prelude (`real` and its refinement
-//! thresholds), the class codes, the workgroup scan — each replaced by that snippet's text
+//! `#import NAME` lines — the precision tier's prelude (`real`), the class codes, the workgroup scan — each replaced by that snippet's text
 //! (once, however often it is asked for). One mechanism for every shader of the project, the
 //! app's included; what comes out is validated by naga in the tests.
 
@@ -28,11 +27,11 @@ const REAL_F32: &str = include_str!("../shaders/shared/real_f32.wgsl");
 /// reports, with the name in it.
 ///
 /// ```
-/// use alphashade_gpu::{thresholds, wgsl::compose, Precision};
-/// let f64 = compose(thresholds::SOURCE, Precision::F64, &[]);
+/// use alphashade_gpu::{classify, wgsl::compose, Precision};
+/// let f64 = compose(classify::SOURCE, Precision::F64, &[]);
 /// assert!(f64.contains("alias real = f64;") && !f64.contains("#import"));
-/// let f32 = compose(thresholds::SOURCE, Precision::F32, &[]);
-/// assert!(f32.contains("alias real = f32;") && f32.contains("const ILL_CONDITIONED_RATIO = 0.0625;"));
+/// let f32 = compose(classify::SOURCE, Precision::F32, &[]);
+/// assert!(f32.contains("alias real = f32;"));
 /// let own = compose("#import part\n#import classes\n#import part\n", Precision::F64, &[("part", "const P = 1u;\n")]);
 /// assert_eq!(own.matches("const P = 1u;").count(), 1); // once
 /// assert!(own.contains("const INTERIOR = 3u;"));

@@ -5,7 +5,6 @@
 //! index, and every simplex is reported with representatives.
 
 use crate::error::Result;
-use crate::parallel;
 
 mod build;
 mod flips;
@@ -184,36 +183,6 @@ impl Triangulation {
         let [a, b] = self.edges[e];
         let [p, q, r] = self.triangles[tri as usize];
         (p as u64 + q as u64 + r as u64 - a as u64 - b as u64) as u32
-    }
-
-    /// Every edge's ends, then [`Self::opposite_corner`] on each side ([`NONE`] for the outer
-    /// face): what the GPU's edge thresholds read instead of the triangles, so that they walk
-    /// the edges in windows without reading triangles at random.
-    ///
-    /// ```
-    /// use alphashade_core::{internals::triangulation::NONE, Triangulation};
-    /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
-    /// let corners = t.edge_corners();
-    /// let diagonal = t.edge_triangles().iter().position(|s| !s.contains(&NONE)).unwrap();
-    /// let [a, b, c, d] = corners[diagonal];
-    /// assert_eq!([a, b], t.edges()[diagonal]);
-    /// let mut all = [a, b, c, d];
-    /// all.sort();
-    /// assert_eq!(all, [0, 1, 2, 3]); // the diagonal's ends and the square's two other corners
-    /// assert!(corners.iter().all(|c| c[2] != NONE || c[3] != NONE)); // every edge has a side
-    /// ```
-    pub fn edge_corners(&self) -> Vec<[u32; 4]> {
-        parallel::map_indices(self.edges.len(), |e| {
-            let [a, b] = self.edges[e];
-            let [c, d] = self.edge_triangles[e].map(|tri| {
-                if tri == NONE {
-                    NONE
-                } else {
-                    self.opposite_corner(e, tri)
-                }
-            });
-            [a, b, c, d]
-        })
     }
 
     /// Number of input points, duplicates included.
