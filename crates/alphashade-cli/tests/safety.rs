@@ -587,6 +587,32 @@ fn exact_at_ties_and_refused_beyond_the_doubles() {
 }
 
 #[test]
+fn a_glob_takes_names_that_are_not_utf8() {
+    use std::os::unix::ffi::OsStrExt;
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::create_dir(d.join("in")).unwrap();
+    let latin1 = std::ffi::OsStr::from_bytes(b"caf\xe9.txt");
+    for name in [std::ffi::OsStr::new("plain.txt"), latin1] {
+        std::fs::write(d.join("in").join(name), "0 0\n1 0\n0 1\n").unwrap();
+    }
+    let o = run_in(
+        d,
+        &["shape", "in/*.txt", "--alpha", "1", "-o", "out/", "-q"],
+    );
+    ok(&o);
+    let written: Vec<_> = std::fs::read_dir(d.join("out"))
+        .unwrap()
+        .flatten()
+        .collect();
+    assert_eq!(written.len(), 2, "{written:?}");
+    // Named from the file's name as text (the byte that is not UTF-8 replaced).
+    assert!(written
+        .iter()
+        .any(|e| e.file_name().to_string_lossy().starts_with("caf\u{fffd}")));
+}
+
+#[test]
 fn pictures_of_degenerate_input() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
