@@ -113,4 +113,37 @@ mod tests {
             .to_string();
         assert!(e.contains("UTF-16"), "{e}");
     }
+
+    /// Coordinates are the nearest doubles to the decimals written, as the text reader
+    /// reads them (a fast parser can be an ulp off on long decimals).
+    #[test]
+    fn coordinates_are_read_exactly() {
+        let decimals = [
+            "0.014872376221524975",
+            "1.8000000000000001e-40",
+            "0.30000000000000004",
+            "123456.78901234567",
+            "9007199254740993",
+            "-3.1999999999999999e60",
+        ];
+        let mut rng = 0x9e37_79b9_7f4a_7c15u64;
+        let mut random: Vec<String> = (0..2000)
+            .map(|_| {
+                rng ^= rng << 13;
+                rng ^= rng >> 7;
+                rng ^= rng << 17;
+                format!("0.{:019}", rng % 10_000_000_000_000_000_000)
+            })
+            .collect();
+        random.extend(decimals.iter().map(|d| d.to_string()));
+        let coordinates: Vec<String> = random.iter().map(|d| format!("[{d},{d}]")).collect();
+        let gj = format!(
+            r#"{{"type":"MultiPoint","coordinates":[{}]}}"#,
+            coordinates.join(",")
+        );
+        let p = read_points(gj.as_bytes(), "g", InputFormat::GeoJson).unwrap();
+        for (point, d) in p.iter().zip(&random) {
+            assert_eq!(point[0], d.parse::<f64>().unwrap(), "{d}");
+        }
+    }
 }
