@@ -73,7 +73,6 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
                     .ok_or_else(|| format!("--bench-frames {v}: not a positive count"))?;
                 parsed.bench_frames = Some(n);
             }
-            "-h" | "--help" => return Err(String::new()),
             flag if flag.starts_with("--") => return Err(format!("unknown option {flag}")),
             path => parsed.source = Source::File(PathBuf::from(path)),
         }
@@ -81,8 +80,35 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
     Ok(parsed)
 }
 
+/// `--help`: what the app is, its options, and where the batch tool is.
+const HELP: &str =
+    "alphashade-app: the α-shape of a point set under a slider, drawn from the GPU's buffers.
+
+Opens the built-in letter A, or INPUT (text/CSV, GeoJSON, PLY). The slider steps through the
+critical radii; the picture shows the triangles, boundary and singular edges of the shape.
+
+Options:
+  INPUT, --input INPUT   the point file to open
+  --alpha R              start at radius R
+  --mode MODE            regularized (default) or general
+  --screenshot PATH      draw one frame, save it as PNG and quit
+  --bench-frames N       draw N frames and print their timings
+  -h, --help             this text
+  -V, --version          the version
+
+The same shapes in batch, as files: `alphashade shape`; which α: `alphashade suggest`.";
+
 fn main() -> ExitCode {
-    let args = match parse_args(std::env::args().skip(1)) {
+    let given: Vec<String> = std::env::args().skip(1).collect();
+    if given.iter().any(|a| a == "-h" || a == "--help") {
+        println!("{HELP}\n\n{USAGE}");
+        return ExitCode::SUCCESS;
+    }
+    if given.iter().any(|a| a == "-V" || a == "--version") {
+        println!("alphashade-app {}", env!("CARGO_PKG_VERSION"));
+        return ExitCode::SUCCESS;
+    }
+    let args = match parse_args(given.into_iter()) {
         Ok(a) => a,
         Err(m) => {
             if !m.is_empty() {

@@ -6,6 +6,7 @@ mod bench;
 mod commands;
 mod engine;
 mod shape;
+mod suggest;
 
 use std::process::ExitCode;
 
@@ -25,7 +26,18 @@ struct Cli {
 enum Command {
     /// The α-shape at one α: triangles, boundary and singular edges, polygons with holes,
     /// area, perimeter, regions, Betti numbers.
+    ///
+    /// Not sure which α? `alphashade suggest INPUT` lists the shape's plateaus, or `--auto outline` takes its recommendation. (Regions
+    /// are the shape's edge-connected parts and holes its polygons' holes; b0 and b1 count
+    /// parts touching at one vertex as one, and the cycles such a touch closes as holes.)
     Shape(shape::ShapeArgs),
+    /// Which α? The shape's plateaus, the longest-lived first, and the α of an outline.
+    ///
+    /// A plateau is an interval of radius over which the regularized shape keeps its
+    /// regions and its Betti number b1; each row gives the figures of the shape at its middle (regions,
+    /// holes, area, points left out). The longest with one region that takes in half the
+    /// points or more is recommended (what `shape --auto outline` takes).
+    Suggest(suggest::SuggestArgs),
     /// The whole filtration: critical radii, persistence pairs, optimal α.
     Spectrum(commands::SpectrumArgs),
     /// Area and perimeter of the union of the disks of radius R around the points (exact,
@@ -126,6 +138,7 @@ fn main() -> ExitCode {
     }));
     let result = std::panic::catch_unwind(|| match cli.command {
         Command::Shape(args) => shape::shape(args),
+        Command::Suggest(args) => suggest::suggest(args),
         Command::Spectrum(args) => commands::spectrum(args),
         Command::Disks(args) => commands::disks(args),
         Command::Bench(args) => bench::run(args),

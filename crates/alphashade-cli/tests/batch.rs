@@ -76,8 +76,11 @@ fn several_inputs_and_alphas_give_one_output_each_identical_to_single_runs() {
     args.extend(files.iter().map(|p| s(p)));
     let o = run(&args);
     ok(&o);
+    // No progress bar off a terminal: only the outputs' lines.
     assert!(
-        stderr(&o).is_empty(),
+        stderr(&o)
+            .lines()
+            .all(|l| l.contains("_r0.") && l.contains(" region")),
         "no progress bar off a terminal: {}",
         stderr(&o)
     );
@@ -231,7 +234,7 @@ fn a_bad_input_is_reported_and_the_others_are_written() {
     assert!(!out.join("broken_r0.05.json").exists());
     let csv = std::fs::read_to_string(&summary).unwrap();
     let rows: Vec<&str> = csv.lines().collect();
-    assert!(rows[0].starts_with("input,radius,squared,mode,backend,output,triangles,area"));
+    assert!(rows[0].starts_with("input,alpha,radius,squared,mode,backend,output,triangles,area"));
     assert_eq!(rows.len(), 4);
     // Input order, whatever the thread that finished first.
     assert!(rows[1].starts_with(s(&files[0])));

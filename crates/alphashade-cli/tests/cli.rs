@@ -466,14 +466,19 @@ fn never_overwrites_the_input_and_demanded_gpu_is_exit_3() {
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(stderr(&o).contains("no GPU adapter"), "{}", stderr(&o));
     assert!(!out.exists());
-    // With auto, the CPU answers and says so in one line.
+    // With auto, the CPU answers and says so in one line (before the output's own line).
     let o = bin()
         .args(["shape", input.to_str().unwrap(), "--alpha", "1"])
         .env("ALPHASHADE_ADAPTER", "no adapter has this name")
         .output()
         .unwrap();
     assert_eq!(json_of(&o)["backend"], "cpu");
-    assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
+    let said: Vec<String> = stderr(&o).lines().map(String::from).collect();
+    assert_eq!(said.len(), 2, "{said:?}");
+    assert!(
+        said[0].contains("using the CPU") && said[1].contains("<stdout>: radius 1"),
+        "{said:?}"
+    );
 }
 
 #[test]

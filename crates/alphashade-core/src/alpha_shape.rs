@@ -13,6 +13,7 @@ use crate::error::{Error, Result};
 use crate::filtration::Filtration;
 use crate::mesh::Mesh;
 use crate::mesh_options::MeshOptions;
+use crate::plateau::{self, Plateau};
 use crate::region_forest::RegionForest;
 use crate::shape::{EdgeSource, Shape};
 use crate::topology::{self, OptimalAlpha, PersistencePair};
@@ -459,6 +460,34 @@ impl AlphaShape {
     /// ```
     pub fn optimal_alpha(&self) -> OptimalAlpha {
         topology::optimal_alpha(&self.triangulation, &self.filtration)
+    }
+
+    /// The plateaus of the regularized shape, ascending: the intervals of radius over which
+    /// its regions and b1 stay the same (see [`Plateau`]).
+    ///
+    /// ```
+    /// use alphashade_core::AlphaShape;
+    /// let family = AlphaShape::new(&alphashade_core::generate::letter_a(3000, 1)).unwrap();
+    /// let plateaus = family.plateaus();
+    /// assert!(plateaus.windows(2).all(|w| w[0].to_radius == w[1].from_radius));
+    /// ```
+    pub fn plateaus(&self) -> Vec<Plateau> {
+        plateau::plateaus(&self.triangulation, &self.filtration)
+    }
+
+    /// The α of an **outline**: the middle (in log radius) of the longest plateau with one
+    /// region that takes in at least half the points — the shape the data keeps over the
+    /// widest range of scales — or the start of the convex hull where no shorter plateau
+    /// qualifies. `None` without triangles.
+    ///
+    /// ```
+    /// use alphashade_core::{AlphaShape, Mode};
+    /// let family = AlphaShape::new(&alphashade_core::generate::letter_a(3000, 1)).unwrap();
+    /// let shape = family.at(family.outline_alpha().unwrap(), Mode::Regularized);
+    /// assert_eq!((shape.regions, shape.holes()), (1, 1)); // the letter and its counter
+    /// ```
+    pub fn outline_alpha(&self) -> Option<Alpha> {
+        Plateau::outline(&self.plateaus(), self.triangulation.unique_points()).map(|p| p.middle())
     }
 
     /// The smallest α at which the regularized shape covers every point in at most `k`

@@ -150,8 +150,10 @@ pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)
     let mut out = vec![(0.0, v, 0)];
     let mut i = 0;
     while i < order.len() {
+        // The values up to the group's radius's own α² share its covering radius.
         let group = covering_radius(order[i].0);
-        while i < order.len() && covering_radius(order[i].0) == group {
+        let reach = Alpha::radius(group).map_or(f64::INFINITY, |a| a.squared_radius());
+        while i < order.len() && order[i].0 <= reach {
             match order[i].1 {
                 Simplex::Edge(e) => {
                     edges += 1;

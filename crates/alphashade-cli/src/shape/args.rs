@@ -44,7 +44,12 @@ pub struct ShapeArgs {
     /// Radii read from a file: numbers separated by spaces, commas or lines (`#` comments).
     #[arg(long, value_name = "FILE")]
     pub alphas_from: Option<PathBuf>,
-    /// Automatic α: one-region, all-points or components=K.
+    /// Automatic α, said on standard error in the four conventions: `outline` (the middle of
+    /// the longest plateau with one region that takes in half the points or more: what
+    /// `alphashade suggest` recommends), `one-region` (the smallest α whose shape covers
+    /// every point in one region), `all-points` (the smallest α whose shape covers every
+    /// point), `components=K` (the smallest α that covers every point in at most K regions,
+    /// 1 ≤ K ≤ the number of points). Not sure which α? Run `alphashade suggest INPUT`.
     #[arg(long, value_name = "SPEC")]
     pub auto: Option<String>,
     /// regularized (default) or general.
@@ -203,14 +208,23 @@ fn read_radii(path: &Path) -> Result<Vec<Alpha>, Failure> {
 fn auto_alpha(spec: &str, family: &Family<'_>) -> Result<Alpha, Failure> {
     let family = family.family();
     let found = match spec {
+        "outline" => family.outline_alpha(),
         "one-region" => family.optimal_alpha().one_region,
         "all-points" => family.optimal_alpha().all_points,
         _ => match spec.strip_prefix("components=").map(str::parse::<usize>) {
-            Some(Ok(k)) if k >= 1 => family.optimal_alpha_for_components(k),
+            Some(Ok(k)) if (1..=family.triangulation().unique_points()).contains(&k) => {
+                family.optimal_alpha_for_components(k)
+            }
+            Some(Ok(k)) if k >= 1 => {
+                return Err(Failure::User(format!(
+                    "--auto {spec}: {k} regions cannot be asked of {} points",
+                    family.triangulation().unique_points()
+                )))
+            }
             _ => {
                 return Err(Failure::User(format!(
-                    "--auto {spec}: expected one-region, all-points or components=K (K ≥ 1)"
-                )))
+                "--auto {spec}: expected outline, one-region, all-points or components=K (K ≥ 1)"
+            )))
             }
         },
     };

@@ -176,7 +176,17 @@ impl Batch<'_> {
         };
         let build_ms = ms(start.elapsed());
         let alphas = match self.choice.resolve(&family) {
-            Ok(a) => a,
+            Ok(a) => {
+                if let (AlphaChoice::Auto(spec), false) = (&self.choice, self.args.quiet) {
+                    self.progress.suspend(|| {
+                        eprintln!(
+                            "alphashade: {name}: --auto {spec} chose {}",
+                            crate::suggest::conventions(a[0])
+                        )
+                    });
+                }
+                a
+            }
             Err(e) => {
                 self.progress.inc(self.choice.count() as u64);
                 return failed(e, Some(read_ms));
@@ -192,6 +202,7 @@ impl Batch<'_> {
                 .set_message(format!("{name}: radius {}", number(alpha.radius_value())));
             let mut run = Run {
                 input: name.clone(),
+                alpha: Some(self.given_text(alpha, index)),
                 radius: Some(alpha.radius_value()),
                 squared: Some(alpha.squared_radius()),
                 mode: self.args.mode.name(),
@@ -223,6 +234,14 @@ impl Batch<'_> {
 
     /// Where the output of `input` at the `index`th α goes in a directory, checked against
     /// the run's other paths when its name was not known before the run (an automatic α).
+    /// The `index`th α as the user wrote it, or (from a file, or automatic) its radius.
+    fn given_text(&self, alpha: Alpha, index: usize) -> String {
+        match self.given.get(index) {
+            Some(g) => g.clone(),
+            None => number(alpha.radius_value()),
+        }
+    }
+
     fn output_path(
         &self,
         dir: &Path,
@@ -230,10 +249,7 @@ impl Batch<'_> {
         input: &Path,
         (alpha, index): (Alpha, usize),
     ) -> Result<PathBuf, Failure> {
-        let given = match self.given.get(index) {
-            Some(g) => g.clone(),
-            None => number(alpha.radius_value()),
-        };
+        let given = self.given_text(alpha, index);
         let path = dir.join(template.render(input, alpha, &given, index, extension(self.format)));
         if matches!(self.choice, AlphaChoice::Auto(_)) && template.names_the_alpha() {
             let what = format!(

@@ -52,12 +52,26 @@ fn plan(
         }
         output => Destination::Single(output.clone()),
     };
-    let format = match (args.format, &destination) {
-        (Some(f), _) => f,
-        (None, Destination::Single(Some(path))) => {
-            OutputFormat::from_path(path).unwrap_or(OutputFormat::Json)
-        }
-        _ => OutputFormat::Json,
+    // An unknown extension is reported after the paths' checks (an output that is an input
+    // says more than its extension).
+    let format: Result<OutputFormat, Failure> = match (args.format, &destination) {
+        (Some(f), _) => Ok(f),
+        // A name without an extension is JSON; an extension that names no format is
+        // refused rather than written as JSON under a misleading name.
+        (None, Destination::Single(Some(path))) => match path.extension() {
+            None => Ok(OutputFormat::Json),
+            Some(ext) => ext
+                .to_string_lossy()
+                .to_ascii_lowercase()
+                .parse()
+                .map_err(|e| {
+                    Failure::User(format!(
+                        "{}: {e}; or name the format with --format",
+                        path.display()
+                    ))
+                }),
+        },
+        _ => Ok(OutputFormat::Json),
     };
     let mut paths = Paths::default();
     for input in inputs.iter().filter(|i| i.as_os_str() != "-") {
@@ -83,7 +97,9 @@ fn plan(
             for input in inputs {
                 for (index, &alpha) in known.iter().flatten().enumerate() {
                     let given = given.get(index).cloned().unwrap_or_default();
-                    let name = template.render(input, alpha, &given, index, extension(format));
+                    // (A directory's format is known: only a single file's name can fail.)
+                    let ext = format.as_ref().map_or("json", |f| extension(*f));
+                    let name = template.render(input, alpha, &given, index, ext);
                     let what = format!(
                         "of {} at radius {}",
                         input.display(),
@@ -105,7 +121,20 @@ fn plan(
             paths.add(Role::Summary, summary, summary.display().to_string())?;
         }
     }
-    Ok((destination, format, paths))
+    Ok((destination, format?, paths))
+}
+
+/// What one output holds, in a line: `out.json: radius 0.05, 1 region, 1 hole, area 0.38`.
+fn result_line(r: &Run) -> String {
+    use crate::suggest::counted;
+    format!(
+        "{}: radius {}, {}, {}, area {}",
+        r.output.as_deref().unwrap_or("<stdout>"),
+        r.alpha.as_deref().unwrap_or("?"),
+        counted(r.regions.unwrap_or(0), "region"),
+        counted(r.holes.unwrap_or(0), "hole"),
+        r.area.unwrap_or(0.0)
+    )
 }
 
 pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
@@ -202,6 +231,11 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
         }
     }
     progress.finish_and_clear();
+    if !args.quiet {
+        for r in runs.iter().filter(|r| r.failure.is_none()) {
+            eprintln!("alphashade: {}", result_line(r));
+        }
+    }
     // Every failed run is reported, whether or not the summary can be written after.
     let summary = args
         .summary

@@ -14,6 +14,8 @@ use crate::Failure;
 #[derive(serde::Serialize, Default)]
 pub struct Run {
     pub input: String,
+    /// The α as given: the number typed, in its option's convention.
+    pub alpha: Option<String>,
     pub radius: Option<f64>,
     pub squared: Option<f64>,
     pub mode: &'static str,
@@ -49,15 +51,16 @@ pub fn write_summary(path: &Path, runs: &[Run], inputs: &[PathBuf]) -> Result<()
     let failed = runs.iter().filter(|r| r.error.is_some()).count();
     let write = |w: &mut dyn Write| -> std::io::Result<()> {
         if csv {
-            writeln!(w, "input,radius,squared,mode,backend,output,triangles,area,perimeter,regions,holes,b0,b1,read_ms,build_ms,shape_ms,write_ms,error")?;
+            writeln!(w, "input,alpha,radius,squared,mode,backend,output,triangles,area,perimeter,regions,holes,b0,b1,read_ms,build_ms,shape_ms,write_ms,error")?;
             for r in runs {
                 let o = |v: Option<String>| v.unwrap_or_default();
                 let f = |v: Option<f64>| o(v.map(|x| format!("{x:?}")));
                 let n = |v: Option<usize>| o(v.map(|x| x.to_string()));
                 writeln!(
                     w,
-                    "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                    "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                     csv_field(&r.input),
+                    o(r.alpha.clone()),
                     f(r.radius),
                     f(r.squared),
                     r.mode,

@@ -20,11 +20,14 @@ pub(crate) fn write_svg<W: Write + ?Sized>(
     )?;
     writeln!(
         out,
-        "<title>alpha-shape, radius {} ({}), area {}, {} regions, betti {:?}</title>",
+        "<title>alpha-shape, radius {} ({}), area {}, {} region{}, {} hole{}, betti {:?}</title>",
         s.alpha.radius_value(),
         s.mode.name(),
         s.area,
         s.regions,
+        if s.regions == 1 { "" } else { "s" },
+        s.holes(),
+        if s.holes() == 1 { "" } else { "s" },
         s.betti
     )?;
     writeln!(
