@@ -21,7 +21,8 @@ use crate::Failure;
 pub struct InputArgs {
     /// Point file (text/CSV, GeoJSON, PLY), or `-` for standard input.
     pub input: PathBuf,
-    /// Input format (default: from the extension; text otherwise).
+    /// Input format: text (or csv), geojson or ply (default: from the extension; on standard
+    /// input, from the first bytes; text otherwise).
     #[arg(long, value_parser = parse_input_format)]
     pub input_format: Option<InputFormat>,
     #[command(flatten)]
@@ -213,6 +214,9 @@ pub struct DisksArgs {
     /// The disks' squared radius r².
     #[arg(long, value_name = "A")]
     pub radius_squared: Option<f64>,
+    /// Only json is available.
+    #[arg(long, default_value = "json")]
+    pub format: String,
     /// Output file (default: standard output).
     #[arg(short = 'o', long = "output", value_name = "OUT")]
     pub output: Option<PathBuf>,
@@ -233,6 +237,12 @@ struct DisksDocument {
 }
 
 pub fn disks(args: DisksArgs) -> Result<(), Failure> {
+    if args.format != "json" {
+        return Err(Failure::User(format!(
+            "--format {}: disks is written as json only",
+            args.format
+        )));
+    }
     let alpha = match (args.radius, args.radius_squared) {
         (Some(r), _) => Alpha::radius(r)?,
         (_, Some(a)) => Alpha::squared(a)?,

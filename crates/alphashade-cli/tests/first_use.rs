@@ -302,6 +302,29 @@ fn each_output_is_said_in_a_line_and_unknown_extensions_are_refused() {
 }
 
 #[test]
+fn geojson_on_standard_input_and_the_formats_named() {
+    use std::io::Write;
+    use std::process::Stdio;
+    let geojson = br#"{"type":"MultiPoint","coordinates":[[0,0],[1,0],[0,1]]}"#;
+    let mut child = bin()
+        .args(["shape", "-", "--alpha", "1", "-q"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.stdin.take().unwrap().write_all(geojson).unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(json(&o)["triangles"].as_array().unwrap().len(), 1);
+    let help = String::from_utf8_lossy(&ok(&["shape", "--help"]).stdout).into_owned();
+    assert!(help.contains("text (or csv), geojson or ply"), "{help}");
+    let o = run(&["disks", "x.txt", "--radius", "1", "--format", "svg"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("json only"));
+}
+
+#[test]
 fn help_and_version() {
     let o = ok(&["--version"]);
     assert!(String::from_utf8_lossy(&o.stdout).starts_with("alphashade "));

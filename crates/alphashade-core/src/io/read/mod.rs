@@ -177,9 +177,12 @@ pub fn read_points_file_with(
     options: &ReadOptions,
 ) -> Result<Vec<[f64; 2]>> {
     if path.as_os_str() == "-" {
-        let stdin = std::io::stdin();
-        let format = format.unwrap_or(InputFormat::Text);
-        return read_points_with(stdin.lock(), "<stdin>", format, options);
+        let mut stdin = std::io::stdin().lock();
+        let format = match format {
+            Some(f) => f,
+            None => sniff(&mut stdin).map_err(|e| Error::io(path, e))?,
+        };
+        return read_points_with(stdin, "<stdin>", format, options);
     }
     let name = path.display().to_string();
     if path.is_dir() {
@@ -191,6 +194,26 @@ pub fn read_points_file_with(
     let reader = std::io::BufReader::with_capacity(1 << 20, file);
     let format = format.unwrap_or_else(|| InputFormat::from_path(path));
     read_points_with(reader, &name, format, options)
+}
+
+/// The format of a stream without a name, from its first bytes: JSON (GeoJSON) opens with
+/// `{`, PLY with `ply`; anything else is text. Nothing is consumed.
+///
+/// ```
+/// use alphashade_core::io::read::{sniff, InputFormat};
+/// assert_eq!(sniff(&mut &b"  {\"type\": \"Point\"}"[..]).unwrap(), InputFormat::GeoJson);
+/// assert_eq!(sniff(&mut &b"ply\nformat ascii 1.0\n"[..]).unwrap(), InputFormat::Ply);
+/// assert_eq!(sniff(&mut &b"0 0\n1 1\n"[..]).unwrap(), InputFormat::Text);
+/// ```
+pub fn sniff<R: BufRead>(reader: &mut R) -> std::io::Result<InputFormat> {
+    let head = reader.fill_buf()?;
+    let start = head.strip_prefix(b"\xef\xbb\xbf").unwrap_or(head); // a BOM
+    let first = start.iter().position(|b| !b.is_ascii_whitespace());
+    Ok(match first.map(|i| &start[i..]) {
+        Some(rest) if rest.starts_with(b"{") => InputFormat::GeoJson,
+        Some(rest) if rest.starts_with(b"ply") => InputFormat::Ply,
+        _ => InputFormat::Text,
+    })
 }
 
 /// Reads points from any reader. `source_name` appears in error messages.
