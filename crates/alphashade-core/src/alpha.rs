@@ -118,7 +118,8 @@ impl Alpha {
             Given::Radius(r) if r.is_infinite() => f64::INFINITY,
             // r·r = p + e exactly (away from the subnormals): p rounded up is p, or the next
             // double where e is positive.
-            Given::Radius(r) if (1e-290..1e150).contains(&r) => {
+            // (Above 1e-145 the residual e is exact: ulp(r)² is above the subnormals.)
+            Given::Radius(r) if (1e-145..1e150).contains(&r) => {
                 let p = r * r;
                 if r.mul_add(r, -p) > 0.0 {
                     p.next_up()
@@ -239,13 +240,18 @@ impl PartialOrd for Alpha {
 ///
 /// ```
 /// use alphashade_core::{internals::alpha::covering_radius, Alpha};
-/// for v in [0.3125, 2.0, 14.5, 1e-300, 7.0e20] {
+/// assert_eq!(covering_radius(f64::INFINITY), f64::INFINITY);
+/// assert_eq!(Alpha::radius(1e-200).unwrap().squared_radius(), 5e-324); // rounded up, not to 0
+/// for v in [0.3125, 2.0, 14.5, 1e-300, 7.0e20, 1e-315] {
 ///     let r = covering_radius(v);
 ///     assert!(Alpha::radius(r).unwrap().squared_radius() >= v);
 ///     assert!(Alpha::radius(r.next_down()).unwrap().squared_radius() < v);
 /// }
 /// ```
 pub fn covering_radius(v: f64) -> f64 {
+    if v.is_infinite() {
+        return f64::INFINITY; // no double's square rounds up to the value: only ∞ covers it
+    }
     let covers = |r: f64| Alpha::radius(r).is_ok_and(|a| a.squared_radius() >= v);
     let mut r = v.sqrt();
     while !covers(r) && r.is_finite() {

@@ -347,17 +347,18 @@ pub fn triangle_values(t: &Triangulation) -> Vec<(f64, bool)> {
 pub fn edge_value(t: &Triangulation, triangle_squared: &[f64], e: usize) -> f64 {
     let ab = t.edges()[e];
     let (a, b) = (t.vertex(ab[0]), t.vertex(ab[1]));
-    let mut attached = f64::INFINITY;
+    let mut attached: Option<f64> = None;
     for tri in t.edge_triangles()[e] {
         if tri == NONE {
             continue;
         }
         if in_diametral_circle(a, b, t.vertex(t.opposite_corner(e, tri))) {
-            attached = attached.min(triangle_squared[tri as usize]);
+            let v = triangle_squared[tri as usize];
+            attached = Some(attached.map_or(v, |w| w.min(v)));
         }
     }
-    if attached.is_finite() {
-        attached
+    if let Some(value) = attached {
+        value
     } else {
         crate::squared_radius::half_edge(a, b)
     }

@@ -242,7 +242,10 @@ fn triangle_double_double(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Option<f64> 
     let denominator = d.mul(d);
     let value = numerator.div(denominator); // the value · 4^-k · 4
     let unscale = power_of_two(2 * k - 2)?;
-    if !in_range(value.hi) || !in_range(value.hi * unscale) {
+    // Every part away from the subnormals, where the bound holds (a tiny scaled D² would
+    // lose bits there).
+    let parts = [numerator.hi, denominator.hi, value.hi, value.hi * unscale];
+    if !parts.into_iter().all(in_range) {
         return None;
     }
     let bound = DOUBLE_DOUBLE_ERROR * value.hi;
@@ -426,6 +429,18 @@ mod tests {
             ([0.0, 0.0], [1e-40, 3e-41]),
         ] {
             assert_eq!(half_edge(a, b), exact(a, b), "{a:?} {b:?}");
+        }
+    }
+
+    /// A scaled determinant so small that its square is subnormal: the big integers decide.
+    #[test]
+    fn tiny_determinants_after_scaling_are_exact() {
+        for (a, b, c) in [
+            ([0.0, 0.0], [1e-18, 0.0], [2f64.powi(201), 5e-18]),
+            ([0.0, 0.0], [1e-30, 0.0], [2f64.powi(150), 3e-30]),
+            ([0.0, 0.0], [1e-12, 0.0], [2f64.powi(190), 7e-13]),
+        ] {
+            assert_eq!(triangle(a, b, c).0, reference(a, b, c), "{a:?} {b:?} {c:?}");
         }
     }
 
