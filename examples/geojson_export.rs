@@ -5,6 +5,9 @@
 //! ```sh
 //! cargo run --release --example geojson_export -- [POINTS] [OUT.geojson]
 //! ```
+//!
+//! POINTS defaults to `examples/data/letter_a.txt`, OUT to
+//! `target/examples/geojson_export/shape.geojson` in this checkout.
 
 use std::path::{Path, PathBuf};
 
@@ -15,7 +18,7 @@ use alphashade::{AlphaShape, Mode, Shape};
 
 /// Reads `input`, computes the one-region shape and writes it to `output` as GeoJSON.
 pub fn export(input: &Path, output: &Path) -> alphashade::Result<Shape> {
-    let points = read_points_file(input, None)?;
+    let points = read_points_file(input)?;
     let family = AlphaShape::new(&points)?;
     let alpha = family.optimal_alpha().one_region.ok_or_else(|| {
         alphashade::Error::Usage(format!(
@@ -24,7 +27,7 @@ pub fn export(input: &Path, output: &Path) -> alphashade::Result<Shape> {
         ))
     })?;
     let shape = family.at(alpha, Mode::Regularized);
-    let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
+    let doc = ShapeDocument::cpu(&shape, &points, &family);
     // Atomic, and never over the input.
     write_file_atomically(output, &[input.to_path_buf()], |w| {
         write_shape(&doc, OutputFormat::GeoJson, w)
@@ -34,19 +37,25 @@ pub fn export(input: &Path, output: &Path) -> alphashade::Result<Shape> {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
-    let input = PathBuf::from(
-        args.next()
-            .unwrap_or_else(|| "examples/data/letter_a.txt".into()),
-    );
-    let output = PathBuf::from(args.next().unwrap_or_else(|| "shape.geojson".into()));
+    let input = PathBuf::from(args.next().unwrap_or_else(|| {
+        concat!(env!("CARGO_MANIFEST_DIR"), "/examples/data/letter_a.txt").into()
+    }));
+    let output = match args.next() {
+        Some(path) => PathBuf::from(path),
+        None => {
+            let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/examples/geojson_export");
+            std::fs::create_dir_all(&dir)?;
+            dir.join("shape.geojson")
+        }
+    };
     let shape = export(&input, &output)?;
     println!(
         "{} → {}: radius {:.6}, {} polygon(s), {} hole(s), area {:.6}",
         input.display(),
         output.display(),
-        shape.alpha.radius_value(),
+        shape.alpha.as_radius(),
         shape.polygons.len(),
-        shape.holes(),
+        shape.holes,
         shape.area
     );
     Ok(())
@@ -72,7 +81,7 @@ mod tests {
         // Rings are closed: first position repeated last.
         let exterior = polygons[0][0].as_array().unwrap();
         assert_eq!(exterior.first(), exterior.last());
-        assert_eq!(polygons[0].as_array().unwrap().len() - 1, shape.holes());
+        assert_eq!(polygons[0].as_array().unwrap().len() - 1, shape.holes);
         // A bad input is an error naming the file, and writes nothing.
         let bad = dir.path().join("bad.txt");
         std::fs::write(&bad, "0 0\n1 x\n").unwrap();

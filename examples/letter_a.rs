@@ -3,14 +3,16 @@
 //! letter's — and write the reconstruction.
 //!
 //! ```sh
-//! cargo run --release --example letter_a -- [OUT.svg]
+//! cargo run --release --example letter_a -- [OUT_DIR]
 //! ```
+//!
+//! It writes `letter_a.svg` into OUT_DIR, by default `target/examples/letter_a` in this
+//! checkout.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use alphashade::generate::{LETTER_A_HOLE, LETTER_A_OUTLINE};
-use alphashade::io::output::write_file_atomically;
-use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::ShapeDocument;
 use alphashade::{Alpha, AlphaShape, Mode, Shape};
 
 /// One step of the sweep.
@@ -43,10 +45,10 @@ pub fn reconstruct(
         sweep.push(Step {
             radius,
             regions: shape.regions,
-            holes: shape.holes(),
+            holes: shape.holes,
             area: shape.area,
         });
-        if found.is_none() && shape.regions == 1 && shape.holes() == 1 {
+        if found.is_none() && shape.regions == 1 && shape.holes == 1 {
             found = Some(shape);
         }
     }
@@ -67,11 +69,30 @@ pub fn letter_area() -> f64 {
     ring_area(&LETTER_A_OUTLINE) - ring_area(&LETTER_A_HOLE)
 }
 
+/// Writes the reconstruction's picture into `out_dir` as `letter_a.svg`.
+pub fn write_picture(
+    shape: &Shape,
+    points: &[[f64; 2]],
+    out_dir: &Path,
+) -> alphashade::Result<PathBuf> {
+    let doc = ShapeDocument {
+        shape,
+        points,
+        unique_points: points.len(),
+        duplicates: &[],
+        backend: "cpu",
+        adapter: None,
+        mesh: None,
+    };
+    let path = out_dir.join("letter_a.svg");
+    doc.write_file(&path)?;
+    Ok(path)
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let out = PathBuf::from(
-        std::env::args()
-            .nth(1)
-            .unwrap_or_else(|| "letter_a.svg".into()),
+    let out_dir = std::env::args().nth(1).map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("target/examples/letter_a"),
+        PathBuf::from,
     );
     let points = alphashade::generate::letter_a(3000, 1);
     let (sweep, found) = reconstruct(&points, 24)?;
@@ -88,22 +109,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let shape = found.ok_or("no swept radius gives one region with one hole")?;
     println!(
         "reconstructed at radius {:.6}: area {:.4} (the letter: {:.4})",
-        shape.alpha.radius_value(),
+        shape.alpha.as_radius(),
         shape.area,
         letter_area()
     );
-    let doc = ShapeDocument {
-        shape: &shape,
-        points: &points,
-        unique_points: points.len(),
-        duplicates: &[],
-        backend: "cpu",
-        adapter: None,
-        mesh: None,
-    };
-    let format = OutputFormat::from_path(&out).unwrap_or(OutputFormat::Svg);
-    write_file_atomically(&out, &[], |w| write_shape(&doc, format, w))?;
-    println!("wrote {}", out.display());
+    std::fs::create_dir_all(&out_dir)?;
+    println!(
+        "wrote {}",
+        write_picture(&shape, &points, &out_dir)?.display()
+    );
     Ok(())
 }
 
@@ -131,6 +145,16 @@ mod tests {
             shape.area < truth && shape.area > 0.9 * truth,
             "{} vs {truth}",
             shape.area
+        );
+        // The README's picture is this one.
+        let dir = tempfile::tempdir().unwrap();
+        let drawn =
+            std::fs::read_to_string(write_picture(&shape, &points, dir.path()).unwrap()).unwrap();
+        let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/images/letter_a.svg");
+        assert!(
+            std::fs::read_to_string(&committed).unwrap() == drawn,
+            "{} is not what the example draws: run scripts/images",
+            committed.display()
         );
     }
 }

@@ -1,17 +1,17 @@
 //! Procedural maps, like the BurstTriangulator blog's animation: seeded random points in the
-//! unit square → Delaunay → α filter with `protect_points` and `prevent_windmills` → one
-//! continuous, manifold mesh per seed, written as SVG (triangles coloured by region) and
-//! PNG frames.
+//! unit square → Delaunay → α filter with `protect_points` and `prevent_windmills` → per
+//! seed a manifold mesh over every point, in several regions (the islands of the map),
+//! written as an SVG and a PNG frame of the same picture.
 //!
 //! ```sh
 //! cargo run --release --example procedural_map -- [OUT_DIR] [FRAMES]
 //! ```
+//!
+//! OUT_DIR defaults to `target/examples/procedural_map` in this checkout.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use alphashade::io::output::write_file_atomically;
-use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::ShapeDocument;
 use alphashade::AreaFilter;
 use alphashade::{Alpha, AlphaShape, Mesh, MeshOptions, Mode};
 
@@ -44,13 +44,13 @@ pub fn frame(seed: u64, out_dir: &Path) -> alphashade::Result<Frame> {
     let alpha = Alpha::inverse_squared(ALPHA_INVERSE_SQUARED)?;
     let mesh = family.mesh(alpha, &options())?;
 
-    let svg = out_dir.join(format!("map_{seed:03}.svg"));
-    write_file_atomically(&svg, &[], |w| write_mesh_svg(&mesh, w))?;
-
+    // The shape whose triangles are the mesh's: both frames are its picture.
     let shape = family.at_with(alpha, Mode::Regularized, &AreaFilter::default(), &options())?;
-    let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
+    let doc = ShapeDocument::cpu(&shape, &points, &family);
+    let svg = out_dir.join(format!("map_{seed:03}.svg"));
     let png = out_dir.join(format!("map_{seed:03}.png"));
-    write_file_atomically(&png, &[], |w| write_shape(&doc, OutputFormat::Png, w))?;
+    doc.write_file(&svg)?;
+    doc.write_file(&png)?;
     Ok(Frame {
         seed,
         mesh,
@@ -59,46 +59,12 @@ pub fn frame(seed: u64, out_dir: &Path) -> alphashade::Result<Frame> {
     })
 }
 
-/// The mesh as an SVG of its triangles, one colour per region, boundary vertices marked:
-/// what a game would upload as a vertex and an index buffer.
-fn write_mesh_svg(mesh: &Mesh, w: &mut dyn Write) -> std::io::Result<()> {
-    const PALETTE: [&str; 6] = [
-        "#5b8c3a", "#c8a45a", "#4a90d9", "#9b59b6", "#d9534f", "#2e9e8f",
-    ];
-    let px = |p: [f64; 2]| (20.0 + p[0] * 560.0, 580.0 - p[1] * 560.0);
-    writeln!(
-        w,
-        r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 600 600"><rect width="600" height="600" fill="#1b2b40"/>"##
-    )?;
-    for (t, region) in mesh.triangles().zip(&mesh.triangle_regions) {
-        let [a, b, c] = t.map(|i| px(mesh.vertices[i as usize]));
-        writeln!(
-            w,
-            r##"<path d="M{:.1} {:.1}L{:.1} {:.1}L{:.1} {:.1}Z" fill="{}" stroke="#203020" stroke-width="0.6"/>"##,
-            a.0,
-            a.1,
-            b.0,
-            b.1,
-            c.0,
-            c.1,
-            PALETTE[*region as usize % PALETTE.len()]
-        )?;
-    }
-    for (v, &boundary) in mesh.boundary_vertices.iter().enumerate() {
-        if boundary {
-            let (x, y) = px(mesh.vertices[v]);
-            writeln!(
-                w,
-                r##"<circle cx="{x:.1}" cy="{y:.1}" r="2" fill="#f4e3b5"/>"##
-            )?;
-        }
-    }
-    writeln!(w, "</svg>")
-}
-
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
-    let out_dir = PathBuf::from(args.next().unwrap_or_else(|| "procedural_maps".into()));
+    let out_dir = args.next().map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("target/examples/procedural_map"),
+        PathBuf::from,
+    );
     let frames: u64 = match args.next() {
         Some(n) => n.parse().map_err(|e| format!("FRAMES '{n}': {e}"))?,
         None => 8,
@@ -115,6 +81,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             f.png.display()
         );
     }
+    println!("frames in {}", out_dir.display());
     Ok(())
 }
 
@@ -140,7 +107,19 @@ mod tests {
             let png = std::fs::read(&f.png).unwrap();
             assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
             let svg = std::fs::read_to_string(&f.svg).unwrap();
-            assert_eq!(svg.matches("<path").count(), f.mesh.triangle_count());
+            assert!(
+                svg.contains(&format!("{} region", f.mesh.regions)),
+                "{svg:.300}"
+            );
+            if seed == 0 {
+                let committed =
+                    Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/images/map_000.svg");
+                assert!(
+                    std::fs::read_to_string(&committed).unwrap() == svg,
+                    "{} is not what the example draws: run scripts/images",
+                    committed.display()
+                );
+            }
             // The same seed, the same bytes.
             let again = frame(seed, dir.path()).unwrap();
             assert_eq!(again.mesh, f.mesh);

@@ -6,16 +6,22 @@
 //! WGSL compute pipeline (feature `gpu`) beside the CPU reference.
 //!
 //! This facade re-exports [`alphashade_core`] and, with the default feature `gpu`,
-//! `alphashade_gpu` as `gpu`.
+//! `alphashade_gpu` as `gpu`. Without the GPU (no wgpu in the build; everything on the CPU
+//! reference): `alphashade = { version = "0.1", default-features = false }`.
+//!
+//! Read a file, make the shape, write it:
 //!
 //! ```
-//! use alphashade::{Alpha, AlphaShape, Mode};
-//! let points = alphashade::generate::uniform(500, 3);
-//! let family = AlphaShape::new(&points).unwrap();
-//! let shape = family.at(Alpha::radius(0.1).unwrap(), Mode::Regularized);
-//! assert!(shape.area > 0.5 && shape.area <= 1.0);
-//! let radii = family.spectrum(Mode::General);
-//! assert!(radii.windows(2).all(|w| w[0] < w[1]));
+//! use alphashade::{io, Alpha, AlphaShape, Mode};
+//! # let dir = tempfile::tempdir().unwrap();
+//! # let (input, output) = (dir.path().join("points.csv"), dir.path().join("shape.geojson"));
+//! # std::fs::write(&input, "x,y\n0,0\n1,0\n1,1\n0,1\n").unwrap();
+//! let points = io::read_points_file(&input)?; // text/CSV, GeoJSON, PLY
+//! let family = AlphaShape::new(&points)?; // triangulation and filtration, once
+//! let shape = family.at(Alpha::radius(1.0)?, Mode::Regularized); // any α: a cheap query
+//! io::ShapeDocument::cpu(&shape, &points, &family).write_file(&output)?; // format by extension
+//! assert_eq!((shape.regions, shape.holes, shape.area), (1, 0, 1.0));
+//! # Ok::<(), alphashade::Error>(())
 //! ```
 //!
 //! ## A guide
@@ -54,8 +60,9 @@
 //! - A mesh for a renderer: [`AlphaShape::mesh`] → [`Mesh`], with [`MeshOptions`]
 //!   (BurstTriangulator's `ProtectPoints`, `PreventWindmills`, and the largest region).
 //! - The union of disks of radius `r`: [`AlphaShape::union_of_disks`].
-//! - Files: [`io::read`] (text/CSV, GeoJSON, PLY), [`io::write_shape`] (JSON, GeoJSON, WKT,
-//!   SVG, PNG, OBJ, PLY) and [`io::output`] (files written whole or not at all).
+//! - Files: [`io::read_points_file`] (text/CSV, GeoJSON, PLY; [`io::read`] for options and
+//!   streams), [`io::ShapeDocument::write_file`] (JSON, GeoJSON, WKT, SVG, PNG, OBJ, PLY,
+//!   by extension, whole or not at all), [`io::write_shape`] into any `Write`.
 //! - Your own classifier (a GPU of yours): implement [`Classifier`], then
 //!   [`AlphaShape::shape_with`] — the same pipeline every shape goes through.
 //!

@@ -295,7 +295,7 @@ fn at_each_value_its_simplices_are_in_and_just_below_they_are_out() {
                     batch.at(alpha, mode),
                     family.at(alpha, mode),
                     "{name}: the batch at α² = {:e}",
-                    alpha.squared_radius()
+                    alpha.as_squared()
                 );
             }
         }
@@ -309,7 +309,7 @@ fn a_radius_read_off_the_spectrum_selects_its_step() {
         let exact = exact_values(&lattice, &family);
         for r in family.spectrum(Mode::General) {
             let alpha = Alpha::radius(r).unwrap();
-            let a2 = alpha.squared_radius();
+            let a2 = alpha.as_squared();
             check(
                 name,
                 "the spectrum's radius",

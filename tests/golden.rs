@@ -49,7 +49,7 @@ fn every_golden_spectrum_matches() {
             ("one_region", optimal.one_region),
             ("all_points", optimal.all_points),
         ] {
-            let ours = ours.map(|a| a.radius_value());
+            let ours = ours.map(|a| a.as_radius());
             let gold = g["optimal"][name].as_f64();
             let same = match (ours, gold) {
                 (Some(a), Some(b)) => (a - b).abs() <= 1e-9 * b.abs(),

@@ -291,10 +291,7 @@ fn bring_your_own_device() {
         cpu.at(alpha, Mode::Regularized),
         gpu.at(alpha, Mode::Regularized).unwrap(),
     );
-    assert_eq!(
-        (a.regions, a.holes(), a.betti),
-        (b.regions, b.holes(), b.betti)
-    );
+    assert_eq!((a.regions, a.holes, a.betti), (b.regions, b.holes, b.betti));
     assert_eq!(a.triangles, b.triangles);
     // The classes stay in the host's buffers for drawing: no read-back needed.
     gpu.classify_on_gpu(alpha, Mode::Regularized).unwrap();

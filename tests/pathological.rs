@@ -150,6 +150,6 @@ fn a_far_outlier_changes_nothing_near_the_cluster() {
     );
     assert_eq!(with.singular_vertices.last(), Some(&5000));
     // Covering every point needs a radius of the outlier's distance.
-    let all = family.optimal_alpha().all_points.unwrap().radius_value();
+    let all = family.optimal_alpha().all_points.unwrap().as_radius();
     assert!(all > 1e5, "{all}");
 }

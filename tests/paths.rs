@@ -436,7 +436,7 @@ mod one_run {
             let prepared = family.batch(&alphas);
             let batch = side_by_side(&alphas, |a| prepared.at(a, mode));
             for (shape, &alpha) in batch.iter().zip(&alphas) {
-                prop_assert!(*shape == single(alpha), "cpu, radius {}", alpha.radius_value());
+                prop_assert!(*shape == single(alpha), "cpu, radius {}", alpha.as_radius());
             }
             #[cfg(feature = "gpu")]
             if let Some(ctx) = gpu_support::gpu_context() {
@@ -445,7 +445,7 @@ mod one_run {
                 let batch = side_by_side(&alphas, |a| gpu.at(a, mode).unwrap());
                 for (shape, &alpha) in batch.iter().zip(&alphas) {
                     let alone = alphashade::gpu::GpuAlphaShape::new(&ctx, t()).unwrap();
-                    prop_assert!(*shape == alone.at(alpha, mode).unwrap(), "gpu, radius {}", alpha.radius_value());
+                    prop_assert!(*shape == alone.at(alpha, mode).unwrap(), "gpu, radius {}", alpha.as_radius());
                 }
             }
         }

@@ -308,7 +308,7 @@ fn lattice_holes_and_pinches() {
     let pts = lattice(&[[2, 2], [3, 2], [2, 3], [3, 3]]);
     let s = at(&pts);
     check_rings(&s, &pts);
-    assert_eq!((s.regions, s.holes(), s.betti), (1, 1, [1, 1]));
+    assert_eq!((s.regions, s.holes, s.betti), (1, 1, [1, 1]));
     assert!((s.area - 18.0).abs() < 1e-12);
     assert_eq!(s.polygons[0].holes[0].len(), 8);
 
@@ -317,7 +317,7 @@ fn lattice_holes_and_pinches() {
     let pts = lattice(&[[2, 1]]);
     let s = at(&pts);
     check_rings(&s, &pts);
-    assert_eq!((s.regions, s.holes(), s.betti), (1, 1, [1, 1]));
+    assert_eq!((s.regions, s.holes, s.betti), (1, 1, [1, 1]));
     let pinch = 2; // input index of (2,0)
     assert!(s.polygons[0].exterior.contains(&pinch) && s.polygons[0].holes[0].contains(&pinch));
     assert_eq!(s.polygons[0].holes[0].len(), 4);
@@ -328,7 +328,7 @@ fn lattice_holes_and_pinches() {
     let pts = lattice(&[[1, 1]]);
     let s = at(&pts);
     check_rings(&s, &pts);
-    assert_eq!((s.regions, s.holes(), s.betti), (2, 0, [1, 1]));
+    assert_eq!((s.regions, s.holes, s.betti), (2, 0, [1, 1]));
 }
 
 #[test]
@@ -365,7 +365,7 @@ fn hole_and_region_control() {
     let family = AlphaShape::new(&points).unwrap();
     let alpha = Alpha::radius(0.02).unwrap();
     let plain = family.at(alpha, Mode::Regularized);
-    assert!(plain.holes() >= 1);
+    assert!(plain.holes >= 1);
     // No filter: identical.
     assert_eq!(
         family
@@ -397,7 +397,7 @@ fn hole_and_region_control() {
             },
         )
         .unwrap();
-    assert_eq!((filled.holes(), filled.betti[1]), (0, 0));
+    assert_eq!((filled.holes, filled.betti[1]), (0, 0));
     check_rings(&filled, &points);
     let hole_area: f64 = plain
         .polygons
@@ -422,7 +422,7 @@ fn hole_and_region_control() {
             },
         )
         .unwrap();
-    assert_eq!(small.holes(), 1);
+    assert_eq!(small.holes, 1);
     // Drop regions below an area: only the big ones remain.
     let fin = support::load_points("cgal_fin");
     let family = AlphaShape::new(&fin).unwrap();

@@ -685,12 +685,12 @@ proptest! {
         let Some(all) = best.all_points else {
             return Ok(());
         };
-        let v = all.squared_radius();
+        let v = all.as_squared();
         prop_assert!(covers_all(&family.at(all, Mode::Regularized), &reps));
         let below = Alpha::squared(v.next_down()).unwrap();
         prop_assert!(!covers_all(&family.at(below, Mode::Regularized), &reps));
         let s = family.spectrum(Mode::Regularized);
-        let squared = |r: f64| Alpha::radius(r).unwrap().squared_radius();
+        let squared = |r: f64| Alpha::radius(r).unwrap().as_squared();
         if let Some(&previous) = s.iter().rev().find(|&&r| squared(r) < v) {
             prop_assert!(!covers_all(&at(&family, previous, Mode::Regularized), &reps));
         }
@@ -698,7 +698,7 @@ proptest! {
         prop_assert!(one >= all);
         let shape = family.at(one, Mode::Regularized);
         prop_assert!(covers_all(&shape, &reps) && shape.regions == 1);
-        let w = one.squared_radius().next_down();
+        let w = one.as_squared().next_down();
         let before = family.at(Alpha::squared(w).unwrap(), Mode::Regularized);
         prop_assert!(!(covers_all(&before, &reps) && before.regions == 1));
     }

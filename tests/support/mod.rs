@@ -32,8 +32,7 @@ pub fn data_path(dataset: &str) -> PathBuf {
 }
 
 pub fn load_points(dataset: &str) -> Vec<[f64; 2]> {
-    alphashade::io::read::read_points_file(&data_path(dataset), None)
-        .expect("golden data set reads")
+    alphashade::io::read::read_points_file(data_path(dataset)).expect("golden data set reads")
 }
 
 pub fn read_gz_json(path: &Path) -> Value {
@@ -313,8 +312,8 @@ pub fn polygon_diffs(shape: &Shape, points: &[[f64; 2]], g: &Value) -> Vec<Strin
         ));
     }
     if let Some(h) = g["counts"]["holes"].as_u64() {
-        if shape.holes() as u64 != h {
-            d.push(format!("{} holes vs {h}", shape.holes()));
+        if shape.holes as u64 != h {
+            d.push(format!("{} holes vs {h}", shape.holes));
         }
     }
     if !rel_close(area, shape.area, 1e-9)

@@ -127,7 +127,7 @@ impl AlphaShapeApp {
                     self.radius = data
                         .optimal
                         .one_region
-                        .map(|a| a.radius_value())
+                        .map(|a| a.as_radius())
                         .unwrap_or_else(|| data.radius_range().1);
                 }
                 let scene = match (&self.gpu, &data.gpu) {
@@ -228,7 +228,7 @@ impl AlphaShapeApp {
             _ => data.family.at(alpha, self.mode),
         };
         let path = PathBuf::from(format!("{}_r{}.{ext}", data.source.name(), self.radius));
-        let doc = ShapeDocument::cpu(&shape, &data.points, data.family.triangulation());
+        let doc = ShapeDocument::cpu(&shape, &data.points, &data.family);
         let inputs: Vec<PathBuf> = match &data.source {
             Source::File(p) => vec![p.clone()],
             Source::Example(_) => Vec::new(),
@@ -304,12 +304,12 @@ impl AlphaShapeApp {
         ui.horizontal(|ui| {
             if let Some(a) = data.optimal.one_region {
                 if ui.button("α: one region").clicked() {
-                    radius = a.radius_value();
+                    radius = a.as_radius();
                 }
             }
             if let Some(a) = data.optimal.all_points {
                 if ui.button("α: all points").clicked() {
-                    radius = a.radius_value();
+                    radius = a.as_radius();
                 }
             }
         });
@@ -356,7 +356,7 @@ impl AlphaShapeApp {
                     (
                         "measures at",
                         if current {
-                            format!("r = {:.6e}", shape.alpha.radius_value())
+                            format!("r = {:.6e}", shape.alpha.as_radius())
                         } else {
                             "(updating …)".into()
                         },
@@ -365,7 +365,7 @@ impl AlphaShapeApp {
                     ("area", format!("{:.6}", shape.area)),
                     ("perimeter", format!("{:.6}", shape.perimeter)),
                     ("regions", shape.regions.to_string()),
-                    ("holes", shape.holes().to_string()),
+                    ("holes", shape.holes.to_string()),
                     ("b0, b1", format!("{}, {}", shape.betti[0], shape.betti[1])),
                     ("classification", drawing.to_string()),
                     ("adapter", adapter),

@@ -101,7 +101,7 @@ impl Dataset {
     /// `gpu` when given (a GPU failure is reported in `gpu_error`; the CPU still draws).
     pub fn load(source: Source, gpu: Option<&GpuContext>) -> Result<Dataset, String> {
         let points = match &source {
-            Source::File(path) => read_points_file(path, None).map_err(|e| e.to_string())?,
+            Source::File(path) => read_points_file(path).map_err(|e| e.to_string())?,
             Source::Example(e) => e.points(),
         };
         let family = AlphaShape::new(&points).map_err(|e| e.to_string())?;

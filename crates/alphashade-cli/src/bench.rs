@@ -6,7 +6,7 @@
 use std::io::Write;
 use std::time::Instant;
 
-use alphashade::io::read::{read_points_file, InputFormat};
+use alphashade::io::read::{read_points_file_with, InputFormat};
 use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
 use alphashade::{Alpha, AlphaShape, Classification, Mode, Shape, Triangulation};
 use clap::{Args, ValueEnum};
@@ -155,7 +155,8 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
 
             let t_all = Instant::now();
             let t = Instant::now();
-            let points = read_points_file(&path, Some(InputFormat::Text))?;
+            let points =
+                read_points_file_with(&path, Some(InputFormat::Text), &Default::default())?;
             let read = ms(t);
             let t = Instant::now();
             let tri = match args.strips {
@@ -184,7 +185,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
                     1 << 20,
                     std::fs::File::create(&out).map_err(|e| Failure::User(e.to_string()))?,
                 );
-                let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
+                let doc = ShapeDocument::cpu(&shape, &points, &family);
                 write_shape(&doc, OutputFormat::Json, &mut w)
                     .map_err(|e| Failure::User(e.to_string()))?;
                 w.flush().map_err(|e| Failure::User(e.to_string()))?;

@@ -186,8 +186,8 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
             json.field(
                 "optimal",
                 &OptimalDocument {
-                    one_region: optimal.one_region.map(|a| a.radius_value()),
-                    all_points: optimal.all_points.map(|a| a.radius_value()),
+                    one_region: optimal.one_region.map(|a| a.as_radius()),
+                    all_points: optimal.all_points.map(|a| a.as_radius()),
                 },
             )?;
             json.end()?;
@@ -248,7 +248,7 @@ pub fn disks(args: DisksArgs) -> Result<(), Failure> {
         (_, Some(a)) => Alpha::squared(a)?,
         (None, None) => return Err(Failure::User("--radius R is required".into())),
     };
-    if !alpha.squared_radius().is_finite() {
+    if !alpha.as_squared().is_finite() {
         return Err(Failure::User(
             "--radius: expected a finite radius (infinite disks cover the plane)".into(),
         ));
@@ -257,8 +257,8 @@ pub fn disks(args: DisksArgs) -> Result<(), Failure> {
     let family = AlphaShape::new(&points)?;
     let union = family.union_of_disks(alpha);
     let doc = DisksDocument {
-        radius: alpha.radius_value(),
-        squared: alpha.squared_radius(),
+        radius: alpha.as_radius(),
+        squared: alpha.as_squared(),
         area: union.area,
         perimeter: union.perimeter,
         input_points: family.triangulation().input_points(),

@@ -104,7 +104,7 @@ fn row(
         plateau,
         alpha,
         regions: shape.regions,
-        holes: shape.holes(),
+        holes: shape.holes,
         area: shape.area,
         left_out: unique_points - covered,
     }
@@ -161,7 +161,7 @@ fn text(
             r.holes,
             r.area,
             r.left_out,
-            r.alpha.radius_value()
+            r.alpha.as_radius()
         )?;
     }
     match recommended {
@@ -169,7 +169,7 @@ fn text(
             writeln!(
                 w,
                 "\nRecommended: --alpha {} — {}: {}, {}, area {}, {} left out.",
-                r.alpha.radius_value(),
+                r.alpha.as_radius(),
                 reason(r),
                 counted(r.regions, "region"),
                 counted(r.holes, "hole"),
@@ -192,10 +192,10 @@ pub fn counted(n: usize, noun: &str) -> String {
 pub fn conventions(alpha: Alpha) -> String {
     format!(
         "--alpha {} = --alpha-squared {} = --alpha-inverse {} = --alpha-inverse-squared {}",
-        alpha.radius_value(),
-        alpha.squared_radius(),
-        alpha.inverse_radius(),
-        alpha.inverse_squared_radius()
+        alpha.as_radius(),
+        alpha.as_squared(),
+        alpha.as_inverse(),
+        alpha.as_inverse_squared()
     )
 }
 
@@ -221,7 +221,7 @@ impl From<&Row> for RowDocument {
                 .to_radius
                 .is_finite()
                 .then_some(r.plateau.to_radius),
-            radius: r.alpha.radius_value(),
+            radius: r.alpha.as_radius(),
             regions: r.regions,
             holes: r.holes,
             b1: r.plateau.b1,
@@ -234,10 +234,10 @@ impl From<&Row> for RowDocument {
 fn json(w: &mut dyn Write, rows: &[Row], recommended: &Option<Row>) -> std::io::Result<()> {
     let recommended = recommended.as_ref().map(|r| {
         serde_json::json!({
-            "radius": r.alpha.radius_value(),
-            "squared": r.alpha.squared_radius(),
-            "inverse": r.alpha.inverse_radius(),
-            "inverse_squared": r.alpha.inverse_squared_radius(),
+            "radius": r.alpha.as_radius(),
+            "squared": r.alpha.as_squared(),
+            "inverse": r.alpha.as_inverse(),
+            "inverse_squared": r.alpha.as_inverse_squared(),
             "reason": reason(r),
             "plateau": RowDocument::from(r),
         })
@@ -261,7 +261,7 @@ fn csv(w: &mut dyn Write, rows: &[Row]) -> std::io::Result<()> {
             "{},{},{},{},{},{},{}",
             r.plateau.from_radius,
             r.plateau.to_radius,
-            r.alpha.radius_value(),
+            r.alpha.as_radius(),
             r.regions,
             r.holes,
             r.area,

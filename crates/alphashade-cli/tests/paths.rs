@@ -52,7 +52,7 @@ impl Input {
             None => Vec::new(),
         };
         let mut out = Vec::new();
-        let doc = ShapeDocument::cpu(&shape, &self.points, t);
+        let doc = ShapeDocument::cpu(&shape, &self.points, &self.family);
         write_shape(&doc, OutputFormat::Json, &mut out).unwrap();
         (out, diffs)
     }

@@ -14,16 +14,19 @@ use crate::exact::{cmp_ratio, round_up, Dyadic, Ratio};
 /// simplices are compared with derived from it. Equality and order are those of the exact
 /// squared radii, whatever the conventions.
 ///
+/// Each convention has a constructor and a getter of the same name: `Alpha::radius(r)` and
+/// `a.as_radius()`, `Alpha::squared(s)` and `a.as_squared()`, and so on.
+///
 /// ```
 /// use alphashade_core::Alpha;
 /// let a = Alpha::radius(0.5).unwrap();
-/// assert_eq!(a.squared_radius(), 0.25);
+/// assert_eq!(a.as_squared(), 0.25);
 /// assert_eq!(Alpha::squared(0.25).unwrap(), a);        // CGAL, GUDHI, PostGIS
 /// assert_eq!(Alpha::inverse(2.0).unwrap(), a);         // 1/r: Python `alphashape`
 /// assert_eq!(Alpha::inverse_squared(4.0).unwrap(), a); // 1/r²: BurstTriangulator
 /// // 0.1² is not the double 0.01: the exact squares differ.
 /// assert!(Alpha::radius(0.1).unwrap() != Alpha::squared(0.01).unwrap());
-/// assert_eq!(Alpha::radius(1e-200).unwrap().radius_value(), 1e-200);
+/// assert_eq!(Alpha::radius(1e-200).unwrap().as_radius(), 1e-200);
 /// ```
 #[derive(Debug, Clone, Copy)]
 pub struct Alpha {
@@ -44,8 +47,8 @@ impl Alpha {
     ///
     /// ```
     /// use alphashade_core::Alpha;
-    /// assert_eq!(Alpha::radius(0.5).unwrap().squared_radius(), 0.25);
-    /// assert_eq!(Alpha::radius(f64::INFINITY).unwrap().squared_radius(), f64::INFINITY);
+    /// assert_eq!(Alpha::radius(0.5).unwrap().as_squared(), 0.25);
+    /// assert_eq!(Alpha::radius(f64::INFINITY).unwrap().as_squared(), f64::INFINITY);
     /// assert!(Alpha::radius(-1.0).is_err());
     /// ```
     pub fn radius(r: f64) -> Result<Self> {
@@ -59,7 +62,7 @@ impl Alpha {
     ///
     /// ```
     /// use alphashade_core::Alpha;
-    /// assert_eq!(Alpha::squared(0.25).unwrap().radius_value(), 0.5);
+    /// assert_eq!(Alpha::squared(0.25).unwrap().as_radius(), 0.5);
     /// assert!(Alpha::squared(f64::NAN).is_err());
     /// ```
     pub fn squared(r_squared: f64) -> Result<Self> {
@@ -74,8 +77,8 @@ impl Alpha {
     ///
     /// ```
     /// use alphashade_core::Alpha;
-    /// assert_eq!(Alpha::inverse(2.0).unwrap().radius_value(), 0.5);
-    /// assert_eq!(Alpha::inverse(0.0).unwrap().squared_radius(), f64::INFINITY);
+    /// assert_eq!(Alpha::inverse(2.0).unwrap().as_radius(), 0.5);
+    /// assert_eq!(Alpha::inverse(0.0).unwrap().as_squared(), f64::INFINITY);
     /// assert!(Alpha::inverse(-0.5).is_err());
     /// ```
     pub fn inverse(inverse_radius: f64) -> Result<Self> {
@@ -90,8 +93,8 @@ impl Alpha {
     ///
     /// ```
     /// use alphashade_core::Alpha;
-    /// assert_eq!(Alpha::inverse_squared(4.0).unwrap().squared_radius(), 0.25);
-    /// assert_eq!(Alpha::inverse_squared(0.0).unwrap().squared_radius(), f64::INFINITY);
+    /// assert_eq!(Alpha::inverse_squared(4.0).unwrap().as_squared(), 0.25);
+    /// assert_eq!(Alpha::inverse_squared(0.0).unwrap().as_squared(), f64::INFINITY);
     /// ```
     pub fn inverse_squared(inverse_squared_radius: f64) -> Result<Self> {
         check("inverse squared radius", inverse_squared_radius)?;
@@ -107,12 +110,12 @@ impl Alpha {
     ///
     /// ```
     /// use alphashade_core::Alpha;
-    /// assert_eq!(Alpha::radius(3.0).unwrap().squared_radius(), 9.0);
+    /// assert_eq!(Alpha::radius(3.0).unwrap().as_squared(), 9.0);
     /// // 0.7² is no double; 0.7 · 0.7 rounds it down, α² is the double above.
-    /// assert_eq!(Alpha::radius(0.7).unwrap().squared_radius(), (0.7f64 * 0.7).next_up());
-    /// assert_eq!(Alpha::inverse_squared(3.0).unwrap().squared_radius(), (1.0f64 / 3.0).next_up());
+    /// assert_eq!(Alpha::radius(0.7).unwrap().as_squared(), (0.7f64 * 0.7).next_up());
+    /// assert_eq!(Alpha::inverse_squared(3.0).unwrap().as_squared(), (1.0f64 / 3.0).next_up());
     /// ```
-    pub fn squared_radius(self) -> f64 {
+    pub fn as_squared(self) -> f64 {
         match self.given {
             Given::Squared(s) => s,
             Given::Radius(r) if r.is_infinite() => f64::INFINITY,
@@ -135,44 +138,44 @@ impl Alpha {
     }
 
     /// The radius `r`: the given one, or the smallest double whose square is at least the
-    /// squared radius, so that `Alpha::radius(a.radius_value())` never drops a simplex of
+    /// squared radius, so that `Alpha::radius(a.as_radius())` never drops a simplex of
     /// value `r²`.
     ///
     /// ```
     /// use alphashade_core::Alpha;
-    /// assert_eq!(Alpha::radius(0.5).unwrap().radius_value(), 0.5);
+    /// assert_eq!(Alpha::radius(0.5).unwrap().as_radius(), 0.5);
     /// let a = Alpha::squared(2.0).unwrap();
-    /// let r = a.radius_value();
+    /// let r = a.as_radius();
     /// assert!(r * r >= 2.0 && Alpha::radius(r).unwrap() >= a);
     /// ```
-    pub fn radius_value(self) -> f64 {
+    pub fn as_radius(self) -> f64 {
         match self.given {
             Given::Radius(r) => r,
-            _ => covering_radius(self.squared_radius()),
+            _ => covering_radius(self.as_squared()),
         }
     }
 
     /// `1/r` (the given one for [`Alpha::inverse`]).
     ///
     /// ```
-    /// assert_eq!(alphashade_core::Alpha::radius(0.25).unwrap().inverse_radius(), 4.0);
+    /// assert_eq!(alphashade_core::Alpha::radius(0.25).unwrap().as_inverse(), 4.0);
     /// ```
-    pub fn inverse_radius(self) -> f64 {
+    pub fn as_inverse(self) -> f64 {
         match self.given {
             Given::Inverse(a) => a,
-            _ => 1.0 / self.radius_value(),
+            _ => 1.0 / self.as_radius(),
         }
     }
 
     /// `1/r²` (the given one for [`Alpha::inverse_squared`]).
     ///
     /// ```
-    /// assert_eq!(alphashade_core::Alpha::radius(0.5).unwrap().inverse_squared_radius(), 4.0);
+    /// assert_eq!(alphashade_core::Alpha::radius(0.5).unwrap().as_inverse_squared(), 4.0);
     /// ```
-    pub fn inverse_squared_radius(self) -> f64 {
+    pub fn as_inverse_squared(self) -> f64 {
         match self.given {
             Given::InverseSquared(b) => b,
-            _ => 1.0 / self.squared_radius(),
+            _ => 1.0 / self.as_squared(),
         }
     }
 
@@ -219,7 +222,7 @@ impl PartialOrd for Alpha {
             return Some(Ordering::Equal);
         }
         // Far apart, the rounded squares decide; near, the exact ones.
-        let (a, b) = (self.squared_radius(), other.squared_radius());
+        let (a, b) = (self.as_squared(), other.as_squared());
         let apart = 8.0 * f64::EPSILON * a.max(b);
         if a.is_finite() && b.is_finite() && (a - b).abs() > apart && a.min(b) > 1e-290 {
             return a.partial_cmp(&b);
@@ -234,25 +237,25 @@ impl PartialOrd for Alpha {
 }
 
 /// The radius that covers a squared radius: the smallest `r` whose α includes the value `v`
-/// (`Alpha::radius(r).squared_radius() ≥ v`). Every radius the library reports (spectrum,
+/// (`Alpha::radius(r).as_squared() ≥ v`). Every radius the library reports (spectrum,
 /// Betti curve, persistence, optimal α) is one of these, so a radius read off the spectrum
 /// and passed back as `--alpha` selects exactly the step it names.
 ///
 /// ```
 /// use alphashade_core::{internals::alpha::covering_radius, Alpha};
 /// assert_eq!(covering_radius(f64::INFINITY), f64::INFINITY);
-/// assert_eq!(Alpha::radius(1e-200).unwrap().squared_radius(), 5e-324); // rounded up, not to 0
+/// assert_eq!(Alpha::radius(1e-200).unwrap().as_squared(), 5e-324); // rounded up, not to 0
 /// for v in [0.3125, 2.0, 14.5, 1e-300, 7.0e20, 1e-315] {
 ///     let r = covering_radius(v);
-///     assert!(Alpha::radius(r).unwrap().squared_radius() >= v);
-///     assert!(Alpha::radius(r.next_down()).unwrap().squared_radius() < v);
+///     assert!(Alpha::radius(r).unwrap().as_squared() >= v);
+///     assert!(Alpha::radius(r.next_down()).unwrap().as_squared() < v);
 /// }
 /// ```
 pub fn covering_radius(v: f64) -> f64 {
     if v.is_infinite() {
         return f64::INFINITY; // no double's square rounds up to the value: only ∞ covers it
     }
-    let covers = |r: f64| Alpha::radius(r).is_ok_and(|a| a.squared_radius() >= v);
+    let covers = |r: f64| Alpha::radius(r).is_ok_and(|a| a.as_squared() >= v);
     let mut r = v.sqrt();
     while !covers(r) && r.is_finite() {
         r = r.next_up();
@@ -280,21 +283,13 @@ mod tests {
     fn conventions_agree() {
         let r = 0.3_f64;
         let a = Alpha::radius(r).unwrap();
+        assert!((Alpha::squared(r * r).unwrap().as_squared() - a.as_squared()).abs() < 1e-16);
+        assert!((Alpha::inverse(1.0 / r).unwrap().as_squared() - a.as_squared()).abs() < 1e-15);
         assert!(
-            (Alpha::squared(r * r).unwrap().squared_radius() - a.squared_radius()).abs() < 1e-16
-        );
-        assert!(
-            (Alpha::inverse(1.0 / r).unwrap().squared_radius() - a.squared_radius()).abs() < 1e-15
-        );
-        assert!(
-            (Alpha::inverse_squared(1.0 / (r * r))
-                .unwrap()
-                .squared_radius()
-                - a.squared_radius())
-            .abs()
+            (Alpha::inverse_squared(1.0 / (r * r)).unwrap().as_squared() - a.as_squared()).abs()
                 < 1e-15
         );
-        assert!((a.inverse_radius() - 1.0 / r).abs() < 1e-12);
+        assert!((a.as_inverse() - 1.0 / r).abs() < 1e-12);
     }
 
     #[test]
@@ -302,9 +297,9 @@ mod tests {
         assert!(Alpha::radius(-1.0).is_err());
         assert!(Alpha::squared(f64::NAN).is_err());
         assert!(Alpha::inverse(-0.5).is_err());
-        assert_eq!(Alpha::inverse(0.0).unwrap().squared_radius(), f64::INFINITY);
+        assert_eq!(Alpha::inverse(0.0).unwrap().as_squared(), f64::INFINITY);
         assert_eq!(
-            Alpha::radius(f64::INFINITY).unwrap().squared_radius(),
+            Alpha::radius(f64::INFINITY).unwrap().as_squared(),
             f64::INFINITY
         );
     }

@@ -484,7 +484,7 @@ impl AlphaShape {
     /// use alphashade_core::{AlphaShape, Mode};
     /// let family = AlphaShape::new(&alphashade_core::generate::letter_a(3000, 1)).unwrap();
     /// let shape = family.at(family.outline_alpha().unwrap(), Mode::Regularized);
-    /// assert_eq!((shape.regions, shape.holes()), (1, 1)); // the letter and its counter
+    /// assert_eq!((shape.regions, shape.holes), (1, 1)); // the letter and its counter
     /// ```
     pub fn outline_alpha(&self) -> Option<Alpha> {
         Plateau::outline(&self.plateaus(), self.triangulation.unique_points()).map(|p| p.middle())

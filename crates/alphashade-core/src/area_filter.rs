@@ -19,8 +19,8 @@ use crate::union_find::DisjointSets;
 /// let family = AlphaShape::new(&points).unwrap();
 /// let alpha = Alpha::radius(0.08).unwrap();
 /// let no_holes = AreaFilter { fill_holes_below: f64::INFINITY, ..Default::default() };
-/// assert_eq!(family.at(alpha, Mode::Regularized).holes(), 1);
-/// assert_eq!(family.at_filtered(alpha, Mode::Regularized, &no_holes).unwrap().holes(), 0);
+/// assert_eq!(family.at(alpha, Mode::Regularized).holes, 1);
+/// assert_eq!(family.at_filtered(alpha, Mode::Regularized, &no_holes).unwrap().holes, 0);
 /// assert!(family.at_filtered(alpha, Mode::General, &no_holes).is_err()); // regularized only
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -71,7 +71,7 @@ impl Classification {
     /// let mut c = family.classify(alpha, Mode::Regularized);
     /// c.filter_areas(family.triangulation(), Mode::Regularized, &AreaFilter { fill_holes_below: f64::INFINITY, ..Default::default() }).unwrap();
     /// let filled = Shape::from_classification(family.triangulation(), &c, alpha, Mode::Regularized);
-    /// assert_eq!((filled.holes(), filled.betti), (0, [1, 0]));
+    /// assert_eq!((filled.holes, filled.betti), (0, [1, 0]));
     /// ```
     pub fn filter_areas(
         &mut self,

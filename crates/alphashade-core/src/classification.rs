@@ -271,7 +271,7 @@ pub fn classify_edge(interior_triangles: usize, value: f64, r2: f64, mode: Mode)
 /// assert_eq!(finite_squared_radius(Alpha::radius(f64::INFINITY).unwrap()), f64::MAX);
 /// ```
 pub fn finite_squared_radius(alpha: Alpha) -> f64 {
-    alpha.squared_radius().min(f64::MAX)
+    alpha.as_squared().min(f64::MAX)
 }
 
 /// A vertex with CGAL interval (`first`, `last`) triangle values (`+∞`: none / on the hull,

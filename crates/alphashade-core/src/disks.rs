@@ -74,8 +74,8 @@ pub struct DiskUnion {
 /// assert_eq!((plane.area, plane.perimeter), (f64::INFINITY, 0.0));
 /// ```
 pub fn union_of_disks(t: &Triangulation, f: &Filtration, alpha: Alpha) -> DiskUnion {
-    let r = alpha.radius_value();
-    let r2 = alpha.squared_radius();
+    let r = alpha.as_radius();
+    let r2 = alpha.as_squared();
     let vertices = t.vertices();
     if r2.is_infinite() {
         return DiskUnion {

@@ -78,7 +78,7 @@ pub enum Error {
 /// fn half(r: f64) -> alphashade_core::Result<Alpha> {
 ///     Alpha::radius(r / 2.0)
 /// }
-/// assert_eq!(half(1.0).unwrap().radius_value(), 0.5);
+/// assert_eq!(half(1.0).unwrap().as_radius(), 0.5);
 /// assert!(half(-1.0).is_err());
 /// ```
 pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -156,7 +156,7 @@ impl Classification {
     /// let mut c = family.classify(Alpha::radius(0.012).unwrap(), Mode::Regularized);
     /// c.apply_options(t, f, Mode::Regularized, &no_holes, &manifold).unwrap();
     /// let shape = alphashade_core::Shape::from_classification(t, &c, Alpha::radius(0.012).unwrap(), Mode::Regularized);
-    /// assert_eq!(shape.holes(), 0);
+    /// assert_eq!(shape.holes, 0);
     /// assert!(alphashade_core::Mesh::from_classification(t, &c).windmill_vertices().is_empty());
     /// ```
     pub fn apply_options(

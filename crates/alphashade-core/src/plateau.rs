@@ -85,7 +85,7 @@ impl Plateau {
     ///
     /// ```
     /// let p = alphashade_core::Plateau { from_radius: 1.0, to_radius: 4.0, regions: 1, b1: 0, points: 3 };
-    /// assert_eq!(p.middle().radius_value(), 2.0);
+    /// assert_eq!(p.middle().as_radius(), 2.0);
     /// ```
     pub fn middle(&self) -> Alpha {
         let r = if self.to_radius.is_finite() {
@@ -121,7 +121,7 @@ pub fn plateaus(t: &Triangulation, f: &Filtration) -> Vec<Plateau> {
         // A step: every triangle with this covering radius enters together (the values up
         // to the radius's own α²).
         let radius = covering_radius(order[i].0);
-        let reach = Alpha::radius(radius).map_or(f64::INFINITY, |a| a.squared_radius());
+        let reach = Alpha::radius(radius).map_or(f64::INFINITY, |a| a.as_squared());
         while i < order.len() && order[i].0 <= reach {
             let tri = order[i].1;
             present[tri as usize] = true;
@@ -204,7 +204,7 @@ mod tests {
                     let mut covered: Vec<u32> = shape.triangles.iter().flatten().copied().collect();
                     covered.sort_unstable();
                     covered.dedup();
-                    if alpha.radius_value() == p.from_radius {
+                    if alpha.as_radius() == p.from_radius {
                         assert!(covered.len() <= p.points);
                     }
                 }

@@ -501,7 +501,7 @@ mod tests {
             })
             .collect();
         let shape = family.at(alpha, Mode::Regularized);
-        assert!(shape.regions > 1 && shape.holes() > 0);
+        assert!(shape.regions > 1 && shape.holes > 0);
         assert_eq!(polygons(t, &region, n, &boundary), shape.polygons);
         for keep in [2, 3, 7] {
             let part: Vec<u32> = boundary.iter().copied().step_by(keep).collect();

@@ -69,7 +69,7 @@ fn first_step(radii: &[f64], is_in: impl Fn(f64) -> bool) -> u8 {
 /// assert!(steps.squared_radii().windows(2).all(|w| w[0] < w[1]));
 /// for r in radii {
 ///     let alpha = Alpha::radius(r).unwrap();
-///     let step = steps.step_of(alpha.squared_radius()).unwrap();
+///     let step = steps.step_of(alpha.as_squared()).unwrap();
 ///     for mode in [Mode::General, Mode::Regularized] {
 ///         assert_eq!(steps.classify(step, mode), family.classify(alpha, mode));
 ///     }
@@ -331,10 +331,10 @@ mod tests {
             let few: Vec<Alpha> = alphas.iter().step_by(6).copied().collect();
             assert!(few.len() <= 16 && alphas.len() > 16);
             for alphas in [alphas, few] {
-                let squared: Vec<f64> = alphas.iter().rev().map(|a| a.squared_radius()).collect();
+                let squared: Vec<f64> = alphas.iter().rev().map(|a| a.as_squared()).collect();
                 let steps = RadiusSteps::new(t, f, &squared).unwrap();
                 for &alpha in &alphas {
-                    let step = steps.step_of(alpha.squared_radius()).unwrap();
+                    let step = steps.step_of(alpha.as_squared()).unwrap();
                     for mode in [Mode::General, Mode::Regularized] {
                         assert_eq!(steps.classify(step, mode), family.classify(alpha, mode));
                     }

@@ -404,7 +404,7 @@ mod tests {
             let mut radii = Vec::new();
             for k in (0..spectrum.len()).step_by(spectrum.len().div_ceil(30).max(1)) {
                 for radius in [spectrum[k], spectrum[k] * (1.0 - 1e-9)] {
-                    let r2 = Alpha::radius(radius).unwrap().squared_radius();
+                    let r2 = Alpha::radius(radius).unwrap().as_squared();
                     check(t, f.triangle_squared(), &forest, r2);
                     radii.push(r2);
                 }

@@ -45,8 +45,12 @@ pub struct Shape {
     pub area: f64,
     /// Σ of the regular edges' lengths (compensated).
     pub perimeter: f64,
-    /// Edge-connected components of interior triangles.
+    /// Edge-connected components of interior triangles: `polygons.len()`.
     pub regions: usize,
+    /// Holes over all polygons. `regions` and `holes` count polygons and their holes; the
+    /// Betti numbers count parts that touch at a single vertex as one component, and the
+    /// cycles such a touch (or, in GENERAL mode, a singular edge) closes as holes.
+    pub holes: usize,
     /// `[b0, b1]` of the complex in this mode.
     pub betti: [usize; 2],
 }
@@ -412,6 +416,7 @@ impl Shape {
             (polygons, betti, regions)
         };
         let (edges, (polygons, betti, regions)) = join(lists, rings);
+        let polygons_holes = polygons.iter().map(|p| p.holes.len()).sum();
 
         Shape {
             alpha,
@@ -424,20 +429,9 @@ impl Shape {
             area: area.value(),
             perimeter: edges.perimeter.value(),
             regions,
+            holes: polygons_holes,
             betti,
         }
-    }
-
-    /// Number of holes over all polygons.
-    ///
-    /// ```
-    /// use alphashade_core::{Alpha, AlphaShape, Mode};
-    /// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
-    /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(0.08).unwrap(), Mode::Regularized);
-    /// assert_eq!(shape.holes(), 1);
-    /// ```
-    pub fn holes(&self) -> usize {
-        self.polygons.iter().map(|p| p.holes.len()).sum()
     }
 }
 

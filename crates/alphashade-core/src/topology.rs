@@ -152,7 +152,7 @@ pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)
     while i < order.len() {
         // The values up to the group's radius's own α² share its covering radius.
         let group = covering_radius(order[i].0);
-        let reach = Alpha::radius(group).map_or(f64::INFINITY, |a| a.squared_radius());
+        let reach = Alpha::radius(group).map_or(f64::INFINITY, |a| a.as_squared());
         while i < order.len() && order[i].0 <= reach {
             match order[i].1 {
                 Simplex::Edge(e) => {
@@ -352,7 +352,7 @@ impl<'a> DualSets<'a> {
 /// // The four triangles around the centre of a unit square all have r² = 0.25.
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
 /// let best = AlphaShape::new(&points).unwrap().optimal_alpha();
-/// assert!((best.all_points.unwrap().squared_radius() - 0.25).abs() < 1e-15);
+/// assert!((best.all_points.unwrap().as_squared() - 0.25).abs() < 1e-15);
 /// assert!(best.one_region.unwrap() >= best.all_points.unwrap());
 /// let line = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]).unwrap();
 /// assert_eq!(line.optimal_alpha(), OptimalAlpha { all_points: None, one_region: None });

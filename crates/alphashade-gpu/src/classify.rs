@@ -134,7 +134,7 @@ impl Classify {
         mode: Mode,
         encoder: &mut wgpu::CommandEncoder,
     ) {
-        let r2 = alpha.squared_radius() * r.scale * r.scale;
+        let r2 = alpha.as_squared() * r.scale * r.scale;
         let general = u32::from(mode == Mode::General);
         let real = kernel::real_size(ctx.precision());
         // The triangle values the edges read at random: in up to two bindings.

@@ -73,8 +73,10 @@ pub struct ShapeArgs {
     /// {ext} (of the format).
     #[arg(long, default_value = "{stem}_r{radius}.{ext}")]
     pub name_template: String,
-    /// Write a summary of every (input, α) — area, regions, b0, b1, timings, errors — as
-    /// JSON, or CSV for a `.csv` path (`-`: standard output).
+    /// Write a summary of every (input, α) — area, regions, holes, b0, b1, timings, errors —
+    /// as JSON, or CSV for a `.csv` path (`-`: standard output). Regions are the shape's
+    /// edge-connected parts and holes its polygons' holes; b0 and b1 count parts that touch
+    /// at a single vertex as one and the cycles such a touch closes as holes.
     #[arg(long, value_name = "PATH")]
     pub summary: Option<PathBuf>,
     /// Inputs processed in parallel (at most one per input).

@@ -199,12 +199,12 @@ impl Batch<'_> {
         let batch = batched.then(|| family.family().batch(&alphas));
         let one = |(index, &alpha): (usize, &Alpha)| {
             self.progress
-                .set_message(format!("{name}: radius {}", number(alpha.radius_value())));
+                .set_message(format!("{name}: radius {}", number(alpha.as_radius())));
             let mut run = Run {
                 input: name.clone(),
                 alpha: Some(self.given_text(alpha, index)),
-                radius: Some(alpha.radius_value()),
-                squared: Some(alpha.squared_radius()),
+                radius: Some(alpha.as_radius()),
+                squared: Some(alpha.as_squared()),
                 mode: self.args.mode.name(),
                 backend: Some(family.backend()),
                 read_ms: Some(read_ms),
@@ -238,7 +238,7 @@ impl Batch<'_> {
     fn given_text(&self, alpha: Alpha, index: usize) -> String {
         match self.given.get(index) {
             Some(g) => g.clone(),
-            None => number(alpha.radius_value()),
+            None => number(alpha.as_radius()),
         }
     }
 
@@ -255,7 +255,7 @@ impl Batch<'_> {
             let what = format!(
                 "of {} at radius {}",
                 input.display(),
-                number(alpha.radius_value())
+                number(alpha.as_radius())
             );
             self.paths
                 .lock()
@@ -289,7 +289,7 @@ impl Batch<'_> {
         run.area = Some(shape.area);
         run.perimeter = Some(shape.perimeter);
         run.regions = Some(shape.regions);
-        run.holes = Some(shape.holes());
+        run.holes = Some(shape.holes);
         run.b0 = Some(shape.betti[0]);
         run.b1 = Some(shape.betti[1]);
         let adapter = family.adapter();

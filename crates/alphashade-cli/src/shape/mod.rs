@@ -103,7 +103,7 @@ fn plan(
                     let what = format!(
                         "of {} at radius {}",
                         input.display(),
-                        number(alpha.radius_value())
+                        number(alpha.as_radius())
                     );
                     paths.add(Role::Output, &dir.join(name), what)?;
                 }

@@ -91,7 +91,7 @@ impl Template {
             .replace("{stem}", &stem)
             .replace("{input}", &whole)
             .replace("{parent}", &parent)
-            .replace("{radius}", &number(alpha.radius_value()))
+            .replace("{radius}", &number(alpha.as_radius()))
             .replace("{alpha}", given)
             .replace("{index}", &index.to_string())
             .replace("{ext}", ext)

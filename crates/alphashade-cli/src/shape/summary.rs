@@ -84,11 +84,14 @@ pub fn write_summary(path: &Path, runs: &[Run], inputs: &[PathBuf]) -> Result<()
         } else {
             #[derive(serde::Serialize)]
             struct Summary<'a> {
+                /// What regions and holes count beside b0 and b1.
+                regions_and_holes: &'static str,
                 inputs: usize,
                 runs: &'a [Run],
                 failed: usize,
             }
             let doc = Summary {
+                regions_and_holes: crate::suggest::REGIONS_AND_HOLES,
                 inputs: inputs.len(),
                 runs,
                 failed,

@@ -3,9 +3,10 @@
 
 use std::path::Path;
 
+use crate::alpha_shape::AlphaShape;
+use crate::error::{Error, Result};
 use crate::mesh::Mesh;
 use crate::shape::Shape;
-use crate::triangulation::Triangulation;
 
 /// Output formats.
 ///
@@ -100,7 +101,7 @@ pub struct ShapeDocument<'a> {
 }
 
 impl<'a> ShapeDocument<'a> {
-    /// The document of a shape the CPU computed from triangulation `t` of `points`.
+    /// The document of a shape the CPU computed from `family`, the α-shapes of `points`.
     ///
     /// ```
     /// use alphashade_core::io::{write_shape, OutputFormat, ShapeDocument};
@@ -108,13 +109,14 @@ impl<'a> ShapeDocument<'a> {
     /// let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 0.0]];
     /// let family = AlphaShape::new(&points).unwrap();
     /// let shape = family.at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-    /// let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
+    /// let doc = ShapeDocument::cpu(&shape, &points, &family);
     /// assert_eq!((doc.unique_points, doc.duplicates.len(), doc.backend), (3, 1, "cpu"));
     /// let mut json = Vec::new();
     /// write_shape(&doc, OutputFormat::Json, &mut json).unwrap();
     /// assert!(String::from_utf8(json).unwrap().contains(r#""duplicates":[[1,3]]"#));
     /// ```
-    pub fn cpu(shape: &'a Shape, points: &'a [[f64; 2]], t: &'a Triangulation) -> Self {
+    pub fn cpu(shape: &'a Shape, points: &'a [[f64; 2]], family: &'a AlphaShape) -> Self {
+        let t = family.triangulation();
         ShapeDocument {
             shape,
             points,
@@ -124,5 +126,42 @@ impl<'a> ShapeDocument<'a> {
             adapter: None,
             mesh: None,
         }
+    }
+
+    /// Writes the document to `path` in the format its extension names (`.json`,
+    /// `.geojson`, `.wkt`, `.svg`, `.png`; `.obj` and `.ply` need [`ShapeDocument::mesh`]),
+    /// whole or not at all ([`super::output::write_file_atomically`]). An unknown extension
+    /// is refused before anything is written.
+    ///
+    /// ```
+    /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
+    /// let dir = tempfile::tempdir().unwrap();
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let shape = family.at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+    /// let doc = ShapeDocument::cpu(&shape, &points, &family);
+    /// doc.write_file(dir.path().join("square.wkt")).unwrap();
+    /// let wkt = std::fs::read_to_string(dir.path().join("square.wkt")).unwrap();
+    /// assert_eq!(wkt, "MULTIPOLYGON(((0 0,1 0,1 1,0 1,0 0)))\n");
+    /// let refused = doc.write_file(dir.path().join("square.shp")).unwrap_err();
+    /// assert!(refused.to_string().contains("expected json, geojson"));
+    /// assert!(doc.write_file(dir.path().join("square.obj")).is_err()); // no mesh
+    /// assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1); // nothing else written
+    /// ```
+    pub fn write_file(&self, path: impl AsRef<Path>) -> Result<()> {
+        let path = path.as_ref();
+        let format = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .ok_or_else(|| {
+                Error::Usage(format!(
+                    "{}: no extension to name the format (json, geojson, wkt, svg, obj, ply or png)",
+                    path.display()
+                ))
+            })?
+            .to_ascii_lowercase()
+            .parse::<OutputFormat>()
+            .map_err(|e| Error::Usage(format!("{}: {e}", path.display())))?;
+        super::output::write_file_atomically(path, &[], |w| super::write_shape(self, format, w))
     }
 }

@@ -72,13 +72,13 @@ pub(super) fn write_geojson<W: Write + ?Sized>(
     let s = doc.shape;
     let mut properties = geojson::JsonObject::new();
     properties.insert("part".into(), "polygons".into());
-    properties.insert("alpha_radius".into(), s.alpha.radius_value().into());
-    properties.insert("alpha_squared".into(), s.alpha.squared_radius().into());
+    properties.insert("alpha_radius".into(), s.alpha.as_radius().into());
+    properties.insert("alpha_squared".into(), s.alpha.as_squared().into());
     properties.insert("mode".into(), s.mode.name().into());
     properties.insert("area".into(), s.area.into());
     properties.insert("perimeter".into(), s.perimeter.into());
     properties.insert("regions".into(), s.regions.into());
-    properties.insert("holes".into(), s.holes().into());
+    properties.insert("holes".into(), s.holes.into());
     properties.insert("betti".into(), serde_json::json!(s.betti));
     let feature = |value: geojson::Value, props: geojson::JsonObject| geojson::Feature {
         bbox: None,

@@ -44,8 +44,8 @@ impl Serialize for Polygon {
 pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
     let s = doc.shape;
     let alpha = AlphaJson {
-        radius: s.alpha.radius_value(),
-        squared: s.alpha.squared_radius(),
+        radius: s.alpha.as_radius(),
+        squared: s.alpha.as_squared(),
     };
     let mut json = JsonObject::new(out)?;
     json.field("alpha", &alpha)?;
@@ -63,7 +63,7 @@ pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> st
     json.field("area", &s.area)?;
     json.field("perimeter", &s.perimeter)?;
     json.field("regions", &s.regions)?;
-    json.field("holes", &s.holes())?;
+    json.field("holes", &s.holes)?;
     json.field("betti", &s.betti)?;
     json.end()?;
     out.write_all(b"\n")
@@ -443,14 +443,14 @@ mod tests {
             (1e-9, Mode::General),
         ] {
             let shape = family.at(Alpha::radius(radius).unwrap(), mode);
-            let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
+            let doc = ShapeDocument::cpu(&shape, &points, &family);
             let mut ours = Vec::new();
             write_json(&doc, &mut ours).unwrap();
             let s = doc.shape;
             let reference = ShapeJson {
                 alpha: AlphaJson {
-                    radius: s.alpha.radius_value(),
-                    squared: s.alpha.squared_radius(),
+                    radius: s.alpha.as_radius(),
+                    squared: s.alpha.as_squared(),
                 },
                 mode: s.mode.name(),
                 backend: doc.backend,
@@ -466,7 +466,7 @@ mod tests {
                 area: s.area,
                 perimeter: s.perimeter,
                 regions: s.regions,
-                holes: s.holes(),
+                holes: s.holes,
                 betti: s.betti,
             };
             let mut theirs = serde_json::to_vec(&reference).unwrap();

@@ -15,6 +15,7 @@ pub mod table;
 use std::io::Write;
 
 pub use document::{OutputFormat, ShapeDocument};
+pub use read::{read_points_file, read_points_file_with};
 
 /// Writes `doc` in `format` (OBJ and PLY: the document's mesh).
 ///
@@ -24,7 +25,7 @@ pub use document::{OutputFormat, ShapeDocument};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let family = AlphaShape::new(&points).unwrap();
 /// let shape = family.at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument::cpu(&shape, &points, family.triangulation());
+/// let doc = ShapeDocument::cpu(&shape, &points, &family);
 /// let mut wkt = Vec::new();
 /// write_shape(&doc, OutputFormat::Wkt, &mut wkt).unwrap();
 /// assert_eq!(String::from_utf8(wkt).unwrap(), "MULTIPOLYGON(((0 0,1 0,1 1,0 1,0 0)))\n");
@@ -42,7 +43,7 @@ pub fn write_shape<W: Write + ?Sized>(
     let comment = || {
         format!(
             "alphashade: alpha radius {}, {} mode",
-            doc.shape.alpha.radius_value(),
+            doc.shape.alpha.as_radius(),
             doc.shape.mode.name()
         )
     };

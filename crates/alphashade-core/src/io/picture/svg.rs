@@ -21,13 +21,13 @@ pub(crate) fn write_svg<W: Write + ?Sized>(
     writeln!(
         out,
         "<title>alpha-shape, radius {} ({}), area {}, {} region{}, {} hole{}, betti {:?}</title>",
-        s.alpha.radius_value(),
+        s.alpha.as_radius(),
         s.mode.name(),
         s.area,
         s.regions,
         if s.regions == 1 { "" } else { "s" },
-        s.holes(),
-        if s.holes() == 1 { "" } else { "s" },
+        s.holes,
+        if s.holes == 1 { "" } else { "s" },
         s.betti
     )?;
     writeln!(

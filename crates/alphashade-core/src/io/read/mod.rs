@@ -145,23 +145,24 @@ impl std::str::FromStr for InputFormat {
     }
 }
 
-/// Reads the points of a file (`-` is standard input) in `format` (by extension if `None`)
-/// with the default [`ReadOptions`].
+/// Reads the points of a file (`-` is standard input), its format from the extension (from
+/// the first bytes on standard input), with the default [`ReadOptions`].
 ///
 /// ```
 /// use alphashade_core::io::read::read_points_file;
 /// let path = std::env::temp_dir().join(format!("alphashade-doc-{}.csv", std::process::id()));
 /// std::fs::write(&path, "0 0\n1 0\n0.5 1\n").unwrap();
-/// assert_eq!(read_points_file(&path, None).unwrap(), vec![[0.0, 0.0], [1.0, 0.0], [0.5, 1.0]]);
+/// assert_eq!(read_points_file(&path).unwrap(), vec![[0.0, 0.0], [1.0, 0.0], [0.5, 1.0]]);
 /// std::fs::remove_file(&path).unwrap();
-/// let gone = read_points_file(&path, None).unwrap_err();
+/// let gone = read_points_file(&path).unwrap_err();
 /// assert!(matches!(gone, alphashade_core::Error::Io { .. }) && gone.is_user_error());
 /// ```
-pub fn read_points_file(path: &Path, format: Option<InputFormat>) -> Result<Vec<[f64; 2]>> {
-    read_points_file_with(path, format, &ReadOptions::default())
+pub fn read_points_file(path: impl AsRef<Path>) -> Result<Vec<[f64; 2]>> {
+    read_points_file_with(path.as_ref(), None, &ReadOptions::default())
 }
 
-/// [`read_points_file`] with `options`.
+/// [`read_points_file`] in a given format (`None`: from the extension, or the first bytes of
+/// standard input) with `options`.
 ///
 /// ```
 /// use alphashade_core::io::read::{read_points_file_with, ReadOptions};
