@@ -2,6 +2,8 @@
 //! filtration of one point set on it ([`Family`]), with the CPU as the fallback of
 //! `--backend auto` when the GPU fails.
 
+use std::sync::OnceLock;
+
 use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
 use alphashade::AreaFilter;
 use alphashade::{
@@ -12,10 +14,16 @@ use clap::ValueEnum;
 
 use crate::Failure;
 
+/// Below this many points `--backend auto` computes on the CPU without looking for a GPU:
+/// the triangulation and the filtration values are the CPU's on either backend, and the
+/// rest takes less time than making a GPU device does.
+pub const AUTO_GPU_MIN_POINTS: usize = 100_000;
+
 /// Which engine computes the shape.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Backend {
-    /// The GPU when an adapter is available, else the CPU.
+    /// A hardware GPU when there is one and the input has at least 100 000 points, else
+    /// the CPU.
     Auto,
     /// The exact CPU reference.
     Cpu,
@@ -23,27 +31,68 @@ pub enum Backend {
     Gpu,
 }
 
-/// The backend of a run: the GPU context is made once and shared by every input.
+/// The backend of a run: the GPU context is made once, when first needed, and shared by
+/// every input.
 #[derive(Debug, Clone)]
 pub struct Engine {
     backend: Backend,
-    gpu: Option<GpuContext>,
+    gpu: OnceLock<Option<GpuContext>>,
+    /// The smallest input `auto` takes to the GPU.
+    auto_gpu_min_points: usize,
     quiet: bool,
 }
 
 impl Engine {
-    /// Resolves `backend`. `auto` takes a hardware GPU when there is one and otherwise the
-    /// CPU (a software rasterizer such as lavapipe is correct but no faster than the CPU
-    /// path: ask for it with `--backend gpu`), saying so in one line unless `quiet`.
+    /// Resolves `backend`: `gpu` looks for an adapter now (exit 3 without one), `auto` when
+    /// an input of [`AUTO_GPU_MIN_POINTS`] or more first needs it.
     pub fn new(backend: Backend, quiet: bool) -> Result<Engine, Failure> {
+        let engine = Engine {
+            backend,
+            gpu: OnceLock::new(),
+            auto_gpu_min_points: AUTO_GPU_MIN_POINTS,
+            quiet,
+        };
+        if backend == Backend::Gpu {
+            let _ = engine.gpu.set(engine.probe()?);
+        }
+        Ok(engine)
+    }
+
+    /// The GPU for an input of `points` points, if it goes to one.
+    fn gpu_for(&self, points: usize) -> Option<&GpuContext> {
+        let wanted = match self.backend {
+            Backend::Cpu => false,
+            Backend::Auto => points >= self.auto_gpu_min_points,
+            Backend::Gpu => true,
+        };
+        if !wanted {
+            return None;
+        }
+        self.gpu
+            .get_or_init(|| self.probe().ok().flatten())
+            .as_ref()
+    }
+
+    /// Looks for an adapter. `auto` takes a hardware GPU and otherwise the CPU (a software
+    /// rasterizer such as lavapipe is correct but no faster than the CPU path: ask for it
+    /// with `--backend gpu`), saying so in one line unless `quiet`. Quiet also means that
+    /// what the Vulkan loader and the drivers write to standard error while probing is
+    /// dropped.
+    fn probe(&self) -> Result<Option<GpuContext>, Failure> {
+        let (backend, quiet) = (self.backend, self.quiet);
         let note = |m: String| {
             if !quiet {
                 eprintln!("alphashade: {m}");
             }
         };
-        let gpu = match backend {
+        let found = if quiet {
+            with_stderr_dropped(|| GpuContext::new(&ContextOptions::default()))
+        } else {
+            GpuContext::new(&ContextOptions::default())
+        };
+        Ok(match backend {
             Backend::Cpu => None,
-            _ => match (GpuContext::new(&ContextOptions::default()), backend) {
+            _ => match (found, backend) {
                 (Ok(ctx), Backend::Gpu) => {
                     if ctx.is_software() {
                         note(format!(
@@ -67,11 +116,6 @@ impl Engine {
                     None
                 }
             },
-        };
-        Ok(Engine {
-            backend,
-            gpu,
-            quiet,
         })
     }
 
@@ -88,7 +132,7 @@ impl Engine {
     /// Builds the filtration of `points`.
     pub fn build(&self, points: &[[f64; 2]]) -> Result<Family<'_>, Failure> {
         let triangulation = Triangulation::new(points)?;
-        let Some(ctx) = &self.gpu else {
+        let Some(ctx) = self.gpu_for(points.len()) else {
             return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)?));
         };
         match GpuAlphaShape::new(ctx, triangulation.clone()) {
@@ -231,6 +275,37 @@ impl Family<'_> {
     }
 }
 
+/// Runs `f` with file descriptor 2 pointed at /dev/null: C libraries write there directly.
+fn with_stderr_dropped<T>(f: impl FnOnce() -> T) -> T {
+    #[cfg(unix)]
+    {
+        // SAFETY: plain descriptor calls; fd 2 is restored before returning, and a failed
+        // dup or open leaves it as it was.
+        unsafe {
+            let saved = libc::dup(2);
+            let null = libc::open(c"/dev/null".as_ptr(), libc::O_WRONLY | libc::O_CLOEXEC);
+            if saved < 0 || null < 0 {
+                for fd in [saved, null] {
+                    if fd >= 0 {
+                        libc::close(fd);
+                    }
+                }
+                return f();
+            }
+            libc::dup2(null, 2);
+            libc::close(null);
+            let out = f();
+            libc::dup2(saved, 2);
+            libc::close(saved);
+            out
+        }
+    }
+    #[cfg(not(unix))]
+    {
+        f()
+    }
+}
+
 /// A GPU that is missing, too small or lost is "backend unavailable" (exit 3); anything
 /// else it reports is a bug of ours (exit 1).
 pub fn gpu_failure(e: GpuError) -> Failure {
@@ -271,7 +346,8 @@ mod tests {
             let ctx = GpuContext::new(&ContextOptions::default()).unwrap();
             let engine = Engine {
                 backend,
-                gpu: Some(ctx.clone()),
+                gpu: OnceLock::from(Some(ctx.clone())),
+                auto_gpu_min_points: 0,
                 quiet: true,
             };
             let family = engine.build(&points).unwrap();

@@ -466,7 +466,8 @@ fn never_overwrites_the_input_and_demanded_gpu_is_exit_3() {
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(stderr(&o).contains("no GPU adapter"), "{}", stderr(&o));
     assert!(!out.exists());
-    // With auto, the CPU answers and says so in one line (before the output's own line).
+    // With auto, a small input goes to the CPU without looking for a GPU: only the
+    // output's own line.
     let o = bin()
         .args(["shape", input.to_str().unwrap(), "--alpha", "1"])
         .env("ALPHASHADE_ADAPTER", "no adapter has this name")
@@ -474,11 +475,57 @@ fn never_overwrites_the_input_and_demanded_gpu_is_exit_3() {
         .unwrap();
     assert_eq!(json_of(&o)["backend"], "cpu");
     let said: Vec<String> = stderr(&o).lines().map(String::from).collect();
-    assert_eq!(said.len(), 2, "{said:?}");
     assert!(
-        said[0].contains("using the CPU") && said[1].contains("<stdout>: radius 1"),
+        said.len() == 1 && said[0].contains("<stdout>: radius 1"),
         "{said:?}"
     );
+    // A large one looks, and the CPU answers and says so in one line first.
+    let large = dir.path().join("large.txt");
+    let o = run(&[
+        "generate",
+        "uniform",
+        "--points",
+        "100000",
+        "-o",
+        large.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = bin()
+        .args(["shape", large.to_str().unwrap(), "--alpha", "0.01"])
+        .env("ALPHASHADE_ADAPTER", "no adapter has this name")
+        .output()
+        .unwrap();
+    assert_eq!(json_of(&o)["backend"], "cpu");
+    let said: Vec<String> = stderr(&o).lines().map(String::from).collect();
+    assert_eq!(said.len(), 2, "{said:?}");
+    assert!(
+        said[0].contains("using the CPU") && said[1].contains("<stdout>: radius 0.01"),
+        "{said:?}"
+    );
+}
+
+/// `-q` is quiet: nothing on standard error from a run that succeeds, not even what the
+/// Vulkan loader or a driver says while the GPU is probed (Mesa complains without
+/// XDG_RUNTIME_DIR).
+#[test]
+fn quiet_is_quiet_on_the_gpu_too() {
+    let input = data("annulus_2e4");
+    let o = bin()
+        .args(["shape", &input, "--alpha", "0.2", "--backend", "gpu", "-q"])
+        .env_remove("XDG_RUNTIME_DIR")
+        .output()
+        .unwrap();
+    if o.status.code() == Some(3) {
+        assert_ne!(
+            std::env::var("ALPHASHADE_REQUIRE_GPU").as_deref(),
+            Ok("1"),
+            "ALPHASHADE_REQUIRE_GPU=1 but no adapter: {}",
+            stderr(&o)
+        );
+        return;
+    }
+    assert_eq!(json_of(&o)["backend"], "gpu");
+    assert_eq!(stderr(&o), "");
 }
 
 #[test]
