@@ -83,6 +83,7 @@ pub fn write_picture(
         backend: "cpu",
         adapter: None,
         mesh: None,
+        crs: None,
     };
     let path = out_dir.join("letter_a.svg");
     doc.write_file(&path)?;

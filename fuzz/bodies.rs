@@ -143,3 +143,8 @@ pub fn read_geojson(data: &[u8]) {
 pub fn read_ply(data: &[u8]) {
     read(data, InputFormat::Ply);
 }
+
+/// LAS and LAZ (the `las` and `laz` crates): any header, VLR or compressed chunk.
+pub fn read_las(data: &[u8]) {
+    read(data, InputFormat::Las);
+}

@@ -6,8 +6,12 @@
 //! WGSL compute pipeline (feature `gpu`) beside the CPU reference.
 //!
 //! This facade re-exports [`alphashade_core`] and, with the default feature `gpu`,
-//! `alphashade_gpu` as `gpu`. Without the GPU (no wgpu in the build; everything on the CPU
-//! reference): `alphashade = { version = "0.1", default-features = false }`.
+//! `alphashade_gpu` as `gpu`. Features, all on by default: `gpu`; `io` (files in and out),
+//! `png`, `las` (LAS/LAZ input); `generate` (seeded point sets); `parallel` (both cores
+//! where a stage parallelises). Without the GPU (no wgpu in the build, everything on the
+//! CPU reference): `alphashade = { version = "0.1", default-features = false, features =
+//! ["io", "generate", "parallel"] }`; `default-features = false` alone is the engine with
+//! no files, generators or threads.
 //!
 //! Read a file, make the shape, write it:
 //!

@@ -12,10 +12,11 @@ use rand_chacha::ChaCha8Rng;
 
 type Body = fn(&[u8]);
 
-const TARGETS: [(&str, Body); 4] = [
+const TARGETS: [(&str, Body); 5] = [
     ("read_text", bodies::read_text),
     ("read_geojson", bodies::read_geojson),
     ("read_ply", bodies::read_ply),
+    ("read_las", bodies::read_las),
     ("engine", bodies::engine),
 ];
 
@@ -109,7 +110,7 @@ fn hostile_bytes_pass_the_readers() {
         b"\xef\xbb\xbf0 0\n".to_vec(),
         b"-\n".to_vec(),
     ] {
-        for (target, body) in &TARGETS[..3] {
+        for (target, body) in &TARGETS[..4] {
             let _ = target;
             body(&input);
         }

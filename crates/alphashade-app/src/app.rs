@@ -228,17 +228,22 @@ impl AlphaShapeApp {
             _ => data.family.at(alpha, self.mode),
         };
         let path = PathBuf::from(format!("{}_r{}.{ext}", data.source.name(), self.radius));
-        let doc = ShapeDocument::cpu(&shape, &data.points, &data.family);
+        let doc =
+            ShapeDocument::cpu(&shape, &data.points, &data.family).with_crs(data.crs.as_ref());
         let inputs: Vec<PathBuf> = match &data.source {
             Source::File(p) => vec![p.clone()],
             Source::Example(_) => Vec::new(),
         };
-        self.message = Some(
-            match write_file_atomically(&path, &inputs, |w| write_shape(&doc, format, w)) {
-                Ok(()) => format!("wrote {}", path.display()),
-                Err(e) => e.to_string(),
-            },
-        );
+        let written = write_file_atomically(&path, &inputs, |w| write_shape(&doc, format, w))
+            .and_then(|()| match doc.prj_beside(&path) {
+                // A WKT file's CRS goes in a .prj beside it.
+                Some((prj, text)) => {
+                    write_file_atomically(&prj, &inputs, |w| w.write_all(text.as_bytes()))?;
+                    Ok(format!("wrote {} and {}", path.display(), prj.display()))
+                }
+                None => Ok(format!("wrote {}", path.display())),
+            });
+        self.message = Some(written.unwrap_or_else(|e| e.to_string()));
         self.shape = Some(shape);
     }
 

@@ -6,7 +6,8 @@ use std::sync::mpsc::{channel, Receiver};
 use std::sync::Arc;
 
 use alphashade::gpu::{GpuAlphaShape, GpuContext};
-use alphashade::io::read::read_points_file;
+use alphashade::io::read::{read_file, ReadOptions};
+use alphashade::io::Crs;
 use alphashade::{AlphaShape, Mode, OptimalAlpha, PersistencePair};
 
 /// Where points come from.
@@ -74,6 +75,8 @@ pub struct Dataset {
     pub source: Source,
     /// The input points, by input index.
     pub points: Vec<[f64; 2]>,
+    /// The file's CRS, carried to the exports that hold one.
+    pub crs: Option<Crs>,
     /// The triangulation and filtration (shared with the workers that compute shapes, which
     /// so never hold — and never drop — the GPU resources).
     pub family: Arc<AlphaShape>,
@@ -100,9 +103,13 @@ impl Dataset {
     /// Reads (or generates) and builds everything on the calling thread, and uploads it to
     /// `gpu` when given (a GPU failure is reported in `gpu_error`; the CPU still draws).
     pub fn load(source: Source, gpu: Option<&GpuContext>) -> Result<Dataset, String> {
-        let points = match &source {
-            Source::File(path) => read_points_file(path).map_err(|e| e.to_string())?,
-            Source::Example(e) => e.points(),
+        let (points, crs) = match &source {
+            Source::File(path) => {
+                let file =
+                    read_file(path, None, &ReadOptions::default()).map_err(|e| e.to_string())?;
+                (file.points, file.crs)
+            }
+            Source::Example(e) => (e.points(), None),
         };
         let family = AlphaShape::new(&points).map_err(|e| e.to_string())?;
         let (resident, gpu_error) = match gpu {
@@ -126,6 +133,7 @@ impl Dataset {
         // cheaper.
         let family = family.with_region_forest();
         Ok(Dataset {
+            crs,
             spectrum_general: family.spectrum(Mode::General),
             spectrum_regularized: family.spectrum(Mode::Regularized),
             betti_plot: betti_lines(&betti_curve),

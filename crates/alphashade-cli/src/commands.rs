@@ -9,7 +9,7 @@ use alphashade::io::json::JsonObject;
 use alphashade::io::output::write_file_atomically;
 use alphashade::io::read::{read_points_file_with, InputFormat, ReadOptions};
 use alphashade::io::table::write_betti_curve;
-use alphashade::io::OutputFormat;
+use alphashade::io::{Crs, OutputFormat};
 use alphashade::{Alpha, AlphaShape, Mode};
 use clap::{ArgGroup, Args, ValueEnum};
 
@@ -19,10 +19,10 @@ use crate::Failure;
 /// Where the input comes from.
 #[derive(Args, Debug)]
 pub struct InputArgs {
-    /// Point file (text/CSV, GeoJSON, PLY), or `-` for standard input.
+    /// Point file (text/CSV, GeoJSON, PLY, LAS/LAZ), or `-` for standard input.
     pub input: PathBuf,
-    /// Input format: text (or csv), geojson or ply (default: from the extension; on standard
-    /// input, from the first bytes; text otherwise).
+    /// Input format: text (or csv), geojson, ply or las (LAS and LAZ) (default: from the
+    /// extension; on standard input, from the first bytes; text otherwise).
     #[arg(long, value_parser = parse_input_format)]
     pub input_format: Option<InputFormat>,
     #[command(flatten)]
@@ -40,7 +40,7 @@ impl InputArgs {
     }
 }
 
-/// How delimited text is read.
+/// How the input is read: columns of delimited text, LAS classes, thinning, the CRS.
 #[derive(Args, Debug, Clone, Default)]
 pub struct ColumnArgs {
     /// The header's name of the x column (default: x, lon, long, lng, longitude or easting).
@@ -52,6 +52,17 @@ pub struct ColumnArgs {
     /// Numbers are written with a decimal comma (`0,5`; fields separated by `;` or tabs).
     #[arg(long)]
     pub decimal_comma: bool,
+    /// LAS/LAZ: only points of these classification codes, e.g. `--class 2,6` (ground and
+    /// buildings).
+    #[arg(long = "class", value_name = "CODES", value_delimiter = ',')]
+    pub classes: Vec<u8>,
+    /// Only every N-th point (the 1st, the N+1-th, …; after --class).
+    #[arg(long, value_name = "N")]
+    pub every: Option<std::num::NonZeroUsize>,
+    /// The points' CRS, `EPSG:N` or a WKT definition: replaces what the file says (a GeoJSON
+    /// `crs` member, a LAS header's). Written to JSON and GeoJSON, and as a `.prj` beside WKT.
+    #[arg(long, value_name = "CRS", value_parser = parse_crs)]
+    pub crs: Option<Crs>,
 }
 
 impl ColumnArgs {
@@ -60,8 +71,15 @@ impl ColumnArgs {
             x_column: self.x_column.clone(),
             y_column: self.y_column.clone(),
             decimal_comma: self.decimal_comma,
+            classes: (!self.classes.is_empty()).then(|| self.classes.clone()),
+            every: self.every,
+            crs: self.crs.clone(),
         }
     }
+}
+
+fn parse_crs(s: &str) -> Result<Crs, String> {
+    Crs::parse(s).map_err(|e| e.to_string())
 }
 
 pub(crate) fn parse_input_format(s: &str) -> Result<InputFormat, String> {
@@ -123,6 +141,8 @@ pub struct SpectrumArgs {
 }
 
 /// Writes to `-o OUT` atomically, or to standard output.
+/// Writes `write`'s text to `output` (standard output for `None` or `-`), whole or not at
+/// all, never over `input`.
 pub(crate) fn emit(
     output: &Option<PathBuf>,
     input: &PathBuf,

@@ -35,8 +35,10 @@ mod disks;
 mod error;
 mod exact;
 mod filtration;
+#[cfg(feature = "generate")]
 pub mod generate;
 mod geometry;
+#[cfg(feature = "io")]
 pub mod io;
 mod measure;
 mod mesh;

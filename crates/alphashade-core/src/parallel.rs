@@ -70,6 +70,7 @@ pub(crate) fn map_each<T: Sync, U: Send>(items: &[T], f: impl Fn(&T) -> U + Sync
 }
 
 /// `f` over consecutive chunks of `items` (the last may be shorter), results in order.
+#[cfg(feature = "io")]
 pub(crate) fn map_chunks<T: Sync, U: Send>(
     items: &[T],
     chunk: usize,

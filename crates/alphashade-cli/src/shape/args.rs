@@ -24,8 +24,8 @@ pub struct ShapeArgs {
     /// patterns (`'data/*.csv'`).
     #[arg(required = true, value_name = "INPUT")]
     pub inputs: Vec<PathBuf>,
-    /// Input format: text (or csv), geojson or ply (default: from the extension; on standard
-    /// input, from the first bytes; text otherwise).
+    /// Input format: text (or csv), geojson, ply or las (LAS and LAZ) (default: from the
+    /// extension; on standard input, from the first bytes; text otherwise).
     #[arg(long, value_parser = parse_input_format)]
     pub input_format: Option<InputFormat>,
     #[command(flatten)]

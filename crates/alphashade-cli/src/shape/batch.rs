@@ -7,8 +7,8 @@ use std::sync::{mpsc, Mutex};
 use std::time::{Duration, Instant};
 
 use alphashade::io::output::{stage_file, StagedFile};
-use alphashade::io::read::{read_points_file_with, ReadOptions};
-use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::io::read::{read_file, ReadOptions};
+use alphashade::io::{write_shape, Crs, OutputFormat, ShapeDocument};
 use alphashade::AreaFilter;
 use alphashade::{Alpha, Batch as Prepared, MeshOptions};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -155,9 +155,8 @@ impl Batch<'_> {
         };
         self.progress.set_message(format!("{name}: reading"));
         let start = Instant::now();
-        let points = match read_points_file_with(input, self.args.input_format, &self.read_options)
-        {
-            Ok(p) => p,
+        let (points, crs) = match read_file(input, self.args.input_format, &self.read_options) {
+            Ok(file) => (file.points, file.crs),
             Err(e) => {
                 self.progress.inc(self.choice.count() as u64);
                 return failed(e.into(), None);
@@ -214,7 +213,7 @@ impl Batch<'_> {
             if let Err(failure) = self.one_alpha(
                 &family,
                 batch.as_ref(),
-                &points,
+                (&points, crs.as_ref()),
                 input,
                 (alpha, index),
                 &mut run,
@@ -265,11 +264,20 @@ impl Batch<'_> {
         Ok(path)
     }
 
+    /// Commits a staged output on the finisher's thread (a failure there is put on this
+    /// run at the end), or here when the finisher is gone.
+    fn commit(&self, staged: StagedFile) -> Result<(), Failure> {
+        if let Err(mpsc::SendError(staged)) = self.finisher.send(staged) {
+            staged.commit()?;
+        }
+        Ok(())
+    }
+
     fn one_alpha(
         &self,
         family: &Family<'_>,
         batch: Option<&Prepared<'_>>,
-        points: &[[f64; 2]],
+        (points, crs): (&[[f64; 2]], Option<&Crs>),
         input: &Path,
         (alpha, index): (Alpha, usize),
         run: &mut Run,
@@ -301,23 +309,28 @@ impl Batch<'_> {
             backend: family.backend(),
             adapter: adapter.as_deref(),
             mesh: mesh.as_ref(),
+            crs,
         };
         let write = |w: &mut dyn Write| write_shape(&doc, self.format, w);
         let start = Instant::now();
-        match &self.destination {
+        let written = match &self.destination {
             Destination::Single(output) => {
                 emit(output, &input.to_path_buf(), write)?;
                 run.output = output.as_ref().map(|p| p.display().to_string());
+                output.clone().filter(|p| p.as_os_str() != "-")
             }
             Destination::Directory(dir, template) => {
                 let path = self.output_path(dir, template, input, (alpha, index))?;
-                let staged = stage_file(&path, &self.inputs, write)?;
-                // Committed by the finisher; a failure there is put on this run at the end.
-                if let Err(mpsc::SendError(staged)) = self.finisher.send(staged) {
-                    staged.commit()?;
-                }
+                self.commit(stage_file(&path, &self.inputs, write)?)?;
                 run.output = Some(path.display().to_string());
+                Some(path)
             }
+        };
+        // A WKT file's CRS goes in a .prj beside it.
+        if let Some((prj, text)) = written.and_then(|path| doc.prj_beside(&path)) {
+            self.commit(stage_file(&prj, &self.inputs, |w| {
+                w.write_all(text.as_bytes())
+            })?)?;
         }
         run.write_ms = Some(ms(start.elapsed()));
         Ok(())

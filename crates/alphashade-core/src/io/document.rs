@@ -1,8 +1,9 @@
 //! [`ShapeDocument`]: a shape with what a file about it says besides (the input points,
 //! duplicates, the backend), and the [`OutputFormat`]s it is written in.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
+use super::crs::Crs;
 use crate::alpha_shape::AlphaShape;
 use crate::error::{Error, Result};
 use crate::mesh::Mesh;
@@ -39,7 +40,7 @@ impl OutputFormat {
     ///
     /// ```
     /// use alphashade_core::io::OutputFormat;
-    /// use std::path::Path;
+    /// use std::path::{Path, PathBuf};
     /// assert_eq!(OutputFormat::from_path(Path::new("shape.SVG")), Some(OutputFormat::Svg));
     /// assert_eq!(OutputFormat::from_path(Path::new("shape.txt")), None);
     /// assert_eq!(OutputFormat::from_path(Path::new("shape")), None);
@@ -77,7 +78,7 @@ impl std::str::FromStr for OutputFormat {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None };
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None };
 /// let mut wkt = Vec::new();
 /// alphashade_core::io::write_shape(&doc, alphashade_core::io::OutputFormat::Wkt, &mut wkt).unwrap();
 /// assert!(String::from_utf8(wkt).unwrap().starts_with("MULTIPOLYGON"));
@@ -98,6 +99,9 @@ pub struct ShapeDocument<'a> {
     pub adapter: Option<&'a str>,
     /// The shape's triangles as a mesh, for the mesh formats (OBJ, PLY).
     pub mesh: Option<&'a Mesh>,
+    /// The points' CRS, written where the format holds one (JSON, GeoJSON, a `.prj` beside
+    /// WKT).
+    pub crs: Option<&'a Crs>,
 }
 
 impl<'a> ShapeDocument<'a> {
@@ -125,12 +129,43 @@ impl<'a> ShapeDocument<'a> {
             backend: "cpu",
             adapter: None,
             mesh: None,
+            crs: None,
         }
+    }
+
+    /// The document with the points' CRS.
+    pub fn with_crs(self, crs: Option<&'a Crs>) -> Self {
+        ShapeDocument { crs, ..self }
+    }
+
+    /// The `.prj` file beside a WKT output at `path`, with its text, where the document has
+    /// a CRS whose WKT definition is known.
+    ///
+    /// ```
+    /// use alphashade_core::io::{Crs, ShapeDocument};
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+    /// let family = AlphaShape::new(&points).unwrap();
+    /// let shape = family.at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
+    /// let crs = Crs::Epsg(25832);
+    /// let doc = ShapeDocument::cpu(&shape, &points, &family).with_crs(Some(&crs));
+    /// let (prj, text) = doc.prj_beside("out/shape.wkt".as_ref()).unwrap();
+    /// assert_eq!(prj, std::path::Path::new("out/shape.prj"));
+    /// assert!(text.starts_with(r#"PROJCS["ETRS89 / UTM zone 32N""#));
+    /// assert!(doc.prj_beside("shape.geojson".as_ref()).is_none()); // GeoJSON holds its CRS
+    /// ```
+    pub fn prj_beside(&self, path: &Path) -> Option<(PathBuf, String)> {
+        if OutputFormat::from_path(path) != Some(OutputFormat::Wkt) {
+            return None;
+        }
+        let wkt = self.crs?.wkt()?;
+        Some((path.with_extension("prj"), wkt.into_owned()))
     }
 
     /// Writes the document to `path` in the format its extension names (`.json`,
     /// `.geojson`, `.wkt`, `.svg`, `.png`; `.obj` and `.ply` need [`ShapeDocument::mesh`]),
-    /// whole or not at all ([`super::output::write_file_atomically`]). An unknown extension
+    /// whole or not at all ([`super::output::write_file_atomically`]), and a WKT output's
+    /// `.prj` beside it where the CRS is known ([`Self::prj_beside`]). An unknown extension
     /// is refused before anything is written.
     ///
     /// ```
@@ -162,6 +197,12 @@ impl<'a> ShapeDocument<'a> {
             .to_ascii_lowercase()
             .parse::<OutputFormat>()
             .map_err(|e| Error::Usage(format!("{}: {e}", path.display())))?;
-        super::output::write_file_atomically(path, &[], |w| super::write_shape(self, format, w))
+        super::output::write_file_atomically(path, &[], |w| super::write_shape(self, format, w))?;
+        if let Some((prj, text)) = self.prj_beside(path) {
+            super::output::write_file_atomically(&prj, &[], |w| {
+                std::io::Write::write_all(w, text.as_bytes())
+            })?;
+        }
+        Ok(())
     }
 }

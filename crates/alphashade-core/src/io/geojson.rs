@@ -106,10 +106,16 @@ pub(super) fn write_geojson<W: Write + ?Sized>(
             part("singular_vertices"),
         ));
     }
+    // A CRS other than GeoJSON's own goes in the `crs` member, which GDAL and QGIS read.
+    let foreign_members = doc.crs.and_then(|c| c.geojson_member()).map(|member| {
+        let mut m = geojson::JsonObject::new();
+        m.insert("crs".into(), member);
+        m
+    });
     let fc = geojson::FeatureCollection {
         bbox: None,
         features,
-        foreign_members: None,
+        foreign_members,
     };
     serde_json::to_writer(&mut *out, &fc)?;
     out.write_all(b"\n")

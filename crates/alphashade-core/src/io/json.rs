@@ -35,7 +35,7 @@ impl Serialize for Polygon {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None };
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None };
 /// let mut json = Vec::new();
 /// alphashade_core::io::json::write_json(&doc, &mut json).unwrap();
 /// let json = String::from_utf8(json).unwrap();
@@ -52,6 +52,9 @@ pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> st
     json.field("mode", s.mode.name())?;
     json.field("backend", doc.backend)?;
     json.field("adapter", &doc.adapter)?;
+    if let Some(crs) = doc.crs {
+        json.field("crs", &crs.name())?;
+    }
     json.field("input_points", &doc.points.len())?;
     json.field("unique_points", &doc.unique_points)?;
     json.array("duplicates", doc.duplicates)?;
@@ -391,6 +394,8 @@ mod tests {
         mode: &'a str,
         backend: &'a str,
         adapter: Option<&'a str>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        crs: Option<String>,
         input_points: usize,
         unique_points: usize,
         duplicates: &'a [Vec<u32>],
@@ -455,6 +460,7 @@ mod tests {
                 mode: s.mode.name(),
                 backend: doc.backend,
                 adapter: doc.adapter,
+                crs: doc.crs.map(|c| c.name()),
                 input_points: doc.points.len(),
                 unique_points: doc.unique_points,
                 duplicates: doc.duplicates,

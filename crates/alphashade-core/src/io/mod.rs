@@ -3,6 +3,7 @@
 //! and PNG), [`mesh`] (OBJ and PLY), [`table`] (the Betti curve as CSV), and [`output`]
 //! (files written whole or not at all). Every writer streams to a `Write`.
 
+pub mod crs;
 pub mod document;
 pub mod geojson;
 pub mod json;
@@ -14,6 +15,7 @@ pub mod table;
 
 use std::io::Write;
 
+pub use crs::Crs;
 pub use document::{OutputFormat, ShapeDocument};
 pub use read::{read_points_file, read_points_file_with};
 

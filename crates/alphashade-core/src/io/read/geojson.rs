@@ -2,10 +2,16 @@
 
 use std::io::Read;
 
-use super::{checked, parse_error, skip_byte_order_mark, MAX_GEOJSON_BYTES};
+use super::{checked, parse_error, skip_byte_order_mark, PointFile, MAX_GEOJSON_BYTES};
 use crate::error::{Error, Result};
+use crate::io::crs::Crs;
 
-pub(super) fn read_geojson<R: Read>(reader: R, source_name: &str) -> Result<Vec<[f64; 2]>> {
+/// The points of a GeoJSON document, and the CRS of its `crs` member unless `crs_stated`.
+pub(super) fn read_geojson<R: Read>(
+    reader: R,
+    source_name: &str,
+    crs_stated: bool,
+) -> Result<PointFile> {
     let mut bytes = Vec::new();
     reader
         .take(MAX_GEOJSON_BYTES + 1)
@@ -32,6 +38,11 @@ pub(super) fn read_geojson<R: Read>(reader: R, source_name: &str) -> Result<Vec<
             format!("invalid JSON at column {}: {message}", e.column()),
         )
     })?;
+    let crs = match value.get("crs") {
+        Some(member) if !crs_stated => Crs::from_geojson_member(member)
+            .map_err(|e| parse_error(source_name, 1, format!("its crs member: {e}")))?,
+        _ => None,
+    };
     let gj = geojson::GeoJson::from_json_value(value)
         .map_err(|e| parse_error(source_name, 1, format!("not GeoJSON: {e}")))?;
     let mut points = Vec::new();
@@ -78,7 +89,7 @@ pub(super) fn read_geojson<R: Read>(reader: R, source_name: &str) -> Result<Vec<
             }
         }
     }
-    Ok(points)
+    Ok(PointFile { points, crs })
 }
 
 #[cfg(test)]

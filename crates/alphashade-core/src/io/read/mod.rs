@@ -1,18 +1,22 @@
 //! Point readers: delimited text (streaming; see [`InputFormat::Text`]), GeoJSON (Point and MultiPoint
-//! features) and PLY (ascii and binary little-endian). Every error names the source and the
+//! features), PLY (ascii and binary little-endian) and LAS/LAZ (feature `las`). Every error names the source and the
 //! line (or feature); indices are 0-based over the points in input order. Nothing is read
 //! without bound: a line is at most [`MAX_LINE_BYTES`], an input at most [`MAX_POINTS`]
 //! points (and what memory holds: running out is an error, not an abort), a GeoJSON
 //! document at most [`MAX_GEOJSON_BYTES`].
 
 mod geojson;
+#[cfg(feature = "las")]
+mod las;
 mod ply;
 mod text;
 
 use std::io::BufRead;
+use std::num::NonZeroUsize;
 use std::path::Path;
 
 use crate::error::{Error, Result};
+use crate::io::crs::Crs;
 use crate::triangulation::check_coordinate;
 
 /// The longest line a text or PLY header may have, in bytes.
@@ -24,7 +28,8 @@ pub const MAX_POINTS: usize = u32::MAX as usize - 1;
 /// The largest GeoJSON document read, in bytes (larger point sets: text or PLY).
 pub const MAX_GEOJSON_BYTES: u64 = 4 << 30;
 
-/// How to read delimited text (the other formats ignore it).
+/// How to read: the columns and decimal mark of delimited text, the classes of a LAS file,
+/// thinning, and the CRS.
 ///
 /// ```
 /// use alphashade_core::io::read::{read_points_with, InputFormat, ReadOptions};
@@ -45,6 +50,25 @@ pub struct ReadOptions {
     /// Numbers are written with a decimal comma (`0,5`): fields must then be separated by
     /// `;`, tabs or white space.
     pub decimal_comma: bool,
+    /// LAS/LAZ: only the points of these classification codes (2 ground, 6 building, …).
+    /// Refused for the other formats, which have no classes.
+    pub classes: Option<Vec<u8>>,
+    /// Only every n-th point (the first, the (n+1)-th, …) of those read (and kept by
+    /// `classes`).
+    pub every: Option<NonZeroUsize>,
+    /// The CRS of the points, stated: it replaces what the file says (or that it says
+    /// nothing).
+    pub crs: Option<Crs>,
+}
+
+/// The points of a file and the CRS it came with.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointFile {
+    /// The coordinates, in input order.
+    pub points: Vec<[f64; 2]>,
+    /// The file's CRS (a GeoJSON `crs` member, a LAS header's), or the one stated in the
+    /// [`ReadOptions`]; `None` when neither says.
+    pub crs: Option<Crs>,
 }
 
 /// Why a field is no coordinate.
@@ -105,6 +129,9 @@ pub enum InputFormat {
     GeoJson,
     /// PLY with a `vertex` element carrying `x` and `y` properties.
     Ply,
+    /// LAS 1.0–1.4 or LAZ (compressed LAS): x and y of every point, with the header's CRS
+    /// (feature `las`).
+    Las,
 }
 
 impl InputFormat {
@@ -126,7 +153,18 @@ impl InputFormat {
         {
             Some("geojson") | Some("json") => InputFormat::GeoJson,
             Some("ply") => InputFormat::Ply,
+            Some("las") | Some("laz") => InputFormat::Las,
             _ => InputFormat::Text,
+        }
+    }
+
+    /// Its name, as `--input-format` takes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            InputFormat::Text => "text",
+            InputFormat::GeoJson => "geojson",
+            InputFormat::Ply => "ply",
+            InputFormat::Las => "las",
         }
     }
 }
@@ -138,8 +176,9 @@ impl std::str::FromStr for InputFormat {
             "text" | "txt" | "csv" | "xy" => Ok(InputFormat::Text),
             "geojson" | "json" => Ok(InputFormat::GeoJson),
             "ply" => Ok(InputFormat::Ply),
+            "las" | "laz" => Ok(InputFormat::Las),
             _ => Err(format!(
-                "unknown input format '{s}' (expected text, csv, geojson or ply)"
+                "unknown input format '{s}' (expected text, csv, geojson, ply, las or laz)"
             )),
         }
     }
@@ -177,13 +216,35 @@ pub fn read_points_file_with(
     format: Option<InputFormat>,
     options: &ReadOptions,
 ) -> Result<Vec<[f64; 2]>> {
+    Ok(read_file(path, format, options)?.points)
+}
+
+/// The points of a file (`-` is standard input) and its CRS: [`read_points_file_with`]
+/// with what the file says of its coordinates.
+///
+/// ```
+/// use alphashade_core::io::read::{read_file, ReadOptions};
+/// use alphashade_core::io::Crs;
+/// let path = std::env::temp_dir().join(format!("alphashade-doc-crs-{}.geojson", std::process::id()));
+/// let named = r#"{"type": "FeatureCollection", "crs": {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::25832"}},
+///   "features": [{"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [500000, 5500000]}}]}"#;
+/// std::fs::write(&path, named).unwrap();
+/// let file = read_file(&path, None, &ReadOptions::default()).unwrap();
+/// assert_eq!((file.points, file.crs), (vec![[500000.0, 5500000.0]], Some(Crs::Epsg(25832))));
+/// std::fs::remove_file(&path).unwrap();
+/// ```
+pub fn read_file(
+    path: &Path,
+    format: Option<InputFormat>,
+    options: &ReadOptions,
+) -> Result<PointFile> {
     if path.as_os_str() == "-" {
         let mut stdin = std::io::stdin().lock();
         let format = match format {
             Some(f) => f,
             None => sniff(&mut stdin).map_err(|e| Error::io(path, e))?,
         };
-        return read_points_with(stdin, "<stdin>", format, options);
+        return read_with(stdin, "<stdin>", format, options);
     }
     let name = path.display().to_string();
     if path.is_dir() {
@@ -192,13 +253,23 @@ pub fn read_points_file_with(
         )));
     }
     let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
-    let reader = std::io::BufReader::with_capacity(1 << 20, file);
     let format = format.unwrap_or_else(|| InputFormat::from_path(path));
-    read_points_with(reader, &name, format, options)
+    #[cfg(feature = "las")]
+    if format == InputFormat::Las {
+        let reader = std::io::BufReader::with_capacity(1 << 20, file);
+        return finish(
+            las::read_las(reader, &name, options)?,
+            &name,
+            format,
+            options,
+        );
+    }
+    let reader = std::io::BufReader::with_capacity(1 << 20, file);
+    read_with(reader, &name, format, options)
 }
 
 /// The format of a stream without a name, from its first bytes: JSON (GeoJSON) opens with
-/// `{`, PLY with `ply`; anything else is text. Nothing is consumed.
+/// `{`, PLY with `ply`, LAS and LAZ with `LASF`; anything else is text. Nothing is consumed.
 ///
 /// ```
 /// use alphashade_core::io::read::{sniff, InputFormat};
@@ -213,6 +284,7 @@ pub fn sniff<R: BufRead>(reader: &mut R) -> std::io::Result<InputFormat> {
     Ok(match first.map(|i| &start[i..]) {
         Some(rest) if rest.starts_with(b"{") => InputFormat::GeoJson,
         Some(rest) if rest.starts_with(b"ply") => InputFormat::Ply,
+        _ if head.starts_with(b"LASF") => InputFormat::Las,
         _ => InputFormat::Text,
     })
 }
@@ -242,17 +314,72 @@ pub fn read_points_with<R: BufRead>(
     format: InputFormat,
     options: &ReadOptions,
 ) -> Result<Vec<[f64; 2]>> {
-    let points = match format {
-        InputFormat::Text => text::read_text(reader, source_name, options)?,
-        InputFormat::GeoJson => geojson::read_geojson(reader, source_name)?,
-        InputFormat::Ply => ply::read_ply(reader, source_name)?,
+    Ok(read_with(reader, source_name, format, options)?.points)
+}
+
+/// The points and the CRS of a stream (a LAS stream is read into memory first: its
+/// reader seeks).
+pub fn read_with<R: BufRead>(
+    mut reader: R,
+    source_name: &str,
+    format: InputFormat,
+    options: &ReadOptions,
+) -> Result<PointFile> {
+    if options.classes.is_some() && format != InputFormat::Las {
+        return Err(Error::Usage(format!(
+            "{source_name}: classes (--class) are LAS/LAZ point classifications: this input is {}",
+            format.name()
+        )));
+    }
+    let file = match format {
+        InputFormat::Text => PointFile {
+            points: text::read_text(reader, source_name, options)?,
+            crs: None,
+        },
+        InputFormat::GeoJson => geojson::read_geojson(reader, source_name, options.crs.is_some())?,
+        InputFormat::Ply => PointFile {
+            points: ply::read_ply(reader, source_name)?,
+            crs: None,
+        },
+        #[cfg(feature = "las")]
+        InputFormat::Las => {
+            let mut bytes = Vec::new();
+            reader
+                .read_to_end(&mut bytes)
+                .map_err(|e| Error::io(source_name, e))?;
+            las::read_las(std::io::Cursor::new(bytes), source_name, options)?
+        }
+        #[cfg(not(feature = "las"))]
+        InputFormat::Las => {
+            let _ = &mut reader;
+            return Err(Error::Usage(format!(
+                "{source_name}: LAS/LAZ input needs alphashade's `las` feature"
+            )));
+        }
     };
-    if points.is_empty() {
+    finish(file, source_name, format, options)
+}
+
+/// What every format does after reading: thinning (LAS thins as it reads), the stated CRS,
+/// and no empty point sets.
+fn finish(
+    mut file: PointFile,
+    source_name: &str,
+    format: InputFormat,
+    options: &ReadOptions,
+) -> Result<PointFile> {
+    if let (Some(n), false) = (options.every, format == InputFormat::Las) {
+        file.points = file.points.into_iter().step_by(n.get()).collect();
+    }
+    if options.crs.is_some() {
+        file.crs = options.crs.clone();
+    }
+    if file.points.is_empty() {
         return Err(Error::NoPoints {
             source_name: source_name.into(),
         });
     }
-    Ok(points)
+    Ok(file)
 }
 
 pub(super) fn parse_error(source_name: &str, line: usize, message: impl Into<String>) -> Error {

@@ -1,0 +1,383 @@
+//! Files people have: LAS/LAZ made by another tool (laspy, `tests/data/lidar/make.py`) give
+//! the golden shapes on both backends; `--class` and `--every`; the CRS of a LAS header, a
+//! GeoJSON `crs` member or `--crs` carried to JSON, GeoJSON and a `.prj` beside WKT, in a
+//! batch too; what cannot be read is exit 2.
+
+#[path = "../../../tests/support/mod.rs"]
+mod support;
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+
+use serde_json::Value;
+
+fn bin() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_alphashade"));
+    c.env("XDG_RUNTIME_DIR", std::env::temp_dir());
+    c
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("alphashade runs")
+}
+
+fn ok(args: &[&str]) -> Output {
+    let o = run(args);
+    assert!(
+        o.status.success(),
+        "{args:?}: exit {:?}: {}",
+        o.status.code(),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    o
+}
+
+fn json(o: &Output) -> Value {
+    serde_json::from_slice(&o.stdout).expect("JSON")
+}
+
+fn lidar(name: &str) -> String {
+    support::root()
+        .join("data/lidar")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+/// Whether the GPU backend is there to test (it must be under ALPHASHADE_REQUIRE_GPU=1).
+fn gpu_here() -> bool {
+    let o = run(&[
+        "shape",
+        &support::data_path("three_points").display().to_string(),
+        "--alpha",
+        "1",
+        "--backend",
+        "gpu",
+        "-q",
+    ]);
+    let here = o.status.success();
+    assert!(
+        here || !support::gpu_required(),
+        "ALPHASHADE_REQUIRE_GPU=1 but no adapter"
+    );
+    here
+}
+
+/// The document of a golden case's shape, the shape checked against the golden first.
+fn golden_document(case: &support::ShapeCase) -> Vec<u8> {
+    use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
+    let points = support::load_points(&case.dataset);
+    let family = alphashade::AlphaShape::new(&points).unwrap();
+    let shape = family.at(alphashade::Alpha::radius(case.radius).unwrap(), case.mode);
+    let t = family.triangulation();
+    let d = support::shape_diffs(
+        &shape,
+        t.unique_points(),
+        t.duplicate_groups(),
+        &points,
+        &case.golden,
+    );
+    assert!(d.is_empty(), "{}: {}", case.name, d.join("; "));
+    let mut out = Vec::new();
+    write_shape(
+        &ShapeDocument::cpu(&shape, &points, &family),
+        OutputFormat::Json,
+        &mut out,
+    )
+    .unwrap();
+    out
+}
+
+/// The LAZ of cgal_fin gives, on each backend, the document the text gives; on the CPU
+/// that is the golden shape's.
+#[test]
+fn laz_gives_the_golden_shapes_on_both_backends() {
+    let laz = lidar("cgal_fin.laz");
+    let text = support::data_path("cgal_fin").display().to_string();
+    let mut backends = vec!["cpu"];
+    if gpu_here() {
+        backends.push("gpu");
+    }
+    let cases: Vec<_> = support::shape_cases()
+        .into_iter()
+        .filter(|c| c.dataset == "cgal_fin")
+        .collect();
+    assert!(cases.len() >= 6);
+    for backend in backends {
+        for case in &cases {
+            let args = |input: &str| {
+                ok(&[
+                    "shape",
+                    input,
+                    "--alpha",
+                    &case.radius.to_string(),
+                    "--mode",
+                    case.mode.name(),
+                    "--backend",
+                    backend,
+                    "-q",
+                ])
+                .stdout
+            };
+            let from_laz = args(&laz);
+            assert!(
+                from_laz == args(&text),
+                "{} on {backend}: LAZ ≠ text",
+                case.name
+            );
+            if backend == "cpu" {
+                assert!(
+                    from_laz == golden_document(case),
+                    "{}: not the golden shape",
+                    case.name
+                );
+            }
+        }
+    }
+    // Several α in one run, into a folder: the same files as from the text.
+    let dir = tempfile::tempdir().unwrap();
+    for (input, sub) in [(&laz, "laz"), (&text, "text")] {
+        let out = dir.path().join(sub);
+        ok(&[
+            "shape",
+            input,
+            "--alpha",
+            "15.6,30,48",
+            "-o",
+            &format!("{}/", out.display()),
+            "-q",
+        ]);
+    }
+    let names = |sub: &str| {
+        let mut v: Vec<String> = std::fs::read_dir(dir.path().join(sub))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    };
+    let (a, b) = (names("laz"), names("text"));
+    assert_eq!(a.len(), 3);
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!(x.replace("cgal_fin", ""), y.replace("cgal_fin", ""));
+        assert!(
+            std::fs::read(dir.path().join("laz").join(x)).unwrap()
+                == std::fs::read(dir.path().join("text").join(y)).unwrap(),
+            "{x}"
+        );
+    }
+}
+
+/// The header's CRS goes to every output that holds one.
+#[test]
+fn the_crs_is_carried() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = |name: &str| dir.path().join(name).display().to_string();
+    let laz = lidar("letter_a_utm.laz");
+    // JSON names it, GeoJSON has the crs member, WKT a .prj beside it.
+    let doc = json(&ok(&["shape", &laz, "--alpha", "30", "-q"]));
+    assert_eq!(doc["crs"], "EPSG:25832");
+    ok(&[
+        "shape",
+        &laz,
+        "--alpha",
+        "30",
+        "-o",
+        &path("a.geojson"),
+        "-q",
+    ]);
+    let gj: Value =
+        serde_json::from_str(&std::fs::read_to_string(path("a.geojson")).unwrap()).unwrap();
+    assert_eq!(
+        gj["crs"]["properties"]["name"],
+        "urn:ogc:def:crs:EPSG::25832"
+    );
+    let las = lidar("letter_a_utm.las");
+    ok(&["shape", &las, "--alpha", "30", "-o", &path("a.wkt"), "-q"]);
+    let prj = std::fs::read_to_string(path("a.prj")).unwrap();
+    assert!(
+        prj.starts_with(r#"PROJCS["ETRS89 / UTM zone 32N""#),
+        "{prj}"
+    );
+    // --crs states it for a text file (and replaces a file's).
+    let text = lidar("letter_a_utm.txt");
+    ok(&[
+        "shape",
+        &text,
+        "--alpha",
+        "30",
+        "--crs",
+        "EPSG:25832",
+        "-o",
+        &path("t.geojson"),
+        "-q",
+    ]);
+    let gj2: Value =
+        serde_json::from_str(&std::fs::read_to_string(path("t.geojson")).unwrap()).unwrap();
+    assert_eq!(gj2, gj);
+    let doc = json(&ok(&[
+        "shape",
+        &laz,
+        "--alpha",
+        "30",
+        "--crs",
+        "EPSG:3857",
+        "-q",
+    ]));
+    assert_eq!(doc["crs"], "EPSG:3857");
+    // A GeoJSON input's crs member comes through; WGS 84 is GeoJSON's own and not written.
+    let positions: Vec<String> = std::fs::read_to_string(&text)
+        .unwrap()
+        .lines()
+        .map(|l| {
+            let f: Vec<&str> = l.split(' ').collect();
+            format!("[{},{}]", f[0], f[1])
+        })
+        .collect();
+    let named = format!(
+        r#"{{"type":"Feature","crs":{{"type":"name","properties":{{"name":"urn:ogc:def:crs:EPSG::25832"}}}},"properties":{{}},"geometry":{{"type":"MultiPoint","coordinates":[{}]}}}}"#,
+        positions.join(",")
+    );
+    std::fs::write(path("points.geojson"), named).unwrap();
+    ok(&[
+        "shape",
+        &path("points.geojson"),
+        "--alpha",
+        "30",
+        "-o",
+        &path("g.geojson"),
+        "-q",
+    ]);
+    let g: Value =
+        serde_json::from_str(&std::fs::read_to_string(path("g.geojson")).unwrap()).unwrap();
+    assert_eq!(g, gj);
+    ok(&[
+        "shape",
+        &text,
+        "--alpha",
+        "30",
+        "--crs",
+        "EPSG:4326",
+        "-o",
+        &path("w.geojson"),
+        "-q",
+    ]);
+    let w: Value =
+        serde_json::from_str(&std::fs::read_to_string(path("w.geojson")).unwrap()).unwrap();
+    assert!(w.get("crs").is_none());
+    // Without a CRS there is no crs field and no .prj.
+    let plain = json(&ok(&["shape", &text, "--alpha", "30", "-q"]));
+    assert!(plain.get("crs").is_none());
+    ok(&["shape", &text, "--alpha", "30", "-o", &path("n.wkt"), "-q"]);
+    assert!(!dir.path().join("n.prj").exists());
+    // A batch: each WKT with its .prj.
+    let out = format!("{}/", path("batch"));
+    std::fs::copy(&las, path("b.las")).unwrap();
+    ok(&[
+        "shape",
+        &laz,
+        &path("b.las"),
+        "--alpha",
+        "30,40",
+        "--format",
+        "wkt",
+        "-o",
+        &out,
+        "-q",
+    ]);
+    let mut files: Vec<String> = std::fs::read_dir(path("batch"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    assert_eq!(files.len(), 8, "{files:?}");
+    assert_eq!(
+        files.iter().filter(|f| f.ends_with(".prj")).count(),
+        4,
+        "{files:?}"
+    );
+}
+
+/// `--class` and `--every` pick what the text twin's rows say; a LAZ on standard input is
+/// read; what cannot be read is exit 2 with the file's name.
+#[test]
+fn classes_thinning_streams_and_refusals() {
+    let dir = tempfile::tempdir().unwrap();
+    let laz = lidar("letter_a_utm.laz");
+    let rows = std::fs::read_to_string(lidar("letter_a_utm.txt")).unwrap();
+    let kept: String = rows
+        .lines()
+        .filter(|l| l.ends_with(" 2") || l.ends_with(" 6"))
+        .step_by(2)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let twin = dir.path().join("kept.txt");
+    std::fs::write(&twin, kept).unwrap();
+    let a = ok(&[
+        "shape",
+        &laz,
+        "--alpha",
+        "30",
+        "--class",
+        "2,6",
+        "--every",
+        "2",
+        "--crs",
+        "EPSG:25832",
+        "-q",
+    ]);
+    let b = ok(&[
+        "shape",
+        twin.to_str().unwrap(),
+        "--alpha",
+        "30",
+        "--crs",
+        "EPSG:25832",
+        "-q",
+    ]);
+    assert!(a.stdout == b.stdout);
+    // Standard input, known by its first bytes.
+    let mut child = bin()
+        .args(["shape", "-", "--alpha", "30", "-q"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(&std::fs::read(&laz).unwrap())
+        .unwrap();
+    let piped = child.wait_with_output().unwrap();
+    assert!(piped.status.success());
+    assert_eq!(json(&piped)["regions"], 1);
+    // Refused, exit 2.
+    let cut: PathBuf = dir.path().join("cut.laz");
+    std::fs::write(&cut, &std::fs::read(&laz).unwrap()[..5000]).unwrap();
+    let text = lidar("letter_a_utm.txt");
+    for (args, says) in [
+        (
+            vec!["shape", cut.to_str().unwrap(), "--alpha", "30"],
+            "cut.laz",
+        ),
+        (
+            vec!["shape", &text, "--alpha", "30", "--class", "2"],
+            "--class",
+        ),
+        (
+            vec!["shape", &text, "--alpha", "30", "--crs", "Lambert"],
+            "EPSG:N or a WKT",
+        ),
+        (
+            vec!["shape", &text, "--alpha", "30", "--every", "0"],
+            "every",
+        ),
+    ] {
+        let o = run(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+}
