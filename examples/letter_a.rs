@@ -84,6 +84,7 @@ pub fn write_picture(
         adapter: None,
         mesh: None,
         crs: None,
+        per_region: false,
     };
     let path = out_dir.join("letter_a.svg");
     doc.write_file(&path)?;

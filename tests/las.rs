@@ -81,7 +81,7 @@ fn las_and_laz_are_their_points_with_their_crs() {
         ..Default::default()
     };
     let e = read("letter_a_utm.laz", &none).unwrap_err().to_string();
-    assert!(e.contains("no points"), "{e}");
+    assert!(e.contains("none of its 3000 points"), "{e}");
     // A stated CRS replaces the file's.
     let stated = ReadOptions {
         crs: Some(Crs::Epsg(3857)),

@@ -235,7 +235,7 @@ impl AlphaShapeApp {
             Source::Example(_) => Vec::new(),
         };
         let written = write_file_atomically(&path, &inputs, |w| write_shape(&doc, format, w))
-            .and_then(|()| match doc.prj_beside(&path) {
+            .and_then(|()| match doc.prj_beside(&path, format) {
                 // A WKT file's CRS goes in a .prj beside it.
                 Some((prj, text)) => {
                     write_file_atomically(&prj, &inputs, |w| w.write_all(text.as_bytes()))?;

@@ -30,8 +30,13 @@ pub struct InputArgs {
 }
 
 impl InputArgs {
-    /// The points of the input.
+    /// The points of the input (`--crs` is for `shape`, whose outputs carry it).
     pub fn read(&self) -> Result<Vec<[f64; 2]>, Failure> {
+        if self.columns.crs.is_some() {
+            return Err(Failure::User(
+                "--crs: only shape writes a CRS (JSON, GeoJSON, a .prj beside WKT); this command writes none".into(),
+            ));
+        }
         Ok(read_points_file_with(
             &self.input,
             self.input_format,
@@ -140,7 +145,6 @@ pub struct SpectrumArgs {
     pub output: Option<PathBuf>,
 }
 
-/// Writes to `-o OUT` atomically, or to standard output.
 /// Writes `write`'s text to `output` (standard output for `None` or `-`), whole or not at
 /// all, never over `input`.
 pub(crate) fn emit(

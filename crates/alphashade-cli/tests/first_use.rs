@@ -318,7 +318,10 @@ fn geojson_on_standard_input_and_the_formats_named() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(json(&o)["triangles"].as_array().unwrap().len(), 1);
     let help = String::from_utf8_lossy(&ok(&["shape", "--help"]).stdout).into_owned();
-    assert!(help.contains("text (or csv), geojson, ply or las"), "{help}");
+    assert!(
+        help.contains("text (or csv), geojson, ply or las"),
+        "{help}"
+    );
     let o = run(&["disks", "x.txt", "--radius", "1", "--format", "svg"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("json only"));

@@ -381,3 +381,165 @@ fn classes_thinning_streams_and_refusals() {
         assert!(err.contains(says), "{args:?}: {err}");
     }
 }
+
+/// `--explode`: one GeoJSON feature per region, their areas and holes adding up to the
+/// shape's, on the goldens; for other formats, exit 2.
+#[test]
+fn explode_writes_a_feature_per_region() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut cases = 0;
+    for case in support::shape_cases() {
+        let input = support::data_path(&case.dataset).display().to_string();
+        let r = case.radius.to_string();
+        let whole = json(&ok(&[
+            "shape",
+            &input,
+            "--alpha",
+            &r,
+            "--mode",
+            case.mode.name(),
+            "-q",
+        ]));
+        let out = dir.path().join(format!("{}.geojson", case.name));
+        ok(&[
+            "shape",
+            &input,
+            "--alpha",
+            &r,
+            "--mode",
+            case.mode.name(),
+            "--explode",
+            "-o",
+            out.to_str().unwrap(),
+            "-q",
+        ]);
+        let doc: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        let regions: Vec<&Value> = doc["features"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|f| f["properties"]["part"] == "region")
+            .collect();
+        assert_eq!(
+            regions.len() as u64,
+            whole["regions"].as_u64().unwrap(),
+            "{}",
+            case.name
+        );
+        let holes: u64 = regions
+            .iter()
+            .map(|f| f["properties"]["holes"].as_u64().unwrap())
+            .sum();
+        assert_eq!(holes, whole["holes"].as_u64().unwrap(), "{}", case.name);
+        let area: f64 = regions
+            .iter()
+            .map(|f| f["properties"]["area"].as_f64().unwrap())
+            .sum();
+        let expected = whole["area"].as_f64().unwrap();
+        assert!(
+            (area - expected).abs() <= 1e-9 * expected.max(1e-300),
+            "{}: {area} vs {expected}",
+            case.name
+        );
+        for (i, f) in regions.iter().enumerate() {
+            assert_eq!(f["geometry"]["type"], "Polygon");
+            assert_eq!(f["properties"]["region"], i);
+            assert_eq!(f["properties"]["alpha_radius"].as_f64(), Some(case.radius));
+        }
+        cases += 1;
+    }
+    assert!(cases >= 10);
+    let text = support::data_path("cgal_fin").display().to_string();
+    let o = run(&[
+        "shape",
+        &text,
+        "--alpha",
+        "30",
+        "--explode",
+        "--format",
+        "wkt",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--explode"));
+}
+
+/// A `.prj` is never written over another CRS's, nor beside what is not WKT; a crs member
+/// that names nothing known is exit 2 pointing to --crs; --crs is refused where no output
+/// holds it; no point of the classes asked for says so.
+#[test]
+fn the_crs_is_never_guessed_nor_clobbered() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = |name: &str| dir.path().join(name).display().to_string();
+    let laz = lidar("letter_a_utm.laz");
+    std::fs::write(path("roads.prj"), "GEOGCS[\"the shapefile's\"]").unwrap();
+    let o = run(&["shape", &laz, "--alpha", "30", "-o", &path("roads.wkt")]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("roads.prj"));
+    assert!(!dir.path().join("roads.wkt").exists());
+    assert_eq!(
+        std::fs::read_to_string(path("roads.prj")).unwrap(),
+        "GEOGCS[\"the shapefile's\"]"
+    );
+    // The same text again (a second run) is fine.
+    ok(&[
+        "shape",
+        &laz,
+        "--alpha",
+        "30",
+        "-o",
+        &path("twice.wkt"),
+        "-q",
+    ]);
+    ok(&[
+        "shape",
+        &laz,
+        "--alpha",
+        "30",
+        "-o",
+        &path("twice.wkt"),
+        "-q",
+    ]);
+    // JSON under a .wkt name: no .prj.
+    ok(&[
+        "shape",
+        &laz,
+        "--alpha",
+        "30",
+        "--format",
+        "json",
+        "-o",
+        &path("j.wkt"),
+        "-q",
+    ]);
+    assert!(!dir.path().join("j.prj").exists());
+    // A crs member alphashade cannot name.
+    let linked = r#"{"type":"MultiPoint","crs":{"type":"link","properties":{"href":"x.prj"}},"coordinates":[[0,0],[1,0],[0,1]]}"#;
+    std::fs::write(path("linked.geojson"), linked).unwrap();
+    let o = run(&["shape", &path("linked.geojson"), "--alpha", "1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("--crs"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let doc = json(&ok(&[
+        "shape",
+        &path("linked.geojson"),
+        "--alpha",
+        "1",
+        "--crs",
+        "EPSG:2056",
+        "-q",
+    ]));
+    assert_eq!(doc["crs"], "EPSG:2056");
+    // --crs where nothing carries it; classes no point has.
+    let o = run(&["spectrum", &laz, "--crs", "EPSG:2056"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = run(&["shape", &laz, "--alpha", "30", "--class", "9"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("--class [9]"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}

@@ -29,12 +29,24 @@ use crate::exact::{cmp_ratio, round_up, Dyadic, Ratio};
 /// assert_eq!(Alpha::radius(1e-200).unwrap().as_radius(), 1e-200);
 /// ```
 #[derive(Debug, Clone, Copy)]
+// serde: `{"radius": 0.5}` (or `squared`, `inverse`, `inverse_squared`), checked as the
+// constructors check.
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(into = "Given", try_from = "Given")
+)]
 pub struct Alpha {
     given: Given,
 }
 
 /// How an α was given: the number, in its convention.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
 enum Given {
     Radius(f64),
     Squared(f64),
@@ -264,6 +276,26 @@ pub fn covering_radius(v: f64) -> f64 {
         r = r.next_down();
     }
     r
+}
+
+#[cfg(feature = "serde")]
+impl From<Alpha> for Given {
+    fn from(a: Alpha) -> Given {
+        a.given
+    }
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<Given> for Alpha {
+    type Error = Error;
+    fn try_from(g: Given) -> Result<Alpha> {
+        match g {
+            Given::Radius(r) => Alpha::radius(r),
+            Given::Squared(s) => Alpha::squared(s),
+            Given::Inverse(i) => Alpha::inverse(i),
+            Given::InverseSquared(i) => Alpha::inverse_squared(i),
+        }
+    }
 }
 
 fn check(what: &str, v: f64) -> Result<()> {

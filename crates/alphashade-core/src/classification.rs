@@ -25,6 +25,8 @@ use crate::triangulation::{Triangulation, NONE};
 /// assert!("convex".parse::<Mode>().is_err());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Mode {
     /// The α-complex: singular edges and vertices included (CGAL `GENERAL`).
     General,

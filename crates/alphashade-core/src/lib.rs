@@ -37,6 +37,8 @@ mod exact;
 mod filtration;
 #[cfg(feature = "generate")]
 pub mod generate;
+#[cfg(feature = "geo")]
+pub mod geo;
 mod geometry;
 #[cfg(feature = "io")]
 pub mod io;

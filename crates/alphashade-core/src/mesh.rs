@@ -28,6 +28,7 @@ use crate::triangulation::{Triangulation, NONE};
 /// assert_eq!((mesh.regions, mesh.area()), (1, 1.0));
 /// ```
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Mesh {
     /// Vertex positions.
     pub vertices: Vec<[f64; 2]>,
@@ -156,6 +157,24 @@ impl Mesh {
         self.vertices
             .iter()
             .map(|p| [(p[0] - origin[0]) as f32, (p[1] - origin[1]) as f32])
+            .collect()
+    }
+
+    /// [`Self::vertices_f32`] as 3D positions in the plane z = 0, the vertex layout of
+    /// engines that take `[f32; 3]` (Bevy's `Mesh::ATTRIBUTE_POSITION`, three-d).
+    ///
+    /// ```
+    /// # use alphashade_core::{Alpha, AlphaShape, MeshOptions};
+    /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// # let family = AlphaShape::new(&points).unwrap();
+    /// # let mesh = family.mesh(Alpha::radius(1.0).unwrap(), &MeshOptions::default()).unwrap();
+    /// let positions = mesh.positions_f32([0.5, 0.5]);
+    /// assert_eq!((positions[0], positions[4]), ([-0.5, -0.5, 0.0], [0.0, 0.0, 0.0]));
+    /// ```
+    pub fn positions_f32(&self, origin: [f64; 2]) -> Vec<[f32; 3]> {
+        self.vertices_f32(origin)
+            .into_iter()
+            .map(|[x, y]| [x, y, 0.0])
             .collect()
     }
 

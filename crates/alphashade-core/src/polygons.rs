@@ -28,6 +28,7 @@ use crate::union_find::unite_smallest;
 /// assert_eq!(shape.polygons, vec![Polygon { exterior: vec![0, 1, 2, 3], holes: vec![] }]);
 /// ```
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Polygon {
     /// The outer ring, counter-clockwise.
     pub exterior: Vec<u32>,

@@ -26,6 +26,7 @@ use crate::triangulation::{Triangulation, NONE};
 /// assert_eq!((shape.area, shape.betti), (0.0, [1, 0])); // connected, no hole
 /// ```
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Shape {
     /// The α it was computed at.
     pub alpha: Alpha,

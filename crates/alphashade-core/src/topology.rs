@@ -183,6 +183,7 @@ pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)
 /// assert!(pairs.contains(&PersistencePair { dimension: 0, birth: 0.0, death: None }));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct PersistencePair {
     /// Homology dimension (0: components, 1: holes).
     pub dimension: usize,
@@ -358,6 +359,7 @@ impl<'a> DualSets<'a> {
 /// assert_eq!(line.optimal_alpha(), OptimalAlpha { all_points: None, one_region: None });
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct OptimalAlpha {
     /// The smallest α at which every point lies on an interior triangle (CGAL's
     /// `find_alpha_solid`).

@@ -82,6 +82,10 @@ pub struct ShapeArgs {
     /// Inputs processed in parallel (at most one per input).
     #[arg(long, default_value_t = 1, value_name = "N")]
     pub jobs: usize,
+    /// GeoJSON: one feature per region (a Polygon with its area, perimeter, holes and the
+    /// α), instead of one MultiPolygon with the shape's measures.
+    #[arg(long)]
+    pub explode: bool,
     /// No progress bar and no notes on standard error (errors are still reported).
     #[arg(short, long)]
     pub quiet: bool,

@@ -310,30 +310,51 @@ impl Batch<'_> {
             adapter: adapter.as_deref(),
             mesh: mesh.as_ref(),
             crs,
+            per_region: self.args.explode,
         };
         let write = |w: &mut dyn Write| write_shape(&doc, self.format, w);
         let start = Instant::now();
-        let written = match &self.destination {
-            Destination::Single(output) => {
-                emit(output, &input.to_path_buf(), write)?;
-                run.output = output.as_ref().map(|p| p.display().to_string());
-                output.clone().filter(|p| p.as_os_str() != "-")
-            }
+        let path = match &self.destination {
+            Destination::Single(output) => output.clone().filter(|p| p.as_os_str() != "-"),
             Destination::Directory(dir, template) => {
-                let path = self.output_path(dir, template, input, (alpha, index))?;
-                self.commit(stage_file(&path, &self.inputs, write)?)?;
-                run.output = Some(path.display().to_string());
-                Some(path)
+                Some(self.output_path(dir, template, input, (alpha, index))?)
             }
         };
-        // A WKT file's CRS goes in a .prj beside it.
-        if let Some((prj, text)) = written.and_then(|path| doc.prj_beside(&path)) {
+        // A WKT file's CRS goes in a .prj beside it, checked before anything is written.
+        let prj = path.as_ref().and_then(|p| doc.prj_beside(p, self.format));
+        if let Some((prj, text)) = &prj {
+            prj_replaceable(prj, text)?;
+        }
+        match (&self.destination, &path) {
+            (Destination::Single(output), _) => {
+                emit(output, &input.to_path_buf(), write)?;
+                run.output = output.as_ref().map(|p| p.display().to_string());
+            }
+            (Destination::Directory(..), Some(path)) => {
+                self.commit(stage_file(path, &self.inputs, write)?)?;
+                run.output = Some(path.display().to_string());
+            }
+            (Destination::Directory(..), None) => unreachable!("a directory's output has a path"),
+        }
+        if let Some((prj, text)) = prj {
             self.commit(stage_file(&prj, &self.inputs, |w| {
                 w.write_all(text.as_bytes())
             })?)?;
         }
         run.write_ms = Some(ms(start.elapsed()));
         Ok(())
+    }
+}
+
+/// A `.prj` may replace one with the same text (an earlier run's), never another CRS's:
+/// beside `roads.shp`, `roads.prj` is the shapefile's.
+fn prj_replaceable(prj: &Path, text: &str) -> Result<(), Failure> {
+    match std::fs::read(prj) {
+        Ok(old) if old != text.as_bytes() => Err(Failure::User(format!(
+            "{}: exists with another CRS's text: it is not replaced (remove it, or write the WKT elsewhere)",
+            prj.display()
+        ))),
+        _ => Ok(()),
     }
 }
 

@@ -9,7 +9,7 @@ mod batch;
 mod naming;
 mod summary;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 use alphashade::io::OutputFormat;
@@ -80,9 +80,19 @@ fn plan(
     if let Some(alphas) = &args.alphas_from {
         paths.add(Role::Alphas, alphas, alphas.display().to_string())?;
     }
+    // A WKT output may have a .prj beside it (when the input's CRS is known).
+    let wkt = matches!(format, Ok(OutputFormat::Wkt));
+    let add_output = |paths: &mut Paths, path: &Path, what: String| -> Result<(), Failure> {
+        paths.add(Role::Output, path, what.clone())?;
+        let prj = path.with_extension("prj");
+        if wkt && prj != path {
+            paths.add(Role::Output, &prj, format!("the .prj beside {what}"))?;
+        }
+        Ok(())
+    };
     match &destination {
         Destination::Single(Some(path)) if path.as_os_str() != "-" => {
-            paths.add(Role::Output, path, path.display().to_string())?;
+            add_output(&mut paths, path, path.display().to_string())?;
         }
         Destination::Single(_) => {}
         Destination::Directory(dir, template) => {
@@ -105,7 +115,7 @@ fn plan(
                         input.display(),
                         number(alpha.as_radius())
                     );
-                    paths.add(Role::Output, &dir.join(name), what)?;
+                    add_output(&mut paths, &dir.join(name), what)?;
                 }
             }
         }
@@ -121,7 +131,13 @@ fn plan(
             paths.add(Role::Summary, summary, summary.display().to_string())?;
         }
     }
-    Ok((destination, format?, paths))
+    let format = format?;
+    if args.explode && format != OutputFormat::GeoJson {
+        return Err(Failure::User(
+            "--explode writes one feature per region, in GeoJSON: give a .geojson name or --format geojson".into(),
+        ));
+    }
+    Ok((destination, format, paths))
 }
 
 /// What one output holds, in a line: `out.json: radius 0.05, 1 region, 1 hole, area 0.38`.

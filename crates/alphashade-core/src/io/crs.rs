@@ -27,7 +27,7 @@ pub enum Crs {
 }
 
 /// The keywords a WKT definition of a CRS opens with (WKT 1 and WKT 2).
-const WKT_KEYWORDS: [&str; 14] = [
+const WKT_KEYWORDS: [&str; 22] = [
     "PROJCS",
     "GEOGCS",
     "GEOCCS",
@@ -42,6 +42,14 @@ const WKT_KEYWORDS: [&str; 14] = [
     "GEODETICCRS",
     "COMPOUNDCRS",
     "ENGCRS",
+    "ENGINEERINGCRS",
+    "BOUNDCRS",
+    "VERTCRS",
+    "VERTICALCRS",
+    "DERIVEDPROJCRS",
+    "PARAMETRICCRS",
+    "TIMECRS",
+    "FITTED_CS",
 ];
 
 impl Crs {
@@ -75,7 +83,8 @@ impl Crs {
             return Ok(Crs::Epsg(4326));
         }
         let keyword = upper.split('[').next().unwrap_or("").trim();
-        if t.ends_with(']') && WKT_KEYWORDS.contains(&keyword) {
+        let keyword = keyword.split('(').next().unwrap_or("").trim();
+        if (t.ends_with(']') || t.ends_with(')')) && WKT_KEYWORDS.contains(&keyword) {
             return Ok(Crs::Wkt(t.to_string()));
         }
         Err(Error::Usage(format!(
@@ -142,16 +151,22 @@ impl Crs {
         let properties = &member["properties"];
         let named = match member["type"].as_str() {
             Some("name") => properties["name"].as_str().map(Crs::parse),
-            Some("EPSG") => properties["code"]
-                .as_u64()
-                .map(|n| Crs::parse(&format!("EPSG:{n}"))),
+            Some("EPSG") => match &properties["code"] {
+                serde_json::Value::Number(n) => Some(Crs::parse(&format!("EPSG:{n}"))),
+                serde_json::Value::String(s) => Some(Crs::parse(&format!("EPSG:{s}"))),
+                _ => None,
+            },
             _ => None,
         };
-        named.transpose()?.map(Some).ok_or_else(|| {
-            Error::Usage(format!(
-                "a crs member that names no CRS ({member}): expected {{\"type\": \"name\", \"properties\": {{\"name\": \"EPSG:N\"}}}}"
-            ))
-        })
+        // A CRS that cannot be named is not dropped in silence: the user states it.
+        let hint = "state the CRS with --crs EPSG:N (it replaces the member)";
+        match named {
+            Some(Ok(crs)) => Ok(Some(crs)),
+            Some(Err(e)) => Err(Error::Usage(format!("{e}; {hint}"))),
+            None => Err(Error::Usage(format!(
+                "a crs member that names no CRS alphashade knows ({member}): {hint}"
+            ))),
+        }
     }
 }
 
@@ -226,6 +241,16 @@ mod tests {
         // WKT 2: the CRS's ID is the last one.
         let wkt2 = r#"PROJCRS["WGS 84 / UTM zone 33N",BASEGEOGCRS["WGS 84",ID["EPSG",4326]],ID["EPSG",32633]]"#;
         assert_eq!(Crs::parse(wkt2).unwrap().epsg(), Some(32633));
+        // WKT 2 keywords PROJ and GDAL write; parentheses as well as brackets.
+        let bound =
+            r#"BOUNDCRS[SOURCECRS[PROJCRS["x",ID["EPSG",2056]]],TARGETCRS[GEOGCRS["WGS 84"]]]"#;
+        assert!(matches!(Crs::parse(bound).unwrap(), Crs::Wkt(_)));
+        assert_eq!(
+            Crs::parse(r#"GEOGCS("WGS 84",AUTHORITY("EPSG","4326"))"#)
+                .unwrap()
+                .epsg(),
+            Some(4326)
+        );
         // A part's authority is not the CRS's.
         let unit = r#"PROJCS["x",GEOGCS["WGS 84",AUTHORITY["EPSG","4326"]],UNIT["metre",1,AUTHORITY["EPSG","9001"]]]"#;
         assert_eq!(Crs::parse(unit).unwrap().epsg(), None);

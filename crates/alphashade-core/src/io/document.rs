@@ -78,7 +78,7 @@ impl std::str::FromStr for OutputFormat {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None };
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false };
 /// let mut wkt = Vec::new();
 /// alphashade_core::io::write_shape(&doc, alphashade_core::io::OutputFormat::Wkt, &mut wkt).unwrap();
 /// assert!(String::from_utf8(wkt).unwrap().starts_with("MULTIPOLYGON"));
@@ -102,6 +102,9 @@ pub struct ShapeDocument<'a> {
     /// The points' CRS, written where the format holds one (JSON, GeoJSON, a `.prj` beside
     /// WKT).
     pub crs: Option<&'a Crs>,
+    /// GeoJSON: one feature per region, each with its area, perimeter and holes, instead of
+    /// one MultiPolygon feature with the shape's measures.
+    pub per_region: bool,
 }
 
 impl<'a> ShapeDocument<'a> {
@@ -130,6 +133,7 @@ impl<'a> ShapeDocument<'a> {
             adapter: None,
             mesh: None,
             crs: None,
+            per_region: false,
         }
     }
 
@@ -138,28 +142,31 @@ impl<'a> ShapeDocument<'a> {
         ShapeDocument { crs, ..self }
     }
 
-    /// The `.prj` file beside a WKT output at `path`, with its text, where the document has
-    /// a CRS whose WKT definition is known.
+    /// The `.prj` file beside a WKT output at `path` (written in `format`), with its text,
+    /// where the document has a CRS whose WKT definition is known.
     ///
     /// ```
-    /// use alphashade_core::io::{Crs, ShapeDocument};
+    /// use alphashade_core::io::{Crs, OutputFormat, ShapeDocument};
     /// use alphashade_core::{Alpha, AlphaShape, Mode};
     /// let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
     /// let family = AlphaShape::new(&points).unwrap();
     /// let shape = family.at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
     /// let crs = Crs::Epsg(25832);
     /// let doc = ShapeDocument::cpu(&shape, &points, &family).with_crs(Some(&crs));
-    /// let (prj, text) = doc.prj_beside("out/shape.wkt".as_ref()).unwrap();
+    /// let (prj, text) = doc.prj_beside("out/shape.wkt".as_ref(), OutputFormat::Wkt).unwrap();
     /// assert_eq!(prj, std::path::Path::new("out/shape.prj"));
     /// assert!(text.starts_with(r#"PROJCS["ETRS89 / UTM zone 32N""#));
-    /// assert!(doc.prj_beside("shape.geojson".as_ref()).is_none()); // GeoJSON holds its CRS
+    /// // GeoJSON holds its CRS; a .prj is never the output itself.
+    /// assert!(doc.prj_beside("shape.geojson".as_ref(), OutputFormat::GeoJson).is_none());
+    /// assert!(doc.prj_beside("shape.prj".as_ref(), OutputFormat::Wkt).is_none());
     /// ```
-    pub fn prj_beside(&self, path: &Path) -> Option<(PathBuf, String)> {
-        if OutputFormat::from_path(path) != Some(OutputFormat::Wkt) {
+    pub fn prj_beside(&self, path: &Path, format: OutputFormat) -> Option<(PathBuf, String)> {
+        let prj = path.with_extension("prj");
+        if format != OutputFormat::Wkt || prj == path {
             return None;
         }
         let wkt = self.crs?.wkt()?;
-        Some((path.with_extension("prj"), wkt.into_owned()))
+        Some((prj, wkt.into_owned()))
     }
 
     /// Writes the document to `path` in the format its extension names (`.json`,
@@ -198,7 +205,7 @@ impl<'a> ShapeDocument<'a> {
             .parse::<OutputFormat>()
             .map_err(|e| Error::Usage(format!("{}: {e}", path.display())))?;
         super::output::write_file_atomically(path, &[], |w| super::write_shape(self, format, w))?;
-        if let Some((prj, text)) = self.prj_beside(path) {
+        if let Some((prj, text)) = self.prj_beside(path, format) {
             super::output::write_file_atomically(&prj, &[], |w| {
                 std::io::Write::write_all(w, text.as_bytes())
             })?;

@@ -7,41 +7,8 @@ use super::document::ShapeDocument;
 use crate::classification::Mode;
 use crate::shape::Shape;
 
-fn ring_coords(ring: &[u32], points: &[[f64; 2]]) -> geo_types::LineString<f64> {
-    // geo-types closes the ring (repeats the first coordinate), as OGC wants.
-    ring.iter()
-        .map(|&i| {
-            let p = points[i as usize];
-            geo_types::coord! { x: p[0], y: p[1] }
-        })
-        .collect()
-}
-
-/// The polygons as a geo-types MultiPolygon (exterior counter-clockwise, holes clockwise).
-///
-/// ```
-/// use alphashade_core::{io::geojson::to_multi_polygon, Alpha, AlphaShape, Mode};
-/// let points = alphashade_core::generate::annulus(2000, 0.5, 1.0, 1);
-/// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(0.08).unwrap(), Mode::Regularized);
-/// let multi = to_multi_polygon(&shape, &points);
-/// assert_eq!((multi.0.len(), multi.0[0].interiors().len()), (1, 1)); // one polygon, one hole
-/// let ring = &multi.0[0].exterior().0;
-/// assert_eq!(ring.first(), ring.last()); // closed, as OGC wants
-/// ```
-pub fn to_multi_polygon(shape: &Shape, points: &[[f64; 2]]) -> geo_types::MultiPolygon<f64> {
-    geo_types::MultiPolygon(
-        shape
-            .polygons
-            .iter()
-            .map(|p| {
-                geo_types::Polygon::new(
-                    ring_coords(&p.exterior, points),
-                    p.holes.iter().map(|h| ring_coords(h, points)).collect(),
-                )
-            })
-            .collect(),
-    )
-}
+use crate::geo::{ring_coords, to_multi_polygon};
+use crate::measure::CompensatedSum;
 
 fn singular_lines(shape: &Shape, points: &[[f64; 2]]) -> geo_types::MultiLineString<f64> {
     geo_types::MultiLineString(
@@ -87,10 +54,17 @@ pub(super) fn write_geojson<W: Write + ?Sized>(
         properties: Some(props),
         foreign_members: None,
     };
-    let mut features = vec![feature(
-        geojson::Value::from(&to_multi_polygon(s, doc.points)),
-        properties,
-    )];
+    let mut features = if doc.per_region {
+        regions(doc, &properties)
+            .into_iter()
+            .map(|(polygon, props)| feature(geojson::Value::from(&polygon), props))
+            .collect()
+    } else {
+        vec![feature(
+            geojson::Value::from(&to_multi_polygon(s, doc.points)),
+            properties,
+        )]
+    };
     if s.mode == Mode::General {
         let part = |name: &str| {
             let mut p = geojson::JsonObject::new();
@@ -119,6 +93,54 @@ pub(super) fn write_geojson<W: Write + ?Sized>(
     };
     serde_json::to_writer(&mut *out, &fc)?;
     out.write_all(b"\n")
+}
+
+/// One polygon per region with its own measures (area and perimeter from its rings) beside
+/// the shape's α and mode.
+fn regions(
+    doc: &ShapeDocument<'_>,
+    shape_properties: &geojson::JsonObject,
+) -> Vec<(geo_types::Polygon<f64>, geojson::JsonObject)> {
+    let ring_measures = |ring: &[u32]| {
+        let (mut twice_area, mut length) = (CompensatedSum::default(), CompensatedSum::default());
+        // Relative to the ring's first vertex: far from the origin, the products of absolute
+        // coordinates would cancel the area away.
+        let o = doc.points[ring[0] as usize];
+        let local = |i: u32| {
+            let p = doc.points[i as usize];
+            [p[0] - o[0], p[1] - o[1]]
+        };
+        for (k, &i) in ring.iter().enumerate() {
+            let (a, b) = (local(i), local(ring[(k + 1) % ring.len()]));
+            twice_area.add(a[0] * b[1] - a[1] * b[0]);
+            length.add((b[0] - a[0]).hypot(b[1] - a[1]));
+        }
+        (0.5 * twice_area.value().abs(), length.value())
+    };
+    to_multi_polygon(doc.shape, doc.points)
+        .0
+        .into_iter()
+        .zip(&doc.shape.polygons)
+        .enumerate()
+        .map(|(region, (polygon, rings))| {
+            let (mut area, mut perimeter) = ring_measures(&rings.exterior);
+            for hole in &rings.holes {
+                let (a, p) = ring_measures(hole);
+                area -= a;
+                perimeter += p;
+            }
+            let mut props = geojson::JsonObject::new();
+            props.insert("part".into(), "region".into());
+            props.insert("region".into(), region.into());
+            for key in ["alpha_radius", "alpha_squared", "mode"] {
+                props.insert(key.into(), shape_properties[key].clone());
+            }
+            props.insert("area".into(), area.into());
+            props.insert("perimeter".into(), perimeter.into());
+            props.insert("holes".into(), rings.holes.len().into());
+            (polygon, props)
+        })
+        .collect()
 }
 
 pub(super) fn write_wkt<W: Write + ?Sized>(

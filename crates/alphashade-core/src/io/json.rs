@@ -17,6 +17,8 @@ struct AlphaJson {
     squared: f64,
 }
 
+// The same as the `serde` feature's derive, which then takes its place.
+#[cfg(not(feature = "serde"))]
 impl Serialize for Polygon {
     fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
@@ -35,7 +37,7 @@ impl Serialize for Polygon {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None };
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false };
 /// let mut json = Vec::new();
 /// alphashade_core::io::json::write_json(&doc, &mut json).unwrap();
 /// let json = String::from_utf8(json).unwrap();

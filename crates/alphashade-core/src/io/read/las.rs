@@ -70,20 +70,36 @@ fn decode<R: Read + Seek + Send + Sync + 'static>(
     let mut points = Vec::new();
     let mut chunk = las::PointDataBuilder::new().for_header(&header).build();
     let chunk_points = (CHUNK_BYTES / header.point_format().len().max(1) as u64).max(1);
-    let mut index = 0usize;
+    // `kept`: the points the classes keep (thinning counts them); `record`: the file's.
+    let (mut kept, mut record) = (0usize, 0usize);
     loop {
         let read = las.fill_points(chunk_points, &mut chunk).map_err(bad)?;
         if read == 0 {
             break;
         }
+        points
+            .try_reserve(read as usize)
+            .map_err(|_| Error::Parse {
+                source_name: source_name.into(),
+                line: record + 1,
+                message: format!("not enough memory for more than {} points", points.len()),
+            })?;
         for ((x, y), class) in chunk.x().zip(chunk.y()).zip(chunk.classification()) {
+            record += 1;
             if keep_class(class) {
-                if index.is_multiple_of(every) {
-                    points.push(super::checked(source_name, index + 1, x, y)?);
+                if kept.is_multiple_of(every) {
+                    points.push(super::checked(source_name, record, x, y)?);
                 }
-                index += 1;
+                kept += 1;
             }
         }
+    }
+    if let (true, Some(classes)) = (points.is_empty() && record > 0, &options.classes) {
+        return Err(Error::Parse {
+            source_name: source_name.into(),
+            line: 1,
+            message: format!("none of its {record} points has a class among --class {classes:?}"),
+        });
     }
     Ok(PointFile { points, crs })
 }
@@ -105,6 +121,12 @@ fn oversized_chunk_table<R: Read + Seek>(r: &mut R) -> std::io::Result<Option<St
         let legacy = u64::from(header.number_of_point_records);
         let records = match header.large_file {
             Some(large) if legacy == 0 => large.number_of_point_records,
+            Some(large) if large.number_of_point_records != legacy => {
+                return Ok(Some(format!(
+                    "its header counts {legacy} points (the legacy count) and {} (LAS 1.4's)",
+                    large.number_of_point_records
+                )));
+            }
             _ => legacy,
         };
         let bytes = records
@@ -148,11 +170,13 @@ fn oversized_chunk_table<R: Read + Seek>(r: &mut R) -> std::io::Result<Option<St
 fn crs_of(header: &las::Header, source_name: &str) -> Result<Option<Crs>> {
     if let Some(wkt) = header.get_wkt_crs_bytes() {
         let text = String::from_utf8_lossy(wkt);
-        let text = text.trim_end_matches('\0').trim();
+        let text = text.split('\0').next().unwrap_or("").trim();
         if !text.is_empty() {
-            return Crs::parse(text)
-                .map(Some)
-                .map_err(|e| Error::Usage(format!("{source_name}: the file's WKT CRS: {e}")));
+            return Crs::parse(text).map(Some).map_err(|e| {
+                Error::Usage(format!(
+                    "{source_name}: the file's WKT CRS: {e}; state the CRS instead (--crs EPSG:N)"
+                ))
+            });
         }
     }
     let geotiff = match header.get_geotiff_crs() {
@@ -164,10 +188,18 @@ fn crs_of(header: &las::Header, source_name: &str) -> Result<Option<Crs>> {
             )))
         }
     };
-    // 32767 is GeoTIFF's "user defined": no code to carry.
-    let code = geotiff
-        .get_projected_crs_geo_key_value()
-        .or_else(|| geotiff.get_geodetic_crs_geo_key_value())
-        .filter(|&c| c != 0 && c != 32767);
-    Ok(code.map(|c| Crs::Epsg(c.into())))
+    // GTModelTypeGeoKey says which key names the CRS: 1 projected, 2 geographic (absent:
+    // the projected one if any). EPSG codes are 1024..=32766; 32767 is "user defined" and
+    // the rest reserved or private: nothing to carry.
+    let code = match geotiff.get_gt_model_type_geo_key_value() {
+        Some(1) => geotiff.get_projected_crs_geo_key_value(),
+        Some(2) => geotiff.get_geodetic_crs_geo_key_value(),
+        Some(_) => None,
+        None => geotiff
+            .get_projected_crs_geo_key_value()
+            .or_else(|| geotiff.get_geodetic_crs_geo_key_value()),
+    };
+    Ok(code
+        .filter(|c| (1024..=32766).contains(c))
+        .map(|c| Crs::Epsg(c.into())))
 }
