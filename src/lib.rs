@@ -20,7 +20,7 @@
 //! # let dir = tempfile::tempdir().unwrap();
 //! # let (input, output) = (dir.path().join("points.csv"), dir.path().join("shape.geojson"));
 //! # std::fs::write(&input, "x,y\n0,0\n1,0\n1,1\n0,1\n").unwrap();
-//! let points = io::read_points_file(&input)?; // text/CSV, GeoJSON, PLY
+//! let points = io::read_points_file(&input)?; // text/CSV, GeoJSON, PLY, LAS/LAZ
 //! let family = AlphaShape::new(&points)?; // triangulation and filtration, once
 //! let shape = family.at(Alpha::radius(1.0)?, Mode::Regularized); // any α: a cheap query
 //! io::ShapeDocument::cpu(&shape, &points, &family).write_file(&output)?; // format by extension
@@ -64,7 +64,7 @@
 //! - A mesh for a renderer: [`AlphaShape::mesh`] → [`Mesh`], with [`MeshOptions`]
 //!   (BurstTriangulator's `ProtectPoints`, `PreventWindmills`, and the largest region).
 //! - The union of disks of radius `r`: [`AlphaShape::union_of_disks`].
-//! - Files: [`io::read_points_file`] (text/CSV, GeoJSON, PLY; [`io::read`] for options and
+//! - Files: [`io::read_points_file`] (text/CSV, GeoJSON, PLY, LAS/LAZ; [`io::read`] for options and
 //!   streams), [`io::ShapeDocument::write_file`] (JSON, GeoJSON, WKT, SVG, PNG, OBJ, PLY,
 //!   by extension, whole or not at all), [`io::write_shape`] into any `Write`.
 //! - Your own classifier (a GPU of yours): implement [`Classifier`], then

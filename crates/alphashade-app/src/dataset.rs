@@ -13,7 +13,7 @@ use alphashade::{AlphaShape, Mode, OptimalAlpha, PersistencePair};
 /// Where points come from.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Source {
-    /// A file (text/CSV, GeoJSON, PLY).
+    /// A file (text/CSV, GeoJSON, PLY, LAS/LAZ).
     File(PathBuf),
     /// A built-in, seeded example.
     Example(Example),

@@ -84,7 +84,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
 const HELP: &str =
     "alphashade-app: the α-shape of a point set under a slider, drawn from the GPU's buffers.
 
-Opens the built-in letter A, or INPUT (text/CSV, GeoJSON, PLY). The slider steps through the
+Opens the built-in letter A, or INPUT (text/CSV, GeoJSON, PLY, LAS/LAZ). The slider steps through the
 critical radii; the picture shows the triangles, boundary and singular edges of the shape.
 
 Options:

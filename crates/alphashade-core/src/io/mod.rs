@@ -1,7 +1,8 @@
-//! Reading point sets and writing shapes, a module a format: [`read`] (text, GeoJSON, PLY),
-//! [`json`] (the command line's document), [`geojson`] (GeoJSON and WKT), [`picture`] (SVG
-//! and PNG), [`mesh`] (OBJ and PLY), [`table`] (the Betti curve as CSV), and [`output`]
-//! (files written whole or not at all). Every writer streams to a `Write`.
+//! Reading point sets and writing shapes, a module a format: [`read`] (text, GeoJSON, PLY,
+//! LAS/LAZ), [`crs`] (the points' CRS), [`json`] (the command line's document), [`geojson`]
+//! (GeoJSON and WKT), [`picture`] (SVG and PNG), [`mesh`] (OBJ and PLY), [`table`] (the Betti
+//! curve as CSV), and [`output`] (files written whole or not at all). Every writer streams to
+//! a `Write`.
 
 pub mod crs;
 pub mod document;
