@@ -481,24 +481,17 @@ fn the_crs_is_never_guessed_nor_clobbered() {
         "GEOGCS[\"the shapefile's\"]"
     );
     // The same text again (a second run) is fine.
-    ok(&[
-        "shape",
-        &laz,
-        "--alpha",
-        "30",
-        "-o",
-        &path("twice.wkt"),
-        "-q",
-    ]);
-    ok(&[
-        "shape",
-        &laz,
-        "--alpha",
-        "30",
-        "-o",
-        &path("twice.wkt"),
-        "-q",
-    ]);
+    for _ in 0..2 {
+        ok(&[
+            "shape",
+            &laz,
+            "--alpha",
+            "30",
+            "-o",
+            &path("twice.wkt"),
+            "-q",
+        ]);
+    }
     // JSON under a .wkt name: no .prj.
     ok(&[
         "shape",

@@ -17,11 +17,7 @@ pub(super) fn read_las<R: Read + Seek + Send + Sync + 'static>(
     source_name: &str,
     options: &ReadOptions,
 ) -> Result<PointFile> {
-    let bad = |e: las::Error| Error::Parse {
-        source_name: source_name.into(),
-        line: 1,
-        message: format!("not a readable LAS/LAZ file: {e}"),
-    };
+    let bad = |e: las::Error| unreadable(source_name, e);
     match oversized_chunk_table(&mut reader) {
         Ok(None) => {}
         Ok(Some(why)) => return Err(bad(las::Error::Io(std::io::Error::other(why)))),
@@ -33,12 +29,20 @@ pub(super) fn read_las<R: Read + Seek + Send + Sync + 'static>(
         decode(reader, source_name, options)
     }));
     decoded.unwrap_or_else(|_| {
-        Err(Error::Parse {
-            source_name: source_name.into(),
-            line: 1,
-            message: "not a readable LAS/LAZ file: its compressed point data is corrupt".into(),
-        })
+        Err(unreadable(
+            source_name,
+            "its compressed point data is corrupt",
+        ))
     })
+}
+
+/// The error of a file the LAS/LAZ readers cannot read, saying why.
+fn unreadable(source_name: &str, why: impl std::fmt::Display) -> Error {
+    Error::Parse {
+        source_name: source_name.into(),
+        line: 1,
+        message: format!("not a readable LAS/LAZ file: {why}"),
+    }
 }
 
 fn decode<R: Read + Seek + Send + Sync + 'static>(
@@ -46,11 +50,7 @@ fn decode<R: Read + Seek + Send + Sync + 'static>(
     source_name: &str,
     options: &ReadOptions,
 ) -> Result<PointFile> {
-    let bad = |e: las::Error| Error::Parse {
-        source_name: source_name.into(),
-        line: 1,
-        message: format!("not a readable LAS/LAZ file: {e}"),
-    };
+    let bad = |e: las::Error| unreadable(source_name, e);
     let mut las = las::Reader::new(reader).map_err(bad)?;
     let header = las.header().clone();
     let total = header.number_of_points();
