@@ -218,7 +218,7 @@ impl AlphaShapeApp {
             .is_some_and(|s| Some(s.alpha) == alpha && s.mode == self.mode)
     }
 
-    fn export(&mut self, format: OutputFormat, ext: &str) {
+    fn export(&mut self, format: OutputFormat) {
         let (Some(data), Ok(alpha)) = (self.data.clone(), Alpha::radius(self.radius)) else {
             return;
         };
@@ -227,7 +227,12 @@ impl AlphaShapeApp {
             Some(s) if s.alpha == alpha && s.mode == self.mode => s,
             _ => data.family.at(alpha, self.mode),
         };
-        let path = PathBuf::from(format!("{}_r{}.{ext}", data.source.name(), self.radius));
+        let path = PathBuf::from(format!(
+            "{}_r{}.{}",
+            data.source.name(),
+            self.radius,
+            format.extension()
+        ));
         let doc =
             ShapeDocument::cpu(&shape, &data.points, &data.family).with_crs(data.crs.as_ref());
         let inputs: Vec<PathBuf> = match &data.source {
@@ -388,15 +393,17 @@ impl AlphaShapeApp {
         ui.label("persistence diagram (general)");
         persistence_plot(ui, data, r);
         ui.separator();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label("export:");
-            for (label, format, ext) in [
-                ("GeoJSON", OutputFormat::GeoJson, "geojson"),
-                ("SVG", OutputFormat::Svg, "svg"),
-                ("PNG", OutputFormat::Png, "png"),
+            for (label, format) in [
+                ("GeoJSON", OutputFormat::GeoJson),
+                ("GeoPackage", OutputFormat::Gpkg),
+                ("FlatGeobuf", OutputFormat::Fgb),
+                ("SVG", OutputFormat::Svg),
+                ("PNG", OutputFormat::Png),
             ] {
                 if ui.button(label).clicked() {
-                    self.export(format, ext);
+                    self.export(format);
                 }
             }
         });

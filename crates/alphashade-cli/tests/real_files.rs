@@ -536,3 +536,260 @@ fn the_crs_is_never_guessed_nor_clobbered() {
         String::from_utf8_lossy(&o.stderr)
     );
 }
+
+/// GDAL's `ogrinfo` on a file (scripts/test installs it: the GIS outputs are tested by the
+/// tool people open them with, so a machine without it fails here rather than skipping).
+fn ogrinfo(args: &[&str]) -> String {
+    let o = Command::new("ogrinfo")
+        .arg("-ro")
+        .args(args)
+        .output()
+        .unwrap_or_else(|e| {
+            panic!("ogrinfo (GDAL, Debian's gdal-bin, which scripts/test installs): {e}")
+        });
+    assert!(
+        o.status.success(),
+        "ogrinfo {args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8(o.stdout).unwrap()
+}
+
+/// The count, the sum of the `area` and `holes` attributes and of GDAL's own area of the
+/// geometries of a GIS output's region features (summed here: GDAL 3.6's SUM over
+/// OGR_GEOM_AREA is not the sum of the features' areas).
+fn region_sums(path: &str) -> (f64, f64, f64, f64) {
+    let filter = if path.ends_with(".fgb") {
+        " WHERE part = 'region'"
+    } else {
+        ""
+    };
+    let listing = ogrinfo(&[
+        "-q",
+        "-geom=NO",
+        "-dialect",
+        "OGRSQL",
+        "-sql",
+        &format!("SELECT area, holes, OGR_GEOM_AREA AS geometry_area FROM regions{filter}"),
+        path,
+    ]);
+    let values = |name: &str| -> Vec<f64> {
+        let prefix = format!("  {name} (");
+        listing
+            .lines()
+            .filter(|l| l.starts_with(&prefix))
+            .map(|l| l.rsplit(" = ").next().unwrap().parse().unwrap())
+            .collect()
+    };
+    let (area, holes, geometry_area) = (values("area"), values("holes"), values("geometry_area"));
+    assert!(
+        area.len() == holes.len() && area.len() == geometry_area.len(),
+        "{listing}"
+    );
+    let n = listing
+        .lines()
+        .filter(|l| l.starts_with("OGRFeature("))
+        .count();
+    assert_eq!(n, area.len(), "{listing}");
+    (
+        n as f64,
+        area.iter().sum(),
+        holes.iter().sum(),
+        geometry_area.iter().sum(),
+    )
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * b.abs().max(1e-300)
+}
+
+/// GDAL reads the GeoPackage and FlatGeobuf outputs of every golden case: a layer
+/// `regions` with a feature per region, their areas (as attributes and as GDAL measures
+/// the geometries) and holes adding up to the golden shape's.
+#[test]
+fn gdal_reads_every_golden_shape() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut cases = 0;
+    for case in support::shape_cases() {
+        let golden: Value = serde_json::from_slice(&golden_document(&case)).unwrap();
+        let input = support::data_path(&case.dataset).display().to_string();
+        for ext in ["gpkg", "fgb"] {
+            let out = dir.path().join(format!("{}.{ext}", case.name));
+            let out = out.to_str().unwrap();
+            ok(&[
+                "shape",
+                &input,
+                "--alpha",
+                &case.radius.to_string(),
+                "--mode",
+                case.mode.name(),
+                "-o",
+                out,
+                "-q",
+            ]);
+            let (n, area, holes, geometry_area) = region_sums(out);
+            let what = format!("{} ({ext})", case.name);
+            assert_eq!(n, golden["regions"].as_f64().unwrap(), "{what}");
+            assert_eq!(holes, golden["holes"].as_f64().unwrap(), "{what}");
+            let expected = golden["area"].as_f64().unwrap();
+            assert!(close(area, expected), "{what}: {area} vs {expected}");
+            assert!(
+                close(geometry_area, expected),
+                "{what}: {geometry_area} vs {expected}"
+            );
+        }
+        cases += 1;
+    }
+    assert!(cases >= 68);
+}
+
+/// The layers GDAL sees: the LAZ header's CRS (or --crs, an EPSG code or a WKT of its
+/// own), GENERAL mode's singular layers, an empty layer, a batch of several α, and the
+/// same content from both backends.
+#[test]
+fn gdal_reads_the_layers_and_their_crs() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = |name: &str| dir.path().join(name).display().to_string();
+    let laz = lidar("letter_a_utm.laz");
+    let doc = json(&ok(&["shape", &laz, "--alpha", "30", "-q"]));
+    let regions = doc["regions"].as_f64().unwrap();
+    assert!(regions >= 1.0);
+    for ext in ["gpkg", "fgb"] {
+        let out = path(&format!("a.{ext}"));
+        ok(&["shape", &laz, "--alpha", "30", "-o", &out, "-q"]);
+        let info = ogrinfo(&["-so", "-al", &out]);
+        assert!(info.contains("Layer name: regions"), "{info}");
+        assert!(info.contains("Geometry: Polygon"), "{ext}: {info}");
+        assert!(
+            info.contains(&format!("Feature Count: {regions}")),
+            "{info}"
+        );
+        // The CRS's own identifier closes its WKT.
+        assert!(info.contains("ID[\"EPSG\",25832]]"), "{ext}: {info}");
+        assert!(info.contains("alpha_radius: Real"), "{info}");
+        let (n, area, ..) = region_sums(&out);
+        assert_eq!(n, regions);
+        assert!(close(area, doc["area"].as_f64().unwrap()));
+        // A CRS known by its WKT alone.
+        let own = path(&format!("own.{ext}"));
+        ok(&[
+            "shape",
+            &laz,
+            "--alpha",
+            "30",
+            "--crs",
+            r#"LOCAL_CS["site grid",UNIT["metre",1]]"#,
+            "-o",
+            &own,
+            "-q",
+        ]);
+        let info = ogrinfo(&["-so", "-al", &own]);
+        assert!(info.contains("site grid"), "{ext}: {info}");
+        assert!(!info.contains("25832"), "{ext}: {info}");
+        // Nothing at a radius below every edge's.
+        let empty = path(&format!("empty.{ext}"));
+        ok(&["shape", &laz, "--alpha", "1e-9", "-o", &empty, "-q"]);
+        let info = ogrinfo(&["-so", "-al", &empty]);
+        assert!(info.contains("Feature Count: 0"), "{ext}: {info}");
+    }
+    // GENERAL mode: the singular edges and vertices too.
+    let cgal = support::data_path("cgal_fin").display().to_string();
+    let general = json(&ok(&[
+        "shape", &cgal, "--alpha", "30", "--mode", "general", "-q",
+    ]));
+    let edges = general["singular_edges"].as_array().unwrap().len();
+    let vertices = general["singular_vertices"].as_array().unwrap().len();
+    assert!(edges > 0);
+    let gpkg = path("general.gpkg");
+    ok(&[
+        "shape", &cgal, "--alpha", "30", "--mode", "general", "-o", &gpkg, "-q",
+    ]);
+    for (layer, count, geometry) in [
+        (
+            "regions",
+            general["regions"].as_u64().unwrap() as usize,
+            "Polygon",
+        ),
+        ("singular_edges", edges, "Line String"),
+        ("singular_vertices", vertices, "Point"),
+    ] {
+        let info = ogrinfo(&["-so", &gpkg, layer]);
+        assert!(
+            info.contains(&format!("Feature Count: {count}")),
+            "{layer}: {info}"
+        );
+        assert!(
+            info.contains(&format!("Geometry: {geometry}")),
+            "{layer}: {info}"
+        );
+    }
+    let fgb = path("general.fgb");
+    ok(&[
+        "shape", &cgal, "--alpha", "30", "--mode", "general", "-o", &fgb, "-q",
+    ]);
+    let parts = ogrinfo(&[
+        "-q",
+        "-dialect",
+        "OGRSQL",
+        "-sql",
+        "SELECT DISTINCT part FROM regions",
+        &fgb,
+    ]);
+    for part in ["region", "singular_edges", "singular_vertices"] {
+        assert!(
+            parts.contains(&format!("part (String) = {part}")),
+            "{parts}"
+        );
+    }
+    // Several α into a folder: a GeoPackage each, with its own count.
+    let out = format!("{}/", path("batch"));
+    ok(&[
+        "shape",
+        &cgal,
+        "--alpha",
+        "15.6,30,48",
+        "--format",
+        "gpkg",
+        "-o",
+        &out,
+        "-q",
+    ]);
+    for r in ["15.6", "30", "48"] {
+        let one = json(&ok(&["shape", &cgal, "--alpha", r, "-q"]));
+        let file = path(&format!("batch/cgal_fin_r{r}.gpkg"));
+        let (n, area, ..) = region_sums(&file);
+        assert_eq!(n, one["regions"].as_f64().unwrap(), "{file}");
+        assert!(close(area, one["area"].as_f64().unwrap()), "{file}");
+    }
+    // Both backends write the same features (FlatGeobuf has no timestamp: the same bytes).
+    if gpu_here() {
+        let mut files = Vec::new();
+        for backend in ["cpu", "gpu"] {
+            for ext in ["gpkg", "fgb"] {
+                let out = path(&format!("{backend}.{ext}"));
+                ok(&[
+                    "shape",
+                    &cgal,
+                    "--alpha",
+                    "30",
+                    "--mode",
+                    "general",
+                    "--backend",
+                    backend,
+                    "-o",
+                    &out,
+                    "-q",
+                ]);
+                files.push(out);
+            }
+        }
+        assert!(std::fs::read(&files[1]).unwrap() == std::fs::read(&files[3]).unwrap());
+        let features = |f: &str| {
+            let all = ogrinfo(&["-al", f]);
+            all.split_once("OGRFeature")
+                .map(|(_, rest)| rest.to_string())
+                .unwrap()
+        };
+        assert_eq!(features(&files[0]), features(&files[2]));
+    }
+}

@@ -64,7 +64,8 @@ pub struct ShapeArgs {
     /// `--name-template`. A link is followed; a device or FIFO is written into.
     #[arg(short = 'o', long = "output", value_name = "OUT")]
     pub output: Option<PathBuf>,
-    /// json, geojson, wkt, svg, png, obj or ply (default: from OUT's extension, else json).
+    /// json, geojson, wkt, svg, png, obj, ply, gpkg (GeoPackage) or fgb (FlatGeobuf)
+    /// (default: from OUT's extension, else json).
     #[arg(long, value_parser = parse_output_format)]
     pub format: Option<OutputFormat>,
     /// Output names in a directory: {stem} (the input's file name without extension),

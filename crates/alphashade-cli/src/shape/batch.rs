@@ -56,19 +56,6 @@ pub struct Batch<'a> {
     pub finisher: mpsc::SyncSender<StagedFile>,
 }
 
-/// The extension of a format's files.
-pub fn extension(format: OutputFormat) -> &'static str {
-    match format {
-        OutputFormat::Json => "json",
-        OutputFormat::GeoJson => "geojson",
-        OutputFormat::Wkt => "wkt",
-        OutputFormat::Svg => "svg",
-        OutputFormat::Obj => "obj",
-        OutputFormat::Ply => "ply",
-        OutputFormat::Png => "png",
-    }
-}
-
 /// Commits the staged outputs of a batch — each one's fsync, then its rename over an
 /// earlier run's file — on a thread of its own, so the threads making shapes do not wait
 /// for each output to reach the disk. [`Finisher::failures`] waits for the last one and
@@ -249,7 +236,7 @@ impl Batch<'_> {
         (alpha, index): (Alpha, usize),
     ) -> Result<PathBuf, Failure> {
         let given = self.given_text(alpha, index);
-        let path = dir.join(template.render(input, alpha, &given, index, extension(self.format)));
+        let path = dir.join(template.render(input, alpha, &given, index, self.format.extension()));
         if matches!(self.choice, AlphaChoice::Auto(_)) && template.names_the_alpha() {
             let what = format!(
                 "of {} at radius {}",

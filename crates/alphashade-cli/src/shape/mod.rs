@@ -16,7 +16,7 @@ use alphashade::io::OutputFormat;
 
 pub use args::ShapeArgs;
 use args::{expand_inputs, shape_options, AlphaChoice};
-use batch::{extension, progress_bar, Batch, Destination, Finisher};
+use batch::{progress_bar, Batch, Destination, Finisher};
 use naming::{number, Paths, Role, Template};
 use summary::{write_summary, Run};
 
@@ -108,7 +108,7 @@ fn plan(
                 for (index, &alpha) in known.iter().flatten().enumerate() {
                     let given = given.get(index).cloned().unwrap_or_default();
                     // (A directory's format is known: only a single file's name can fail.)
-                    let ext = format.as_ref().map_or("json", |f| extension(*f));
+                    let ext = format.as_ref().map_or("json", |f| f.extension());
                     let name = template.render(input, alpha, &given, index, ext);
                     let what = format!(
                         "of {} at radius {}",

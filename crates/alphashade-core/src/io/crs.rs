@@ -113,6 +113,23 @@ impl Crs {
         }
     }
 
+    /// The CRS's own name, as its WKT definition gives it (`ETRS89 / UTM zone 32N`), else
+    /// [`Crs::name`].
+    ///
+    /// ```
+    /// use alphashade_core::io::Crs;
+    /// assert_eq!(Crs::Epsg(25832).title(), "ETRS89 / UTM zone 32N");
+    /// assert_eq!(Crs::Epsg(999_999).title(), "EPSG:999999"); // not in the registry
+    /// ```
+    pub fn title(&self) -> String {
+        let named = self.wkt().and_then(|w| {
+            let start = w.find('"')? + 1;
+            let len = w[start..].find('"')?;
+            Some(w[start..start + len].to_string())
+        });
+        named.unwrap_or_else(|| self.name())
+    }
+
     /// The WKT definition: the given one, or the EPSG registry's (WKT 1, as a `.prj` holds
     /// it) where the code is one of the registry's horizontal systems.
     pub fn wkt(&self) -> Option<Cow<'_, str>> {

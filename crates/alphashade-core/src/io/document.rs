@@ -33,6 +33,72 @@ pub enum OutputFormat {
     Ply,
     /// A PNG picture, the same as the SVG (feature `png`).
     Png,
+    /// A GeoPackage (feature `gpkg`): a layer `regions` of one polygon per region with its
+    /// area, perimeter, holes and the α; in GENERAL mode layers `singular_edges` and
+    /// `singular_vertices`; the CRS.
+    Gpkg,
+    /// A FlatGeobuf file (feature `fgb`): a polygon feature per region with its area,
+    /// perimeter, holes and the α; in GENERAL mode the singular edges and vertices; the CRS.
+    Fgb,
+}
+
+impl OutputFormat {
+    /// Every format, in the order messages list them.
+    pub const ALL: [OutputFormat; 9] = [
+        OutputFormat::Json,
+        OutputFormat::GeoJson,
+        OutputFormat::Wkt,
+        OutputFormat::Svg,
+        OutputFormat::Png,
+        OutputFormat::Obj,
+        OutputFormat::Ply,
+        OutputFormat::Gpkg,
+        OutputFormat::Fgb,
+    ];
+
+    /// The extension of the format's files, which is also its name on the command line.
+    ///
+    /// ```
+    /// use alphashade_core::io::OutputFormat;
+    /// for format in OutputFormat::ALL {
+    ///     assert_eq!(format.extension().parse::<OutputFormat>(), Ok(format));
+    /// }
+    /// ```
+    pub fn extension(self) -> &'static str {
+        match self {
+            OutputFormat::Json => "json",
+            OutputFormat::GeoJson => "geojson",
+            OutputFormat::Wkt => "wkt",
+            OutputFormat::Svg => "svg",
+            OutputFormat::Png => "png",
+            OutputFormat::Obj => "obj",
+            OutputFormat::Ply => "ply",
+            OutputFormat::Gpkg => "gpkg",
+            OutputFormat::Fgb => "fgb",
+        }
+    }
+
+    /// The format's name in messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            OutputFormat::Json => "JSON",
+            OutputFormat::GeoJson => "GeoJSON",
+            OutputFormat::Wkt => "WKT",
+            OutputFormat::Svg => "SVG",
+            OutputFormat::Png => "PNG",
+            OutputFormat::Obj => "OBJ",
+            OutputFormat::Ply => "PLY",
+            OutputFormat::Gpkg => "GeoPackage",
+            OutputFormat::Fgb => "FlatGeobuf",
+        }
+    }
+
+    /// The formats' names as a message lists them: `json, geojson, …, gpkg or fgb`.
+    fn listed() -> String {
+        let names: Vec<&str> = Self::ALL.iter().map(|f| f.extension()).collect();
+        let (last, rest) = names.split_last().expect("there are formats");
+        format!("{} or {last}", rest.join(", "))
+    }
 }
 
 impl OutputFormat {
@@ -54,20 +120,15 @@ impl OutputFormat {
 impl std::str::FromStr for OutputFormat {
     type Err = String;
     fn from_str(s: &str) -> std::result::Result<Self, String> {
-        Ok(match s {
-            "json" => OutputFormat::Json,
-            "geojson" => OutputFormat::GeoJson,
-            "wkt" => OutputFormat::Wkt,
-            "svg" => OutputFormat::Svg,
-            "obj" => OutputFormat::Obj,
-            "ply" => OutputFormat::Ply,
-            "png" => OutputFormat::Png,
-            _ => {
-                return Err(format!(
-                "unknown output format '{s}' (expected json, geojson, wkt, svg, obj, ply or png)"
-            ))
-            }
-        })
+        OutputFormat::ALL
+            .into_iter()
+            .find(|f| f.extension() == s)
+            .ok_or_else(|| {
+                format!(
+                    "unknown output format '{s}' (expected {})",
+                    OutputFormat::listed()
+                )
+            })
     }
 }
 
@@ -99,8 +160,8 @@ pub struct ShapeDocument<'a> {
     pub adapter: Option<&'a str>,
     /// The shape's triangles as a mesh, for the mesh formats (OBJ, PLY).
     pub mesh: Option<&'a Mesh>,
-    /// The points' CRS, written where the format holds one (JSON, GeoJSON, a `.prj` beside
-    /// WKT).
+    /// The points' CRS, written where the format holds one (JSON, GeoJSON, GeoPackage,
+    /// FlatGeobuf, a `.prj` beside WKT).
     pub crs: Option<&'a Crs>,
     /// GeoJSON: one feature per region, each with its area, perimeter and holes, instead of
     /// one MultiPolygon feature with the shape's measures.
@@ -170,7 +231,8 @@ impl<'a> ShapeDocument<'a> {
     }
 
     /// Writes the document to `path` in the format its extension names (`.json`,
-    /// `.geojson`, `.wkt`, `.svg`, `.png`; `.obj` and `.ply` need [`ShapeDocument::mesh`]),
+    /// `.geojson`, `.wkt`, `.svg`, `.png`, `.gpkg`, `.fgb`; `.obj` and `.ply` need
+    /// [`ShapeDocument::mesh`]),
     /// whole or not at all ([`super::output::write_file_atomically`]), and a WKT output's
     /// `.prj` beside it where the CRS is known ([`Self::prj_beside`]). An unknown extension
     /// is refused before anything is written.
@@ -197,8 +259,9 @@ impl<'a> ShapeDocument<'a> {
             .and_then(|e| e.to_str())
             .ok_or_else(|| {
                 Error::Usage(format!(
-                    "{}: no extension to name the format (json, geojson, wkt, svg, obj, ply or png)",
-                    path.display()
+                    "{}: no extension to name the format ({})",
+                    path.display(),
+                    OutputFormat::listed()
                 ))
             })?
             .to_ascii_lowercase()

@@ -7,29 +7,15 @@ use super::document::ShapeDocument;
 use crate::classification::Mode;
 use crate::shape::Shape;
 
-use crate::geo::{ring_coords, to_multi_polygon};
-use crate::measure::CompensatedSum;
+use super::features;
+use crate::geo::to_multi_polygon;
 
 fn singular_lines(shape: &Shape, points: &[[f64; 2]]) -> geo_types::MultiLineString<f64> {
-    geo_types::MultiLineString(
-        shape
-            .singular_edges
-            .iter()
-            .map(|e| ring_coords(e, points))
-            .map(|mut l| {
-                l.0.truncate(2);
-                l
-            })
-            .collect(),
-    )
+    geo_types::MultiLineString(features::singular_edges(shape, points))
 }
 
 fn singular_points(shape: &Shape, points: &[[f64; 2]]) -> geo_types::MultiPoint<f64> {
-    shape
-        .singular_vertices
-        .iter()
-        .map(|&i| geo_types::Point::new(points[i as usize][0], points[i as usize][1]))
-        .collect()
+    geo_types::MultiPoint(features::singular_vertices(shape, points))
 }
 
 pub(super) fn write_geojson<W: Write + ?Sized>(
@@ -95,50 +81,25 @@ pub(super) fn write_geojson<W: Write + ?Sized>(
     out.write_all(b"\n")
 }
 
-/// One polygon per region with its own measures (area and perimeter from its rings) beside
-/// the shape's α and mode.
+/// One polygon per region with its own measures beside the shape's α and mode.
 fn regions(
     doc: &ShapeDocument<'_>,
     shape_properties: &geojson::JsonObject,
 ) -> Vec<(geo_types::Polygon<f64>, geojson::JsonObject)> {
-    let ring_measures = |ring: &[u32]| {
-        let (mut twice_area, mut length) = (CompensatedSum::default(), CompensatedSum::default());
-        // Relative to the ring's first vertex: far from the origin, the products of absolute
-        // coordinates would cancel the area away.
-        let o = doc.points[ring[0] as usize];
-        let local = |i: u32| {
-            let p = doc.points[i as usize];
-            [p[0] - o[0], p[1] - o[1]]
-        };
-        for (k, &i) in ring.iter().enumerate() {
-            let (a, b) = (local(i), local(ring[(k + 1) % ring.len()]));
-            twice_area.add(a[0] * b[1] - a[1] * b[0]);
-            length.add((b[0] - a[0]).hypot(b[1] - a[1]));
-        }
-        (0.5 * twice_area.value().abs(), length.value())
-    };
-    to_multi_polygon(doc.shape, doc.points)
-        .0
+    features::regions(doc)
         .into_iter()
-        .zip(&doc.shape.polygons)
         .enumerate()
-        .map(|(region, (polygon, rings))| {
-            let (mut area, mut perimeter) = ring_measures(&rings.exterior);
-            for hole in &rings.holes {
-                let (a, p) = ring_measures(hole);
-                area -= a;
-                perimeter += p;
-            }
+        .map(|(index, region)| {
             let mut props = geojson::JsonObject::new();
             props.insert("part".into(), "region".into());
-            props.insert("region".into(), region.into());
+            props.insert("region".into(), index.into());
             for key in ["alpha_radius", "alpha_squared", "mode"] {
                 props.insert(key.into(), shape_properties[key].clone());
             }
-            props.insert("area".into(), area.into());
-            props.insert("perimeter".into(), perimeter.into());
-            props.insert("holes".into(), rings.holes.len().into());
-            (polygon, props)
+            props.insert("area".into(), region.area.into());
+            props.insert("perimeter".into(), region.perimeter.into());
+            props.insert("holes".into(), region.holes.into());
+            (region.polygon, props)
         })
         .collect()
 }

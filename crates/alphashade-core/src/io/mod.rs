@@ -1,12 +1,18 @@
 //! Reading point sets and writing shapes, a module a format: [`read`] (text, GeoJSON, PLY,
 //! LAS/LAZ), [`crs`] (the points' CRS), [`json`] (the command line's document), [`geojson`]
-//! (GeoJSON and WKT), [`picture`] (SVG and PNG), [`mesh`] (OBJ and PLY), [`table`] (the Betti
+//! (GeoJSON and WKT), `gpkg` (GeoPackage) and `fgb` (FlatGeobuf), both through
+//! [`write_shape`], [`picture`] (SVG and PNG), [`mesh`] (OBJ and PLY), [`table`] (the Betti
 //! curve as CSV), and [`output`] (files written whole or not at all). Every writer streams to
 //! a `Write`.
 
 pub mod crs;
 pub mod document;
+mod features;
+#[cfg(feature = "fgb")]
+mod fgb;
 pub mod geojson;
+#[cfg(feature = "gpkg")]
+mod gpkg;
 pub mod json;
 pub mod mesh;
 pub mod output;
@@ -59,9 +65,15 @@ pub fn write_shape<W: Write + ?Sized>(
         OutputFormat::Ply => mesh::write_ply(mesh()?, &comment(), out),
         #[cfg(feature = "png")]
         OutputFormat::Png => picture::png::write_png(doc, out),
-        #[cfg(not(feature = "png"))]
-        OutputFormat::Png => Err(std::io::Error::other(
-            "PNG output needs alphashade's `png` feature",
-        )),
+        #[cfg(feature = "gpkg")]
+        OutputFormat::Gpkg => gpkg::write_gpkg(doc, out),
+        #[cfg(feature = "fgb")]
+        OutputFormat::Fgb => fgb::write_fgb(doc, out),
+        #[allow(unreachable_patterns)] // with every format's feature on
+        missing => Err(std::io::Error::other(format!(
+            "{} output needs alphashade's `{}` feature",
+            missing.name(),
+            missing.extension()
+        ))),
     }
 }
