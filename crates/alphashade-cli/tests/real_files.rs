@@ -1,7 +1,8 @@
 //! Files people have: LAS/LAZ made by another tool (laspy, `tests/data/lidar/make.py`) give
 //! the golden shapes on both backends; `--class` and `--every`; the CRS of a LAS header, a
 //! GeoJSON `crs` member or `--crs` carried to JSON, GeoJSON and a `.prj` beside WKT, in a
-//! batch too; what cannot be read is exit 2.
+//! batch too; GeoPackage and FlatGeobuf as GDAL's `ogrinfo` reads them, on every golden;
+//! what cannot be read is exit 2.
 
 #[path = "../../../tests/support/mod.rs"]
 mod support;
@@ -761,7 +762,33 @@ fn gdal_reads_the_layers_and_their_crs() {
         assert_eq!(n, one["regions"].as_f64().unwrap(), "{file}");
         assert!(close(area, one["area"].as_f64().unwrap()), "{file}");
     }
-    // Both backends write the same features (FlatGeobuf has no timestamp: the same bytes).
+    // The LAZ and its text twin (the CRS stated): the same features, both in EPSG:25832
+    // (the LAZ's WKT is its own text); both backends too (FlatGeobuf has no timestamp:
+    // the same bytes).
+    let features = |f: &str| {
+        let all = ogrinfo(&["-al", f]);
+        all.split_once("OGRFeature")
+            .map(|(_, rest)| rest.to_string())
+            .unwrap()
+    };
+    let text = lidar("letter_a_utm.txt");
+    for ext in ["gpkg", "fgb"] {
+        let twin = path(&format!("twin.{ext}"));
+        ok(&[
+            "shape",
+            &text,
+            "--alpha",
+            "30",
+            "--crs",
+            "EPSG:25832",
+            "-o",
+            &twin,
+            "-q",
+        ]);
+        let laz_file = path(&format!("a.{ext}"));
+        assert!(features(&twin) == features(&laz_file), "{ext}");
+        assert!(ogrinfo(&["-so", "-al", &twin]).contains("ID[\"EPSG\",25832]]"));
+    }
     if gpu_here() {
         let mut files = Vec::new();
         for backend in ["cpu", "gpu"] {
@@ -784,12 +811,6 @@ fn gdal_reads_the_layers_and_their_crs() {
             }
         }
         assert!(std::fs::read(&files[1]).unwrap() == std::fs::read(&files[3]).unwrap());
-        let features = |f: &str| {
-            let all = ogrinfo(&["-al", f]);
-            all.split_once("OGRFeature")
-                .map(|(_, rest)| rest.to_string())
-                .unwrap()
-        };
         assert_eq!(features(&files[0]), features(&files[2]));
     }
 }
