@@ -7,8 +7,9 @@
 //!
 //! This facade re-exports [`alphashade_core`] and, with the default feature `gpu`,
 //! `alphashade_gpu` as `gpu`. Features, all on by default: `gpu`; `io` (files in and out),
-//! `png`, `las` (LAS/LAZ input); `generate` (seeded point sets); `parallel` (both cores
-//! where a stage parallelises). Without the GPU (no wgpu in the build, everything on the
+//! `png`, `las` (LAS/LAZ input), `gpkg` and `fgb` (GeoPackage and FlatGeobuf output); `geo`
+//! (geo-types in and out); `generate` (seeded point sets); `parallel` (both cores where a
+//! stage parallelises). Without the GPU (no wgpu in the build, everything on the
 //! CPU reference): `alphashade = { version = "0.1", default-features = false, features =
 //! ["io", "generate", "parallel"] }`; `default-features = false` alone is the engine with
 //! no files, generators or threads.
@@ -65,8 +66,9 @@
 //!   (BurstTriangulator's `ProtectPoints`, `PreventWindmills`, and the largest region).
 //! - The union of disks of radius `r`: [`AlphaShape::union_of_disks`].
 //! - Files: [`io::read_points_file`] (text/CSV, GeoJSON, PLY, LAS/LAZ; [`io::read`] for options and
-//!   streams), [`io::ShapeDocument::write_file`] (JSON, GeoJSON, WKT, SVG, PNG, OBJ, PLY,
-//!   by extension, whole or not at all), [`io::write_shape`] into any `Write`.
+//!   streams), [`io::ShapeDocument::write_file`] (JSON, GeoJSON, WKT, GeoPackage,
+//!   FlatGeobuf, SVG, PNG, OBJ, PLY, by extension, whole or not at all),
+//!   [`io::write_shape`] into any `Write`.
 //! - Your own classifier (a GPU of yours): implement [`Classifier`], then
 //!   [`AlphaShape::shape_with`] — the same pipeline every shape goes through.
 //!
