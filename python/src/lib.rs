@@ -1,0 +1,551 @@
+//! `alphashade._alphashade`: the engine for the `alphashade` Python package. The Python
+//! layer (`python/alphashade/`) checks and converts the inputs and builds the shapely and
+//! GeoPandas objects; this module takes an (N, 2) float64 array and answers with NumPy
+//! arrays and the command line's documents. The GIL is released while the engine runs, and
+//! every failure is a Python exception (ValueError for what the caller gave), never a panic.
+
+use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
+use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::{
+    Alpha, AlphaShape, AreaFilter, Cpu, Mesh, MeshOptions, Mode, Shape, Triangulation,
+};
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+
+/// Below this many points `backend="auto"` stays on the CPU (as the command line's
+/// `--backend auto` does): making a GPU device costs more than the rest of the work.
+const AUTO_GPU_MIN_POINTS: usize = 100_000;
+
+fn value_error(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+fn gpu_error(e: GpuError) -> PyErr {
+    match e {
+        GpuError::Shape(e) => value_error(e),
+        e => PyRuntimeError::new_err(format!("the GPU failed: {e}")),
+    }
+}
+
+/// The α from its convention's name and value (exact: never converted through a double).
+fn alpha(kind: &str, value: f64) -> PyResult<Alpha> {
+    match kind {
+        "radius" => Alpha::radius(value),
+        "squared" => Alpha::squared(value),
+        "inverse" => Alpha::inverse(value),
+        "inverse_squared" => Alpha::inverse_squared(value),
+        _ => return Err(value_error(format!("unknown α convention {kind:?}"))),
+    }
+    .map_err(value_error)
+}
+
+fn mode(name: &str) -> PyResult<Mode> {
+    name.parse().map_err(|e: String| value_error(e))
+}
+
+/// Rows of `K` values as a (rows, K) array.
+fn matrix<'py, T: numpy::Element + Copy, const K: usize>(
+    py: Python<'py>,
+    rows: &[[T; K]],
+) -> PyResult<Bound<'py, PyArray2<T>>> {
+    let flat: Vec<T> = rows.iter().flatten().copied().collect();
+    PyArray1::from_vec(py, flat).reshape([rows.len(), K])
+}
+
+fn indices<const K: usize>(rows: &[[u32; K]]) -> Vec<[i64; K]> {
+    rows.iter().map(|r| r.map(i64::from)).collect()
+}
+
+/// Where the filtration lives: the CPU reference, or the GPU pipeline beside it (one per
+/// family, so the variants' sizes do not matter).
+#[allow(clippy::large_enum_variant)]
+enum Engine {
+    Cpu(AlphaShape),
+    Gpu(GpuAlphaShape),
+}
+
+/// The α-filtration of a point set, built once (`AlphaShape` in Python).
+#[pyclass(frozen, module = "alphashade._alphashade")]
+struct Family {
+    engine: Engine,
+    /// The input points, in input order (shapes name them by index).
+    points: Vec<[f64; 2]>,
+}
+
+impl Family {
+    fn family(&self) -> &AlphaShape {
+        match &self.engine {
+            Engine::Cpu(f) => f,
+            Engine::Gpu(g) => g.family(),
+        }
+    }
+
+    fn shape_at(&self, alpha: Alpha, mode: Mode) -> PyResult<Shape> {
+        match &self.engine {
+            Engine::Cpu(f) => Ok(f.at(alpha, mode)),
+            Engine::Gpu(g) => g
+                .family()
+                .shape_with(
+                    g,
+                    alpha,
+                    mode,
+                    &AreaFilter::default(),
+                    &MeshOptions::default(),
+                )
+                .map_err(gpu_error),
+        }
+    }
+
+    fn document<'a>(&'a self, shape: &'a Shape, adapter: &'a Option<String>) -> ShapeDocument<'a> {
+        let doc = ShapeDocument::cpu(shape, &self.points, self.family());
+        match &self.engine {
+            Engine::Cpu(_) => doc,
+            Engine::Gpu(_) => ShapeDocument {
+                backend: "gpu",
+                adapter: adapter.as_deref(),
+                ..doc
+            },
+        }
+    }
+}
+
+/// Looks for a GPU adapter: `Ok(None)` where `auto` stays on the CPU (none found, or only
+/// a software rasterizer, correct but no faster than the CPU path).
+fn gpu_context(backend: &str) -> PyResult<Option<GpuContext>> {
+    match (GpuContext::new(&ContextOptions::default()), backend) {
+        (Ok(ctx), "gpu") => Ok(Some(ctx)),
+        (Ok(ctx), _) if !ctx.is_software() => Ok(Some(ctx)),
+        (Err(e), "gpu") => Err(PyRuntimeError::new_err(e.to_string())),
+        _ => Ok(None),
+    }
+}
+
+#[pymethods]
+impl Family {
+    /// Triangulates `points`, an (N, 2) float64 array, on `backend` ("cpu", "gpu", "auto").
+    #[new]
+    fn new(py: Python<'_>, points: PyReadonlyArray2<'_, f64>, backend: &str) -> PyResult<Self> {
+        if points.shape()[1] != 2 {
+            return Err(value_error(format!(
+                "points must be an (N, 2) array, not {:?}",
+                points.shape()
+            )));
+        }
+        if !matches!(backend, "cpu" | "gpu" | "auto") {
+            return Err(value_error(format!(
+                "backend must be \"cpu\", \"gpu\" or \"auto\", not {backend:?}"
+            )));
+        }
+        // A C-contiguous array is read in place; the family keeps one copy, to name
+        // coordinates by input index later.
+        let points: Vec<[f64; 2]> = match points.as_slice() {
+            Ok(flat) => flat.as_chunks::<2>().0.to_vec(),
+            Err(_) => points
+                .as_array()
+                .rows()
+                .into_iter()
+                .map(|r| [r[0], r[1]])
+                .collect(),
+        };
+        let wants_gpu =
+            backend == "gpu" || (backend == "auto" && points.len() >= AUTO_GPU_MIN_POINTS);
+        py.detach(move || {
+            let triangulation = Triangulation::new(&points).map_err(value_error)?;
+            let ctx = if wants_gpu {
+                gpu_context(backend)?
+            } else {
+                None
+            };
+            let engine = match ctx {
+                Some(ctx) => match GpuAlphaShape::new(&ctx, triangulation.clone()) {
+                    Ok(g) => Engine::Gpu(g),
+                    Err(e) if backend == "gpu" => return Err(gpu_error(e)),
+                    Err(_) => Engine::Cpu(
+                        AlphaShape::from_triangulation(triangulation).map_err(value_error)?,
+                    ),
+                },
+                None => {
+                    Engine::Cpu(AlphaShape::from_triangulation(triangulation).map_err(value_error)?)
+                }
+            };
+            Ok(Family { engine, points })
+        })
+    }
+
+    /// "cpu" or "gpu": where the shapes are classified.
+    #[getter]
+    fn backend(&self) -> &'static str {
+        match self.engine {
+            Engine::Cpu(_) => "cpu",
+            Engine::Gpu(_) => "gpu",
+        }
+    }
+
+    /// The GPU adapter's name, or None on the CPU.
+    #[getter]
+    fn adapter(&self) -> Option<String> {
+        self.adapter_name()
+    }
+
+    #[getter]
+    fn input_points(&self) -> usize {
+        self.points.len()
+    }
+
+    #[getter]
+    fn unique_points(&self) -> usize {
+        self.family().triangulation().unique_points()
+    }
+
+    /// The shape at one α.
+    fn shape(
+        slf: Bound<'_, Self>,
+        kind: &str,
+        value: f64,
+        mode_name: &str,
+    ) -> PyResult<NativeShape> {
+        let (a, m) = (alpha(kind, value)?, mode(mode_name)?);
+        let family = slf.get();
+        let shape = slf.py().detach(|| family.shape_at(a, m))?;
+        Ok(NativeShape::new(slf.unbind(), shape))
+    }
+
+    /// The shapes at several α, made as one batch.
+    fn shapes(
+        slf: Bound<'_, Self>,
+        alphas: Vec<(String, f64)>,
+        mode_name: &str,
+    ) -> PyResult<Vec<NativeShape>> {
+        let m = mode(mode_name)?;
+        let alphas: Vec<Alpha> = alphas
+            .iter()
+            .map(|(kind, value)| alpha(kind, *value))
+            .collect::<PyResult<_>>()?;
+        let family = slf.get();
+        let shapes = slf.py().detach(|| -> PyResult<Vec<Shape>> {
+            let batch = family.family().batch(&alphas);
+            let (none, plain) = (AreaFilter::default(), MeshOptions::default());
+            alphas
+                .iter()
+                .map(|&a| match &family.engine {
+                    Engine::Cpu(_) => Ok(batch.at(a, m)),
+                    Engine::Gpu(g) => batch.shape_with(g, a, m, &none, &plain).map_err(gpu_error),
+                })
+                .collect()
+        })?;
+        let py = slf.py();
+        let owner = slf.unbind();
+        Ok(shapes
+            .into_iter()
+            .map(|s| NativeShape::new(owner.clone_ref(py), s))
+            .collect())
+    }
+
+    /// The ascending critical radii of `mode`.
+    fn spectrum<'py>(
+        &self,
+        py: Python<'py>,
+        mode_name: &str,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let m = mode(mode_name)?;
+        let radii = py.detach(|| self.family().spectrum(m));
+        Ok(PyArray1::from_vec(py, radii))
+    }
+
+    /// Persistence pairs of the GENERAL filtration: rows of (dimension, birth, death), the
+    /// radii; death inf for a class that never dies.
+    fn persistence<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let pairs = py.detach(|| self.family().persistence());
+        let rows: Vec<[f64; 3]> = pairs
+            .iter()
+            .map(|p| {
+                [
+                    p.dimension as f64,
+                    p.birth,
+                    p.death.unwrap_or(f64::INFINITY),
+                ]
+            })
+            .collect();
+        matrix(py, &rows)
+    }
+
+    /// The Betti curve: rows of (radius, b0, b1) where they change.
+    fn betti_curve<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let curve = py.detach(|| self.family().betti_curve());
+        let rows: Vec<[f64; 3]> = curve
+            .iter()
+            .map(|&(r, b0, b1)| [r, b0 as f64, b1 as f64])
+            .collect();
+        matrix(py, &rows)
+    }
+
+    /// The smallest radius covering every point, and the smallest with one region too
+    /// (None where there is none).
+    fn optimal_alpha(&self, py: Python<'_>) -> (Option<f64>, Option<f64>) {
+        let best = py.detach(|| self.family().optimal_alpha());
+        (
+            best.all_points.map(|a| a.as_radius()),
+            best.one_region.map(|a| a.as_radius()),
+        )
+    }
+
+    /// For each row of `xy`: the region (polygon index) of the shape containing it, or -1.
+    fn contains<'py>(
+        &self,
+        py: Python<'py>,
+        kind: &str,
+        value: f64,
+        mode_name: &str,
+        xy: PyReadonlyArray2<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray1<i64>>> {
+        let (a, m) = (alpha(kind, value)?, mode(mode_name)?);
+        if xy.shape()[1] != 2 {
+            return Err(value_error(format!(
+                "xy must be an (N, 2) array, not {:?}",
+                xy.shape()
+            )));
+        }
+        let queries: Vec<[f64; 2]> = xy
+            .as_array()
+            .rows()
+            .into_iter()
+            .map(|r| [r[0], r[1]])
+            .collect();
+        if queries.iter().flatten().any(|v| !v.is_finite()) {
+            return Err(value_error("xy has a NaN or infinite coordinate"));
+        }
+        let regions = py.detach(|| {
+            let q = self.family().query(a, m);
+            q.contains_many(&queries)
+                .into_iter()
+                .map(|hit| hit.map_or(-1, |h| h.polygon as i64))
+                .collect::<Vec<i64>>()
+        });
+        Ok(PyArray1::from_vec(py, regions))
+    }
+
+    /// The radius, area, perimeter and counts of the union of the disks of the α's radius.
+    #[allow(clippy::type_complexity)]
+    fn union_of_disks(
+        &self,
+        py: Python<'_>,
+        kind: &str,
+        value: f64,
+    ) -> PyResult<(f64, f64, f64, usize, usize, usize)> {
+        let a = alpha(kind, value)?;
+        let u = py.detach(|| self.family().union_of_disks(a));
+        Ok((
+            u.radius,
+            u.area,
+            u.perimeter,
+            u.vertices,
+            u.edges,
+            u.triangles,
+        ))
+    }
+
+    /// The regularized shape's mesh: vertices (V, 2), triangles (T, 3) into them, each
+    /// triangle's region, each vertex's input index.
+    #[allow(clippy::type_complexity)]
+    fn mesh<'py>(
+        &self,
+        py: Python<'py>,
+        kind: &str,
+        value: f64,
+        protect_points: bool,
+        prevent_windmills: bool,
+        largest_region_only: bool,
+    ) -> PyResult<(
+        Bound<'py, PyArray2<f64>>,
+        Bound<'py, PyArray2<i64>>,
+        Bound<'py, PyArray1<i64>>,
+        Bound<'py, PyArray1<i64>>,
+    )> {
+        let a = alpha(kind, value)?;
+        let options = MeshOptions {
+            protect_points,
+            prevent_windmills,
+            largest_region_only,
+        };
+        let mesh: Mesh = py.detach(|| -> PyResult<Mesh> {
+            let f = self.family();
+            let classes = match &self.engine {
+                Engine::Cpu(_) => f
+                    .classes_with(&Cpu, a, Mode::Regularized, &AreaFilter::default(), &options)
+                    .map_err(value_error)?,
+                Engine::Gpu(g) => f
+                    .classes_with(g, a, Mode::Regularized, &AreaFilter::default(), &options)
+                    .map_err(gpu_error)?,
+            };
+            Ok(Mesh::from_classification(f.triangulation(), &classes))
+        })?;
+        let triangles: Vec<[i64; 3]> = mesh
+            .indices
+            .chunks_exact(3)
+            .map(|t| [i64::from(t[0]), i64::from(t[1]), i64::from(t[2])])
+            .collect();
+        Ok((
+            matrix(py, &mesh.vertices)?,
+            matrix(py, &triangles)?,
+            PyArray1::from_vec(
+                py,
+                mesh.triangle_regions
+                    .iter()
+                    .map(|&r| i64::from(r))
+                    .collect(),
+            ),
+            PyArray1::from_vec(
+                py,
+                mesh.input_indices.iter().map(|&i| i64::from(i)).collect(),
+            ),
+        ))
+    }
+}
+
+/// One shape, with the family its indices refer to.
+#[pyclass(frozen, module = "alphashade._alphashade")]
+struct NativeShape {
+    family: Py<Family>,
+    shape: Shape,
+}
+
+impl NativeShape {
+    fn new(family: Py<Family>, shape: Shape) -> Self {
+        NativeShape { family, shape }
+    }
+
+    fn document_bytes(
+        &self,
+        py: Python<'_>,
+        format: OutputFormat,
+        per_region: bool,
+    ) -> PyResult<String> {
+        let family = self.family.get();
+        let adapter = family.adapter_name();
+        let mut out = Vec::new();
+        let doc = ShapeDocument {
+            per_region,
+            ..family.document(&self.shape, &adapter)
+        };
+        py.detach(|| write_shape(&doc, format, &mut out))
+            .map_err(value_error)?;
+        String::from_utf8(out).map_err(value_error)
+    }
+}
+
+impl Family {
+    fn adapter_name(&self) -> Option<String> {
+        match &self.engine {
+            Engine::Cpu(_) => None,
+            Engine::Gpu(g) => Some(g.context().adapter_name()),
+        }
+    }
+}
+
+#[pymethods]
+impl NativeShape {
+    #[getter]
+    fn radius(&self) -> f64 {
+        self.shape.alpha.as_radius()
+    }
+    #[getter]
+    fn squared(&self) -> f64 {
+        self.shape.alpha.as_squared()
+    }
+    #[getter]
+    fn mode(&self) -> &'static str {
+        self.shape.mode.name()
+    }
+    #[getter]
+    fn area(&self) -> f64 {
+        self.shape.area
+    }
+    #[getter]
+    fn perimeter(&self) -> f64 {
+        self.shape.perimeter
+    }
+    #[getter]
+    fn regions(&self) -> usize {
+        self.shape.regions
+    }
+    #[getter]
+    fn holes(&self) -> usize {
+        self.shape.holes
+    }
+    #[getter]
+    fn betti(&self) -> (usize, usize) {
+        (self.shape.betti[0], self.shape.betti[1])
+    }
+    #[getter]
+    fn triangles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<i64>>> {
+        matrix(py, &indices(&self.shape.triangles))
+    }
+    #[getter]
+    fn regular_edges<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<i64>>> {
+        matrix(py, &indices(&self.shape.regular_edges))
+    }
+    #[getter]
+    fn singular_edges<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<i64>>> {
+        matrix(py, &indices(&self.shape.singular_edges))
+    }
+    #[getter]
+    fn singular_vertices<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
+        PyArray1::from_vec(
+            py,
+            self.shape
+                .singular_vertices
+                .iter()
+                .map(|&v| i64::from(v))
+                .collect(),
+        )
+    }
+
+    /// The polygons as shapely's ragged arrays: closed rings' coordinates (M, 2), each
+    /// ring's start in them (rings + 1), each polygon's first ring (polygons + 1).
+    #[allow(clippy::type_complexity)]
+    fn ragged<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(
+        Bound<'py, PyArray2<f64>>,
+        Bound<'py, PyArray1<i64>>,
+        Bound<'py, PyArray1<i64>>,
+    )> {
+        let points = &self.family.get().points;
+        let (mut coords, mut ring_offsets, mut polygon_offsets) =
+            (Vec::new(), vec![0i64], vec![0i64]);
+        for p in &self.shape.polygons {
+            for ring in std::iter::once(&p.exterior).chain(&p.holes) {
+                coords.extend(ring.iter().map(|&i| points[i as usize]));
+                coords.push(points[ring[0] as usize]);
+                ring_offsets.push(coords.len() as i64);
+            }
+            polygon_offsets.push(ring_offsets.len() as i64 - 1);
+        }
+        Ok((
+            matrix(py, &coords)?,
+            PyArray1::from_vec(py, ring_offsets),
+            PyArray1::from_vec(py, polygon_offsets),
+        ))
+    }
+
+    /// The command line's JSON document of this shape.
+    fn to_json(&self, py: Python<'_>) -> PyResult<String> {
+        self.document_bytes(py, OutputFormat::Json, false)
+    }
+
+    /// The GeoJSON FeatureCollection (one feature per region with `explode`).
+    #[pyo3(signature = (explode = false))]
+    fn to_geojson(&self, py: Python<'_>, explode: bool) -> PyResult<String> {
+        self.document_bytes(py, OutputFormat::GeoJson, explode)
+    }
+}
+
+#[pymodule]
+fn _alphashade(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Family>()?;
+    m.add_class::<NativeShape>()?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
