@@ -231,18 +231,7 @@ fn line_coords(l: &LineString<f64>) -> [f64; 4] {
 fn every_golden_shape_reads_back_from_geopackage_and_flatgeobuf() {
     let mut general = 0;
     for case in support::shape_cases() {
-        let points = support::load_points(&case.dataset);
-        let family = AlphaShape::new(&points).unwrap();
-        let shape = family.at(Alpha::radius(case.radius).unwrap(), case.mode);
-        let t = family.triangulation();
-        let d = support::shape_diffs(
-            &shape,
-            t.unique_points(),
-            t.duplicate_groups(),
-            &points,
-            &case.golden,
-        );
-        assert!(d.is_empty(), "{}: {}", case.name, d.join("; "));
+        let (points, family, shape) = support::golden_shape(&case);
         let doc = ShapeDocument::cpu(&shape, &points, &family);
         let (edges, vertices) = singular_parts(&shape, &points);
 

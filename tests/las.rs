@@ -132,13 +132,7 @@ fn a_laz_of_a_golden_set_gives_the_golden_shapes() {
             ("one α", family.at(alpha, case.mode)),
             ("a batch", batch.at(alpha, case.mode)),
         ] {
-            let d = support::shape_diffs(
-                &shape,
-                t.unique_points(),
-                t.duplicate_groups(),
-                &points,
-                &case.golden,
-            );
+            let d = support::shape_diffs(&shape, t, &points, &case.golden);
             if !d.is_empty() {
                 failures.push(format!(
                     "R{} {} ({how}): {}",

@@ -272,13 +272,7 @@ fn diffs(input: &Input, made: &Made, radius: f64, mode: Mode) -> Vec<String> {
         (made, input.goldens.get(&(radius.to_bits(), mode.name())))
     {
         let t = input.family.triangulation();
-        d.extend(support::shape_diffs(
-            shape,
-            t.unique_points(),
-            t.duplicate_groups(),
-            &input.points,
-            g,
-        ));
+        d.extend(support::shape_diffs(shape, t, &input.points, g));
     }
     d
 }
@@ -339,13 +333,7 @@ fn the_reference_matches_every_golden() {
             let alpha = Alpha::radius(f64::from_bits(*bits)).unwrap();
             let shape = input.reference(alpha, mode.parse().unwrap());
             let t = input.family.triangulation();
-            let d = support::shape_diffs(
-                &shape,
-                t.unique_points(),
-                t.duplicate_groups(),
-                &input.points,
-                g,
-            );
+            let d = support::shape_diffs(&shape, t, &input.points, g);
             if !d.is_empty() {
                 failures.push(format!("{} {bits} {mode}: {d:?}", input.dataset));
             }

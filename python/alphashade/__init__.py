@@ -45,7 +45,6 @@ __all__ = [
 
 _CONVENTIONS = ("radius", "squared", "inverse", "inverse_squared")
 _MODES = ("regularized", "general")
-_BACKENDS = ("auto", "cpu", "gpu")
 
 
 class OptimalAlpha(NamedTuple):
@@ -161,7 +160,10 @@ def _coordinates(points: Any) -> tuple[np.ndarray, Any, Optional[str]]:
     else:
         if isinstance(points, (list, tuple)) and points and isinstance(points[0], shapely.Geometry):
             points = np.array(points, dtype=object)
-        array = np.asarray(points)
+        try:
+            array = np.asarray(points)
+        except ValueError:  # rows of different lengths
+            raise ValueError("points must be an (N, 2) array of x, y, not rows of different shapes") from None
         if array.dtype == object and array.ndim == 1 and array.size and isinstance(
             array.flat[0], shapely.Geometry
         ):
@@ -279,7 +281,8 @@ class AlphaShape:
     list of pairs, a shapely MultiPoint or sequence of Points, a GeoSeries or GeoDataFrame
     of points. ``backend``: "cpu" (the exact reference), "gpu" (the WGSL pipeline;
     RuntimeError without an adapter) or "auto" (a hardware GPU from 100 000 points, else
-    the CPU). Results are identical on both.
+    the CPU; a GPU that fails later is answered by the CPU, with a RuntimeWarning), as the
+    command line's ``--backend``. Results are identical on both.
 
     >>> import alphashade
     >>> family = alphashade.AlphaShape([(0, 0), (1, 0), (1, 1), (0, 1), (0.5, 0.5)])
@@ -290,8 +293,6 @@ class AlphaShape:
     """
 
     def __init__(self, points: Any, backend: str = "auto") -> None:
-        if backend not in _BACKENDS:
-            raise ValueError(f'backend must be "auto", "cpu" or "gpu", not {backend!r}')
         xy, crs, _ = _coordinates(points)
         self._native = _alphashade.Family(xy, backend)
         #: The points' CRS, when they came with one (GeoPandas).
@@ -434,8 +435,6 @@ def alpha_shape(
     >>> (donut.geom_type, len(donut.interiors), donut.is_valid)
     ('Polygon', 1, True)
     """
-    if backend not in _BACKENDS:
-        raise ValueError(f'backend must be "auto", "cpu" or "gpu", not {backend!r}')
     xy, crs, kind = _coordinates(points)
     family = AlphaShape(xy, backend)
     shape = family.shape(radius, squared=squared, inverse=inverse, inverse_squared=inverse_squared, mode=mode)

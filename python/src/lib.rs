@@ -4,18 +4,17 @@
 //! arrays and the command line's documents. The GIL is released while the engine runs, and
 //! every failure is a Python exception (ValueError for what the caller gave), never a panic.
 
-use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
+use std::sync::Mutex;
+
+use alphashade::gpu::{Backend, ContextOptions, GpuAlphaShape, GpuContext, GpuError, WithFallback};
 use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
 use alphashade::{
-    Alpha, AlphaShape, AreaFilter, Cpu, Mesh, MeshOptions, Mode, Shape, Triangulation,
+    Alpha, AlphaShape, AreaFilter, Classification, Classifier, Cpu, Mesh, MeshOptions, Mode, Shape,
+    Triangulation,
 };
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::{PyRuntimeError, PyRuntimeWarning, PyValueError};
 use pyo3::prelude::*;
-
-/// Below this many points `backend="auto"` stays on the CPU (as the command line's
-/// `--backend auto` does): making a GPU device costs more than the rest of the work.
-const AUTO_GPU_MIN_POINTS: usize = 100_000;
 
 fn value_error(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(e.to_string())
@@ -69,6 +68,8 @@ enum Engine {
 #[pyclass(frozen, module = "alphashade._alphashade")]
 struct Family {
     engine: Engine,
+    /// What a GPU failure does (`auto`: the CPU answers, with a RuntimeWarning).
+    backend: Backend,
     /// The input points, in input order (shapes name them by index).
     points: Vec<[f64; 2]>,
 }
@@ -81,20 +82,25 @@ impl Family {
         }
     }
 
-    fn shape_at(&self, alpha: Alpha, mode: Mode) -> PyResult<Shape> {
-        match &self.engine {
-            Engine::Cpu(f) => Ok(f.at(alpha, mode)),
-            Engine::Gpu(g) => g
-                .family()
-                .shape_with(
-                    g,
-                    alpha,
-                    mode,
-                    &AreaFilter::default(),
-                    &MeshOptions::default(),
-                )
-                .map_err(gpu_error),
+    /// Runs `work` without the GIL with the family's classifier; a GPU failure that fell
+    /// back to the CPU (under `auto`) is said afterwards as a RuntimeWarning.
+    fn classifying<T: Send>(
+        &self,
+        py: Python<'_>,
+        work: impl Send + FnOnce(&Classify<'_>) -> Result<T, GpuError>,
+    ) -> PyResult<T> {
+        let fell_back = Mutex::new(None);
+        let out = py.detach(|| {
+            work(&Classify {
+                family: self,
+                fell_back: &fell_back,
+            })
+        });
+        if let Some(message) = fell_back.into_inner().unwrap_or(None) {
+            let message = std::ffi::CString::new(message).map_err(value_error)?;
+            PyErr::warn(py, &py.get_type::<PyRuntimeWarning>(), &message, 1)?;
         }
+        out.map_err(gpu_error)
     }
 
     fn document<'a>(&'a self, shape: &'a Shape, adapter: &'a Option<String>) -> ShapeDocument<'a> {
@@ -110,14 +116,42 @@ impl Family {
     }
 }
 
-/// Looks for a GPU adapter: `Ok(None)` where `auto` stays on the CPU (none found, or only
-/// a software rasterizer, correct but no faster than the CPU path).
-fn gpu_context(backend: &str) -> PyResult<Option<GpuContext>> {
-    match (GpuContext::new(&ContextOptions::default()), backend) {
-        (Ok(ctx), "gpu") => Ok(Some(ctx)),
-        (Ok(ctx), _) if !ctx.is_software() => Ok(Some(ctx)),
-        (Err(e), "gpu") => Err(PyRuntimeError::new_err(e.to_string())),
-        _ => Ok(None),
+/// A family's classifier: the CPU's, or the GPU's with the backend's fallback (the
+/// failure noted in `fell_back`).
+struct Classify<'a> {
+    family: &'a Family,
+    fell_back: &'a Mutex<Option<String>>,
+}
+
+impl Classifier for Classify<'_> {
+    type Error = GpuError;
+
+    fn classify(
+        &self,
+        family: &AlphaShape,
+        alpha: Alpha,
+        mode: Mode,
+    ) -> Result<Classification, GpuError> {
+        match &self.family.engine {
+            Engine::Cpu(_) => Ok(family.classify(alpha, mode)),
+            Engine::Gpu(gpu) => WithFallback {
+                gpu,
+                backend: self.family.backend,
+                on_fallback: |what: &str, e: &GpuError| {
+                    if let Ok(mut note) = self.fell_back.lock() {
+                        *note = Some(format!("the GPU failed {what} ({e}): using the CPU"));
+                    }
+                },
+            }
+            .classify(family, alpha, mode),
+        }
+    }
+
+    fn mirrors_the_values(&self) -> bool {
+        match &self.family.engine {
+            Engine::Cpu(_) => Cpu.mirrors_the_values(),
+            Engine::Gpu(gpu) => gpu.mirrors_the_values(),
+        }
     }
 }
 
@@ -132,11 +166,7 @@ impl Family {
                 points.shape()
             )));
         }
-        if !matches!(backend, "cpu" | "gpu" | "auto") {
-            return Err(value_error(format!(
-                "backend must be \"cpu\", \"gpu\" or \"auto\", not {backend:?}"
-            )));
-        }
+        let backend: Backend = backend.parse().map_err(value_error)?;
         // A C-contiguous array is read in place; the family keeps one copy, to name
         // coordinates by input index later.
         let points: Vec<[f64; 2]> = match points.as_slice() {
@@ -148,28 +178,37 @@ impl Family {
                 .map(|r| [r[0], r[1]])
                 .collect(),
         };
-        let wants_gpu =
-            backend == "gpu" || (backend == "auto" && points.len() >= AUTO_GPU_MIN_POINTS);
         py.detach(move || {
             let triangulation = Triangulation::new(&points).map_err(value_error)?;
-            let ctx = if wants_gpu {
-                gpu_context(backend)?
+            let gpu = if backend.wants_gpu(points.len()) {
+                let found = GpuContext::new(&ContextOptions::default());
+                let accepted = backend
+                    .accept(found)
+                    .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+                match accepted
+                    .context
+                    .map(|ctx| GpuAlphaShape::new(&ctx, triangulation.clone()))
+                {
+                    Some(Ok(gpu)) => Some(gpu),
+                    // The points themselves are refused: no backend would take them.
+                    Some(Err(GpuError::Shape(e))) => return Err(value_error(e)),
+                    Some(Err(e)) if !backend.falls_back() => return Err(gpu_error(e)),
+                    Some(Err(_)) | None => None,
+                }
             } else {
                 None
             };
-            let engine = match ctx {
-                Some(ctx) => match GpuAlphaShape::new(&ctx, triangulation.clone()) {
-                    Ok(g) => Engine::Gpu(g),
-                    Err(e) if backend == "gpu" => return Err(gpu_error(e)),
-                    Err(_) => Engine::Cpu(
-                        AlphaShape::from_triangulation(triangulation).map_err(value_error)?,
-                    ),
-                },
+            let engine = match gpu {
+                Some(gpu) => Engine::Gpu(gpu),
                 None => {
                     Engine::Cpu(AlphaShape::from_triangulation(triangulation).map_err(value_error)?)
                 }
             };
-            Ok(Family { engine, points })
+            Ok(Family {
+                engine,
+                backend,
+                points,
+            })
         })
     }
 
@@ -206,8 +245,11 @@ impl Family {
         mode_name: &str,
     ) -> PyResult<NativeShape> {
         let (a, m) = (alpha(kind, value)?, mode(mode_name)?);
+        let (none, plain) = (AreaFilter::default(), MeshOptions::default());
         let family = slf.get();
-        let shape = slf.py().detach(|| family.shape_at(a, m))?;
+        let shape = family.classifying(slf.py(), |classifier| {
+            family.family().shape_with(classifier, a, m, &none, &plain)
+        })?;
         Ok(NativeShape::new(slf.unbind(), shape))
     }
 
@@ -223,16 +265,13 @@ impl Family {
             .map(|(kind, value)| alpha(kind, *value))
             .collect::<PyResult<_>>()?;
         let family = slf.get();
-        let shapes = slf.py().detach(|| -> PyResult<Vec<Shape>> {
+        let shapes = family.classifying(slf.py(), |classifier| {
             let batch = family.family().batch(&alphas);
             let (none, plain) = (AreaFilter::default(), MeshOptions::default());
             alphas
                 .iter()
-                .map(|&a| match &family.engine {
-                    Engine::Cpu(_) => Ok(batch.at(a, m)),
-                    Engine::Gpu(g) => batch.shape_with(g, a, m, &none, &plain).map_err(gpu_error),
-                })
-                .collect()
+                .map(|&a| batch.shape_with(classifier, a, m, &none, &plain))
+                .collect::<Result<Vec<Shape>, GpuError>>()
         })?;
         let py = slf.py();
         let owner = slf.unbind();
@@ -368,16 +407,15 @@ impl Family {
             prevent_windmills,
             largest_region_only,
         };
-        let mesh: Mesh = py.detach(|| -> PyResult<Mesh> {
+        let mesh = self.classifying(py, |classifier| {
             let f = self.family();
-            let classes = match &self.engine {
-                Engine::Cpu(_) => f
-                    .classes_with(&Cpu, a, Mode::Regularized, &AreaFilter::default(), &options)
-                    .map_err(value_error)?,
-                Engine::Gpu(g) => f
-                    .classes_with(g, a, Mode::Regularized, &AreaFilter::default(), &options)
-                    .map_err(gpu_error)?,
-            };
+            let classes = f.classes_with(
+                classifier,
+                a,
+                Mode::Regularized,
+                &AreaFilter::default(),
+                &options,
+            )?;
             Ok(Mesh::from_classification(f.triangulation(), &classes))
         })?;
         let triangles: Vec<[i64; 3]> = mesh

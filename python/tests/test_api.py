@@ -119,7 +119,7 @@ def test_geopandas_in_a_projected_crs() -> None:
         ([["a", "b"], ["c", "d"], ["e", "f"]], TypeError, "real numbers"),
         ([[0, 0], [1, "x"], [0, 1]], TypeError, "real numbers"),
         (np.array([[1 + 1j, 0], [0, 1], [1, 1]]), TypeError, "real numbers"),
-        ([[0, 0], [1, 0, 2], [0, 1]], (ValueError, TypeError), ""),
+        ([[0, 0], [1, 0, 2], [0, 1]], ValueError, "rows of different shapes"),
         (shapely.LineString([(0, 0), (1, 1)]), TypeError, "points"),
         ([shapely.Point(0, 0), shapely.box(0, 0, 1, 1)], TypeError, "points only"),
         ("points.csv", TypeError, "real numbers"),
@@ -133,8 +133,9 @@ def test_bad_inputs(points, error, message) -> None:
 
 
 def test_bad_backend_and_collinear_points() -> None:
-    with pytest.raises(ValueError, match="backend"):
-        alphashade.AlphaShape(SQUARE, backend="cuda")
+    for call in (alphashade.AlphaShape, alphashade.alpha_shape):
+        with pytest.raises(ValueError, match='the backend is "auto", "cpu" or "gpu", not "cuda"'):
+            call(SQUARE, backend="cuda")
     line = np.column_stack((np.arange(10.0), np.zeros(10)))
     family = alphashade.AlphaShape(line)
     assert family.shape(100.0).geometry.is_empty

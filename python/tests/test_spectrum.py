@@ -24,9 +24,10 @@ def merge_close(values: np.ndarray) -> np.ndarray:
 
 
 def close(a: np.ndarray, b: np.ndarray) -> bool:
-    return len(a) == len(b) and bool(
-        np.all((a == b) | (np.abs(a - b) <= 1e-9 * np.maximum(np.abs(a), np.abs(b))))
-    )
+    if len(a) != len(b):
+        return False
+    with np.errstate(invalid="ignore"):  # inf - inf: the equality decides those
+        return bool(np.all((a == b) | (np.abs(a - b) <= 1e-9 * np.maximum(np.abs(a), np.abs(b)))))
 
 
 def lasting(pairs: np.ndarray) -> np.ndarray:

@@ -7,6 +7,7 @@ Usage: python_vs.py TASK POINTS RUNS, TASK one of alphashape, concave_hull, opti
 (optimizealpha: one run each, the package's bisection makes about a thousand shapes)."""
 import json
 import statistics
+import subprocess
 import sys
 import time
 
@@ -59,7 +60,18 @@ def package_bisection(points):
 task, n, runs = sys.argv[1], int(float(sys.argv[2])), int(sys.argv[3])
 points = np.random.default_rng(7).random((n, 2))
 radius = 1.5 / np.sqrt(n)  # a few mean spacings: one region with holes
-if task == "alphashape":
+if task == "cli":
+    cli, data = sys.argv[4], sys.argv[5]
+    npy = f"{data}/u{n}.npy"
+    command = [cli, "shape", f"{data}/u{n}.txt", "--alpha", repr(radius), "--format", "geojson",
+               "--backend", "cpu", "-q", "-o", f"{data}/out/one.geojson"]
+    result = pairs(lambda: alphashade.alpha_shape(np.load(npy), radius, backend="cpu"),
+                   lambda: subprocess.run(command, check=True), runs)
+    imports = [sys.executable, "-c", "import numpy, shapely, alphashade"]
+    result["imports_wall"] = statistics.median(
+        timed(lambda: subprocess.run(imports, check=True)) for _ in range(runs))
+    result["area_ours"] = alphashade.alpha_shape(np.load(npy), radius, backend="cpu").area
+elif task == "alphashape":
     import alphashape as package
     result = pairs(lambda: compat.alphashape(points, 1 / radius),
                    lambda: package.alphashape(points, 1 / radius), runs)

@@ -6,7 +6,7 @@ use std::collections::BTreeSet;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-use alphashade::{Mode, Shape};
+use alphashade::{Alpha, AlphaShape, Mode, Shape, Triangulation};
 use serde_json::Value;
 
 /// The workspace's `tests/` folder (these helpers are shared by crates at several depths).
@@ -79,6 +79,17 @@ pub fn shape_cases() -> Vec<ShapeCase> {
     out.sort_by(|a, b| a.name.cmp(&b.name));
     assert!(out.len() >= 68, "golden cases missing: {}", out.len());
     out
+}
+
+/// A golden case's points, their family and the shape at the case's α, the shape checked
+/// against the golden first.
+pub fn golden_shape(case: &ShapeCase) -> (Vec<[f64; 2]>, AlphaShape, Shape) {
+    let points = load_points(&case.dataset);
+    let family = AlphaShape::new(&points).unwrap();
+    let shape = family.at(Alpha::radius(case.radius).unwrap(), case.mode);
+    let d = shape_diffs(&shape, family.triangulation(), &points, &case.golden);
+    assert!(d.is_empty(), "{}: {}", case.name, d.join("; "));
+    (points, family, shape)
 }
 
 /// The sizes of the α lists a run is tested with: where its strategy changes (one α; from
@@ -187,11 +198,14 @@ fn twice_signed_area(ring: &[u32], points: &[[f64; 2]]) -> f64 {
 /// Every difference between `shape` and the golden case (empty: identical).
 pub fn shape_diffs(
     shape: &Shape,
-    unique: usize,
-    duplicates: &[Vec<u32>],
+    triangulation: &Triangulation,
     points: &[[f64; 2]],
     g: &Value,
 ) -> Vec<String> {
+    let (unique, duplicates) = (
+        triangulation.unique_points(),
+        triangulation.duplicate_groups(),
+    );
     let mut d = Vec::new();
     let golden_usize = |k: &str| g[k].as_u64().map(|v| v as usize);
     if Some(points.len()) != golden_usize("input_points") {

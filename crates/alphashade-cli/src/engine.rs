@@ -4,22 +4,14 @@
 
 use std::sync::OnceLock;
 
-use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, GpuError};
+use alphashade::gpu::{self, ContextOptions, GpuAlphaShape, GpuContext, GpuError, WithFallback};
 use alphashade::AreaFilter;
-use alphashade::{
-    Alpha, AlphaShape, Batch, Classification, Classifier, Mesh, MeshOptions, Mode, Shape,
-    Triangulation,
-};
+use alphashade::{Alpha, AlphaShape, Batch, Mesh, MeshOptions, Mode, Shape, Triangulation};
 use clap::ValueEnum;
 
 use crate::Failure;
 
-/// Below this many points `--backend auto` computes on the CPU without looking for a GPU:
-/// the triangulation and the filtration values are the CPU's on either backend, and the
-/// rest takes less time than making a GPU device does.
-pub const AUTO_GPU_MIN_POINTS: usize = 100_000;
-
-/// Which engine computes the shape.
+/// Which engine computes the shape (the rules are [`gpu::Backend`]'s).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Backend {
     /// A hardware GPU when there is one and the input has at least 100 000 points, else
@@ -31,28 +23,35 @@ pub enum Backend {
     Gpu,
 }
 
+impl From<Backend> for gpu::Backend {
+    fn from(backend: Backend) -> gpu::Backend {
+        match backend {
+            Backend::Auto => gpu::Backend::Auto,
+            Backend::Cpu => gpu::Backend::Cpu,
+            Backend::Gpu => gpu::Backend::Gpu,
+        }
+    }
+}
+
 /// The backend of a run: the GPU context is made once, when first needed, and shared by
 /// every input.
 #[derive(Debug, Clone)]
 pub struct Engine {
-    backend: Backend,
+    backend: gpu::Backend,
     gpu: OnceLock<Option<GpuContext>>,
-    /// The smallest input `auto` takes to the GPU.
-    auto_gpu_min_points: usize,
     quiet: bool,
 }
 
 impl Engine {
     /// Resolves `backend`: `gpu` looks for an adapter now (exit 3 without one), `auto` when
-    /// an input of [`AUTO_GPU_MIN_POINTS`] or more first needs it.
+    /// an input of [`gpu::AUTO_GPU_MIN_POINTS`] or more first needs it.
     pub fn new(backend: Backend, quiet: bool) -> Result<Engine, Failure> {
         let engine = Engine {
-            backend,
+            backend: backend.into(),
             gpu: OnceLock::new(),
-            auto_gpu_min_points: AUTO_GPU_MIN_POINTS,
             quiet,
         };
-        if backend == Backend::Gpu {
+        if engine.backend == gpu::Backend::Gpu {
             let _ = engine.gpu.set(engine.probe()?);
         }
         Ok(engine)
@@ -60,12 +59,7 @@ impl Engine {
 
     /// The GPU for an input of `points` points, if it goes to one.
     fn gpu_for(&self, points: usize) -> Option<&GpuContext> {
-        let wanted = match self.backend {
-            Backend::Cpu => false,
-            Backend::Auto => points >= self.auto_gpu_min_points,
-            Backend::Gpu => true,
-        };
-        if !wanted {
+        if !self.backend.wants_gpu(points) {
             return None;
         }
         self.gpu
@@ -73,60 +67,49 @@ impl Engine {
             .as_ref()
     }
 
-    /// Looks for an adapter. `auto` takes a hardware GPU and otherwise the CPU (a software
-    /// rasterizer such as lavapipe is correct but no faster than the CPU path: ask for it
-    /// with `--backend gpu`), saying so in one line unless `quiet`. Quiet also means that
-    /// what the Vulkan loader and the drivers write to standard error while probing is
-    /// dropped.
+    /// Looks for an adapter and takes it as the backend does ([`gpu::Backend::accept`]),
+    /// with its note in one line unless `quiet`. Quiet also means that what the Vulkan
+    /// loader and the drivers write to standard error while probing is dropped.
     fn probe(&self) -> Result<Option<GpuContext>, Failure> {
-        let (backend, quiet) = (self.backend, self.quiet);
-        let note = |m: String| {
-            if !quiet {
-                eprintln!("alphashade: {m}");
-            }
-        };
-        let found = if quiet {
+        let found = if self.quiet {
             with_stderr_dropped(|| GpuContext::new(&ContextOptions::default()))
         } else {
             GpuContext::new(&ContextOptions::default())
         };
-        Ok(match backend {
-            Backend::Cpu => None,
-            _ => match (found, backend) {
-                (Ok(ctx), Backend::Gpu) => {
-                    if ctx.is_software() {
-                        note(format!(
-                            "note: {} is a software rasterizer: correct, but no faster than --backend cpu",
-                            ctx.adapter_name()
-                        ));
-                    }
-                    Some(ctx)
-                }
-                (Ok(ctx), _) if !ctx.is_software() => Some(ctx),
-                (Ok(ctx), _) => {
-                    note(format!(
-                        "only a software GPU adapter ({}): using the CPU (--backend gpu uses it anyway)",
-                        ctx.adapter_name()
-                    ));
-                    None
-                }
-                (Err(e), Backend::Gpu) => return Err(Failure::Backend(e.to_string())),
-                (Err(e), _) => {
-                    note(format!("{e}: using the CPU"));
-                    None
-                }
-            },
-        })
+        let accepted = self
+            .backend
+            .accept(found)
+            .map_err(|e| Failure::Backend(e.to_string()))?;
+        if let (Some(note), false) = (accepted.note, self.quiet) {
+            eprintln!("alphashade: {note}");
+        }
+        Ok(accepted.context)
     }
 
     fn fall_back(&self, what: &str, e: GpuError) -> Result<(), Failure> {
-        if self.backend == Backend::Gpu {
+        if !self.backend.falls_back() {
             return Err(gpu_failure(e));
         }
+        self.warn(what, &e);
+        Ok(())
+    }
+
+    fn warn(&self, what: &str, e: &GpuError) {
         if !self.quiet {
             eprintln!("alphashade: warning: the GPU failed {what} ({e}): using the CPU");
         }
-        Ok(())
+    }
+
+    /// The GPU family as this run classifies with it.
+    fn classifier<'a>(
+        &'a self,
+        gpu: &'a GpuAlphaShape,
+    ) -> WithFallback<'a, impl Fn(&str, &GpuError) + 'a> {
+        WithFallback {
+            gpu,
+            backend: self.backend,
+            on_fallback: move |what: &str, e: &GpuError| self.warn(what, e),
+        }
     }
 
     /// Builds the filtration of `points`.
@@ -154,36 +137,6 @@ pub enum Family<'e> {
     Cpu(AlphaShape),
     /// On the GPU, with the engine that decides about fallbacks.
     Gpu(GpuAlphaShape, &'e Engine),
-}
-
-/// The GPU as the run classifies with it: a failure hands over to the CPU (`auto`, with a
-/// warning) or ends the run (`gpu`).
-struct WithFallback<'a> {
-    gpu: &'a GpuAlphaShape,
-    engine: &'a Engine,
-}
-
-impl Classifier for WithFallback<'_> {
-    type Error = Failure;
-
-    fn classify(
-        &self,
-        family: &AlphaShape,
-        alpha: Alpha,
-        mode: Mode,
-    ) -> Result<Classification, Failure> {
-        match self.gpu.classify(alpha, mode) {
-            Ok(c) => Ok(c),
-            Err(e) => {
-                self.engine.fall_back("to classify", e)?;
-                Ok(family.classify(alpha, mode))
-            }
-        }
-    }
-
-    fn mirrors_the_values(&self) -> bool {
-        self.gpu.mirrors_the_values()
-    }
 }
 
 impl Family<'_> {
@@ -218,13 +171,14 @@ impl Family<'_> {
             (Family::Cpu(_), Some(batch)) => Ok(batch.at_with(alpha, mode, filter, mesh)?),
             (Family::Cpu(f), None) => Ok(f.at_with(alpha, mode, filter, mesh)?),
             (Family::Gpu(gpu, engine), batch) => {
-                let classifier = WithFallback { gpu, engine };
+                let classifier = engine.classifier(gpu);
                 match batch {
                     Some(batch) => batch.shape_with(&classifier, alpha, mode, filter, mesh),
                     None => gpu
                         .family()
                         .shape_with(&classifier, alpha, mode, filter, mesh),
                 }
+                .map_err(gpu_failure)
             }
         }
     }
@@ -240,11 +194,10 @@ impl Family<'_> {
     ) -> Result<Mesh, Failure> {
         let classes = match self {
             Family::Cpu(f) => f.classes_with(&alphashade::Cpu, alpha, mode, filter, mesh)?,
-            Family::Gpu(gpu, engine) => {
-                let classifier = WithFallback { gpu, engine };
-                gpu.family()
-                    .classes_with(&classifier, alpha, mode, filter, mesh)?
-            }
+            Family::Gpu(gpu, engine) => gpu
+                .family()
+                .classes_with(&engine.classifier(gpu), alpha, mode, filter, mesh)
+                .map_err(gpu_failure)?,
         };
         Ok(Mesh::from_classification(self.triangulation(), &classes))
     }
@@ -336,8 +289,9 @@ mod tests {
             );
             return;
         };
-        let points = alphashade::generate::annulus(2000, 0.5, 1.0, 3);
-        let alpha = Alpha::radius(0.06).unwrap();
+        // Auto takes inputs of this size to the GPU.
+        let points = alphashade::generate::annulus(gpu::AUTO_GPU_MIN_POINTS, 0.5, 1.0, 3);
+        let alpha = Alpha::radius(0.006).unwrap();
         let cpu = AlphaShape::new(&points)
             .unwrap()
             .at(alpha, Mode::Regularized);
@@ -345,9 +299,8 @@ mod tests {
         for backend in [Backend::Auto, Backend::Gpu] {
             let ctx = GpuContext::new(&ContextOptions::default()).unwrap();
             let engine = Engine {
-                backend,
+                backend: backend.into(),
                 gpu: OnceLock::from(Some(ctx.clone())),
-                auto_gpu_min_points: 0,
                 quiet: true,
             };
             let family = engine.build(&points).unwrap();

@@ -42,13 +42,7 @@ impl Input {
         let c = Classification::new(t, self.family.filtration(), alpha, mode);
         let shape = Shape::from_classification(t, &c, alpha, mode);
         let diffs = match self.goldens.get(&(radius.to_bits(), mode.name())) {
-            Some(g) => support::shape_diffs(
-                &shape,
-                t.unique_points(),
-                t.duplicate_groups(),
-                &self.points,
-                g,
-            ),
+            Some(g) => support::shape_diffs(&shape, t, &self.points, g),
             None => Vec::new(),
         };
         let mut out = Vec::new();

@@ -68,18 +68,7 @@ fn gpu_here() -> bool {
 /// The document of a golden case's shape, the shape checked against the golden first.
 fn golden_document(case: &support::ShapeCase) -> Vec<u8> {
     use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
-    let points = support::load_points(&case.dataset);
-    let family = alphashade::AlphaShape::new(&points).unwrap();
-    let shape = family.at(alphashade::Alpha::radius(case.radius).unwrap(), case.mode);
-    let t = family.triangulation();
-    let d = support::shape_diffs(
-        &shape,
-        t.unique_points(),
-        t.duplicate_groups(),
-        &points,
-        &case.golden,
-    );
-    assert!(d.is_empty(), "{}: {}", case.name, d.join("; "));
+    let (points, family, shape) = support::golden_shape(case);
     let mut out = Vec::new();
     write_shape(
         &ShapeDocument::cpu(&shape, &points, &family),

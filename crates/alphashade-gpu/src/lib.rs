@@ -28,6 +28,7 @@
 #![warn(missing_docs)]
 
 mod alpha_shape;
+mod backend;
 pub mod classify;
 pub mod compact;
 mod context;
@@ -38,6 +39,7 @@ mod resident;
 pub mod wgsl;
 
 pub use alpha_shape::GpuAlphaShape;
+pub use backend::{Accepted, Backend, WithFallback, AUTO_GPU_MIN_POINTS};
 pub use context::{ContextOptions, GpuContext, Precision};
 pub use error::GpuError;
 pub use resident::Resident;
