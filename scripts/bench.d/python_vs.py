@@ -59,7 +59,7 @@ def package_bisection(points):
 
 task, n, runs = sys.argv[1], int(float(sys.argv[2])), int(sys.argv[3])
 points = np.random.default_rng(7).random((n, 2))
-radius = 1.5 / np.sqrt(n)  # a few mean spacings: one region with holes
+radius = float(1.5 / np.sqrt(n))  # a few mean spacings: one region with holes
 if task == "cli":
     cli, data = sys.argv[4], sys.argv[5]
     npy = f"{data}/u{n}.npy"
