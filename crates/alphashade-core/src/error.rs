@@ -29,6 +29,16 @@ pub enum Error {
         /// The offending value as read.
         value: f64,
     },
+    /// A weight is NaN or infinite.
+    #[error("{source_name}:{line}: weight {value} is not a finite number")]
+    NonFiniteWeight {
+        /// Where the point came from.
+        source_name: String,
+        /// 1-based line (or item) number.
+        line: usize,
+        /// The offending value as read.
+        value: f64,
+    },
     /// A line or record could not be parsed.
     #[error("{source_name}:{line}: {message}")]
     Parse {

@@ -171,6 +171,8 @@ impl Triangulation {
             twins: Vec::new(),
             input_triangles: Vec::new(),
             triangle_areas: Vec::new(),
+            weights: Vec::new(),
+            hidden: Vec::new(),
         })
     }
 
@@ -183,6 +185,23 @@ impl Triangulation {
     /// rings, Betti numbers, the GPU kernels — walks memory mostly in order instead of
     /// missing the cache on each neighbour (at 10M points that was most of the time).
     pub(super) fn from_raw(raw: strips::Raw, points: &[[f64; 2]]) -> Self {
+        let merged = raw.vertices.len() < points.len();
+        Self::from_parts(raw, points.len(), |vertex_input| {
+            if merged {
+                merge_duplicates(points, vertex_input)
+            } else {
+                Vec::new()
+            }
+        })
+    }
+
+    /// [`Self::from_raw`] with the duplicate groups given by `duplicates`, which may also
+    /// rename the vertices' representatives (in the spatial order).
+    pub(super) fn from_parts(
+        raw: strips::Raw,
+        input_points: usize,
+        duplicates: impl FnOnce(&mut [u32]) -> Vec<Vec<u32>>,
+    ) -> Self {
         let strips::Raw {
             vertices,
             vertex_input,
@@ -190,11 +209,7 @@ impl Triangulation {
         } = raw;
         let (vertices, mut vertex_input, triangles) =
             spatial_order(vertices, &vertex_input, triangles);
-        let duplicate_groups = if vertices.len() < points.len() {
-            merge_duplicates(points, &mut vertex_input)
-        } else {
-            Vec::new()
-        };
+        let duplicate_groups = duplicates(&mut vertex_input);
         let mut t = Triangulation {
             vertices,
             vertex_input,
@@ -202,11 +217,13 @@ impl Triangulation {
             triangle_edges: Vec::new(),
             edges: Vec::new(),
             edge_triangles: Vec::new(),
-            input_points: points.len(),
+            input_points,
             duplicate_groups,
             twins: Vec::new(),
             input_triangles: Vec::new(),
             triangle_areas: Vec::new(),
+            weights: Vec::new(),
+            hidden: Vec::new(),
         };
         t.find_edges();
         t

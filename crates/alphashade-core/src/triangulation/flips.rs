@@ -165,7 +165,7 @@ pub(super) fn coord(p: [f64; 2]) -> robust::Coord<f64> {
 /// counter-clockwise `p0 p1 p2` and `p` exactly on their circle: the points are ranked
 /// lexicographically (x, then y) and the leading non-zero minor of the perturbed
 /// determinant decides (CGAL `Delaunay_triangulation_2.h`).
-fn perturbed_in_circle(p0: [f64; 2], p1: [f64; 2], p2: [f64; 2], p: [f64; 2]) -> bool {
+pub(super) fn perturbed_in_circle(p0: [f64; 2], p1: [f64; 2], p2: [f64; 2], p: [f64; 2]) -> bool {
     let orient =
         |a: [f64; 2], b: [f64; 2], c: [f64; 2]| robust::orient2d(coord(a), coord(b), coord(c));
     let lex = |q: &[f64; 2]| (q[0], q[1]);

@@ -9,6 +9,7 @@ use crate::error::Result;
 mod build;
 mod flips;
 mod input;
+mod regular;
 mod spatial_order;
 mod strips;
 
@@ -56,6 +57,10 @@ pub struct Triangulation {
     input_triangles: Vec<[u32; 3]>,
     /// See [`Triangulation::triangle_areas`].
     triangle_areas: Vec<f64>,
+    /// See [`Triangulation::weights`] (empty: unweighted).
+    weights: Vec<f64>,
+    /// See [`Triangulation::hidden_vertices`].
+    hidden: Vec<u32>,
 }
 
 impl Triangulation {
@@ -220,6 +225,26 @@ impl Triangulation {
     /// ```
     pub fn duplicate_groups(&self) -> &[Vec<u32>] {
         &self.duplicate_groups
+    }
+
+    /// Each vertex's weight for a [weighted](Triangulation::weighted) triangulation, else
+    /// `None`.
+    ///
+    /// ```
+    /// use alphashade_core::Triangulation;
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+    /// assert!(Triangulation::new(&points).unwrap().weights().is_none());
+    /// let t = Triangulation::weighted(&points, &[0.5, 0.5, 0.5]).unwrap();
+    /// assert_eq!(t.weights(), Some(&[0.5, 0.5, 0.5][..]));
+    /// ```
+    pub fn weights(&self) -> Option<&[f64]> {
+        (!self.weights.is_empty()).then_some(&self.weights[..])
+    }
+
+    /// The input indices (representatives, ascending) of the points that are not vertices:
+    /// in a weighted triangulation, those whose power cell is empty. Empty when unweighted.
+    pub fn hidden_vertices(&self) -> &[u32] {
+        &self.hidden
     }
 
     /// The Delaunay dimension: 0 (one point), 1 (all points collinear) or 2.

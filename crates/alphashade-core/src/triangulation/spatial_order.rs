@@ -67,7 +67,7 @@ pub(super) fn spatial_order(
 }
 
 /// The position of `(x, y)` on the Hilbert curve filling the 2¹⁶ × 2¹⁶ grid.
-fn hilbert_index(mut x: u32, mut y: u32) -> u64 {
+pub(super) fn hilbert_index(mut x: u32, mut y: u32) -> u64 {
     let n: u32 = 1 << 16;
     let mut d = 0u64;
     let mut s = n / 2;

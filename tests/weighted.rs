@@ -1,0 +1,149 @@
+//! Weighted points: the regular triangulation against CGAL's on the weighted golden sets
+//! (`tests/golden/weighted/*__triangulation.json.gz`: hidden points, negative weights,
+//! mixed radii, lattices, duplicates, an offset of 10⁶), and against the Delaunay
+//! triangulation it must reduce to when every weight is the same, on every golden point set.
+
+mod support;
+
+use std::collections::BTreeSet;
+
+use alphashade::Triangulation;
+
+fn triangles(t: &Triangulation) -> BTreeSet<[u32; 3]> {
+    t.input_triangles().iter().copied().collect()
+}
+
+/// The `x y w` lines of `tests/data/weighted/<name>.txt` (after its header).
+fn load_weighted(name: &str) -> (Vec<[f64; 2]>, Vec<f64>) {
+    let text = std::fs::read_to_string(support::data_path(&format!("weighted/{name}"))).unwrap();
+    let (mut points, mut weights) = (Vec::new(), Vec::new());
+    for line in text.lines().skip(1) {
+        let v: Vec<f64> = line
+            .split_whitespace()
+            .map(|x| x.parse().unwrap())
+            .collect();
+        points.push([v[0], v[1]]);
+        weights.push(v[2]);
+    }
+    (points, weights)
+}
+
+#[test]
+fn the_regular_triangulation_is_cgals_on_every_weighted_golden() {
+    let dir = support::root().join("golden/weighted");
+    let mut cases = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
+            continue;
+        };
+        let Some(dataset) = name.strip_suffix("__triangulation.json.gz") else {
+            continue;
+        };
+        let golden = support::read_gz_json(&path);
+        let (points, weights) = load_weighted(dataset);
+        let t = Triangulation::weighted(&points, &weights).unwrap();
+        let list = |k: &str| -> Vec<u32> {
+            golden[k]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_u64().unwrap() as u32)
+                .collect()
+        };
+        assert_eq!(
+            t.hidden_vertices(),
+            &list("hidden")[..],
+            "{dataset}: hidden"
+        );
+        let mut vertices = t.vertex_input().to_vec();
+        vertices.sort_unstable();
+        assert_eq!(vertices, list("vertices"), "{dataset}: vertices");
+        let faces: BTreeSet<[u32; 3]> = golden["faces"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| {
+                let f: Vec<u32> = f
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_u64().unwrap() as u32)
+                    .collect();
+                [f[0], f[1], f[2]]
+            })
+            .collect();
+        let ours: BTreeSet<[u32; 3]> = t
+            .input_triangles()
+            .iter()
+            .map(|t| {
+                let mut s = *t;
+                s.sort_unstable();
+                s
+            })
+            .collect();
+        assert_eq!(ours.len(), t.triangles().len());
+        assert_eq!(ours, faces, "{dataset}: triangles");
+        cases += 1;
+    }
+    assert!(
+        cases >= 9,
+        "weighted triangulation goldens missing: {cases}"
+    );
+}
+
+#[test]
+fn equal_weights_give_the_delaunay_triangulation_of_every_golden_set() {
+    let datasets: BTreeSet<String> = support::shape_cases()
+        .into_iter()
+        .map(|c| c.dataset)
+        .collect();
+    assert!(datasets.len() >= 10);
+    for dataset in &datasets {
+        let points = support::load_points(dataset);
+        let delaunay = Triangulation::new(&points).unwrap();
+        for weight in [0.0, -3.5, 1e-4] {
+            let regular = Triangulation::weighted(&points, &vec![weight; points.len()]).unwrap();
+            assert!(regular.hidden_vertices().is_empty(), "{dataset} w={weight}");
+            assert_eq!(
+                triangles(&regular),
+                triangles(&delaunay),
+                "{dataset} w={weight}"
+            );
+            assert_eq!(regular.edges().len(), delaunay.edges().len(), "{dataset}");
+            assert_eq!(
+                regular.duplicate_groups(),
+                delaunay.duplicate_groups(),
+                "{dataset}"
+            );
+            assert_eq!(regular.dimension(), delaunay.dimension(), "{dataset}");
+            assert_eq!(
+                regular.weights().map(|w| w.len()),
+                Some(delaunay.unique_points())
+            );
+        }
+    }
+}
+
+/// A lattice with two weights in a checkerboard: light points hidden where the heavy
+/// disks cover them (and the triangulation still tiles the hull), none where they don't.
+#[test]
+fn a_checkerboard_of_two_weights() {
+    let mut points = Vec::new();
+    let mut heavy = Vec::new();
+    for i in 0..20 {
+        for j in 0..20 {
+            points.push([f64::from(i), f64::from(j)]);
+            heavy.push((i + j) % 2 == 0);
+        }
+    }
+    for (light, want_hidden) in [(0.0, false), (-1.5, true)] {
+        let weights: Vec<f64> = heavy.iter().map(|&h| if h { 0.5 } else { light }).collect();
+        let t = Triangulation::weighted(&points, &weights).unwrap();
+        let area: f64 = t.triangle_areas().iter().sum();
+        assert_eq!(area, 19.0 * 19.0, "light {light}");
+        let hidden = t.hidden_vertices();
+        assert_eq!(!hidden.is_empty(), want_hidden, "light {light}");
+        assert!(hidden.iter().all(|&i| !heavy[i as usize]));
+    }
+}
