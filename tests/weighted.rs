@@ -7,25 +7,170 @@ mod support;
 
 use std::collections::BTreeSet;
 
+use alphashade::internals::power_radius::WeightedValues;
 use alphashade::Triangulation;
 
 fn triangles(t: &Triangulation) -> BTreeSet<[u32; 3]> {
     t.input_triangles().iter().copied().collect()
 }
 
-/// The `x y w` lines of `tests/data/weighted/<name>.txt` (after its header).
+/// The `x y w` lines of `tests/data/weighted/<name>.txt` (a header line skipped).
 fn load_weighted(name: &str) -> (Vec<[f64; 2]>, Vec<f64>) {
     let text = std::fs::read_to_string(support::data_path(&format!("weighted/{name}"))).unwrap();
     let (mut points, mut weights) = (Vec::new(), Vec::new());
-    for line in text.lines().skip(1) {
-        let v: Vec<f64> = line
+    for line in text.lines() {
+        let Ok(v) = line
             .split_whitespace()
-            .map(|x| x.parse().unwrap())
-            .collect();
+            .map(str::parse)
+            .collect::<Result<Vec<f64>, _>>()
+        else {
+            assert!(points.is_empty(), "{name}: {line}");
+            continue;
+        };
         points.push([v[0], v[1]]);
         weights.push(v[2]);
     }
     (points, weights)
+}
+
+/// Ascending distinct values, merged within the golden's tolerance.
+fn distinct(mut values: Vec<f64>, abs_tol: f64) -> Vec<f64> {
+    values.sort_by(f64::total_cmp);
+    let mut out: Vec<f64> = Vec::new();
+    for v in values {
+        match out.last() {
+            Some(&last) if v - last <= (1e-12 * v.abs().max(last.abs())).max(abs_tol) => {}
+            _ => out.push(v),
+        }
+    }
+    out
+}
+
+/// Every value of the weighted filtration — triangles, edges, vertices, negative ones
+/// included — against the GUDHI/CGAL spectrum goldens (GENERAL: all of them; REGULARIZED:
+/// the triangles').
+#[test]
+fn the_values_are_the_goldens_spectrum() {
+    let dir = support::root().join("golden/weighted");
+    let mut cases = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
+            continue;
+        };
+        let Some(dataset) = name.strip_suffix("__spectrum.json.gz") else {
+            continue;
+        };
+        let golden = support::read_gz_json(&path);
+        let abs_tol = golden["abs_tol"].as_f64().unwrap_or(0.0);
+        let (points, weights) = load_weighted(dataset);
+        let t = Triangulation::weighted(&points, &weights).unwrap();
+        assert_eq!(
+            t.hidden_vertices().len() as u64,
+            golden["hidden_points"].as_u64().unwrap()
+        );
+        let v = WeightedValues::new(&t);
+        let gold = |mode: &str| -> Vec<f64> {
+            golden[mode]["values"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect()
+        };
+        let all: Vec<f64> = [&v.triangle_squared, &v.edge_squared, &v.vertex_squared]
+            .into_iter()
+            .flatten()
+            .copied()
+            .collect();
+        for (mode, ours) in [
+            ("general", distinct(all, abs_tol)),
+            ("regularized", distinct(v.triangle_squared.clone(), abs_tol)),
+        ] {
+            let want = gold(mode);
+            assert_eq!(
+                ours.len(),
+                want.len(),
+                "{dataset} {mode}: {} values vs {}",
+                ours.len(),
+                want.len()
+            );
+            for (a, b) in ours.iter().zip(&want) {
+                let close = (a - b).abs() <= (1e-9 * a.abs().max(b.abs())).max(abs_tol);
+                assert!(close, "{dataset} {mode}: {a} vs {b}");
+            }
+        }
+        cases += 1;
+    }
+    assert!(cases >= 4, "weighted spectrum goldens missing: {cases}");
+}
+
+/// Each dimension's values, sorted, against GUDHI's weighted AlphaComplex on the weighted
+/// sets (`*__values.json.gz`): attached edges and vertices, hidden points left out.
+#[test]
+fn the_values_are_gudhis_dimension_by_dimension() {
+    let dir = support::root().join("golden/weighted");
+    let mut cases = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
+            continue;
+        };
+        let Some(dataset) = name.strip_suffix("__values.json.gz") else {
+            continue;
+        };
+        let golden = support::read_gz_json(&path);
+        let (points, weights) = load_weighted(dataset);
+        let v = WeightedValues::new(&Triangulation::weighted(&points, &weights).unwrap());
+        let mut scale: Vec<f64> = v.triangle_squared.iter().map(|x| x.abs()).collect();
+        scale.sort_by(f64::total_cmp);
+        let abs_tol = 1e-12 * scale[scale.len() / 2];
+        for (dim, ours) in [
+            ("0", &v.vertex_squared),
+            ("1", &v.edge_squared),
+            ("2", &v.triangle_squared),
+        ] {
+            let mut ours = ours.clone();
+            ours.sort_by(f64::total_cmp);
+            let want: Vec<f64> = golden["values_squared"][dim]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
+            assert_eq!(ours.len(), want.len(), "{dataset} dimension {dim}");
+            let far = ours
+                .iter()
+                .zip(&want)
+                .filter(|(a, b)| (*a - *b).abs() > (1e-9 * a.abs().max(b.abs())).max(abs_tol))
+                .count();
+            assert_eq!(far, 0, "{dataset} dimension {dim}: {far} values differ");
+        }
+        cases += 1;
+    }
+    assert!(cases >= 9, "weighted value goldens missing: {cases}");
+}
+
+/// Equal weights `w`: every value is the unweighted one minus `w` (to the rounding of each).
+#[test]
+fn equal_weights_shift_every_value() {
+    let points = support::load_points("uniform_1e4");
+    let delaunay = Triangulation::new(&points).unwrap();
+    let unweighted = alphashade::AlphaShape::from_triangulation(delaunay.clone()).unwrap();
+    let f = unweighted.filtration();
+    let w = 1e-4;
+    let t = Triangulation::weighted(&points, &vec![w; points.len()]).unwrap();
+    assert_eq!(t.triangles(), delaunay.triangles());
+    assert_eq!(t.edges(), delaunay.edges());
+    let v = WeightedValues::new(&t);
+    let shifted = |ours: &[f64], theirs: &[f64]| {
+        ours.iter()
+            .zip(theirs)
+            .all(|(a, b)| (a - (b - w)).abs() <= 1e-15 * b.abs().max(w))
+    };
+    assert!(shifted(&v.triangle_squared, f.triangle_squared()));
+    assert!(shifted(&v.edge_squared, f.edge_squared()));
+    assert!(v.vertex_squared.iter().all(|&x| x == -w));
 }
 
 #[test]

@@ -48,6 +48,7 @@ mod mesh_options;
 mod parallel;
 mod plateau;
 mod polygons;
+mod power_radius;
 mod query;
 mod radius_steps;
 mod region_forest;
@@ -97,6 +98,10 @@ pub mod internals {
     /// The values rounded up exactly.
     pub mod squared_radius {
         pub use crate::squared_radius::*;
+    }
+    /// The values of a weighted filtration, rounded up exactly.
+    pub mod power_radius {
+        pub use crate::power_radius::*;
     }
     /// Orientation, circumradius, the Gabriel test.
     pub mod geometry {
