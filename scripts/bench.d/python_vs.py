@@ -39,8 +39,13 @@ def pairs(a, b, runs, warm=True):
 
 
 def package_bisection(points):
-    """The alphashape package's optimizealpha loop, with its own alphashape and test (its
-    optimizealpha iterates over a MultiPoint, which shapely 2 refuses)."""
+    """The alphashape package's optimizealpha loop (1.3.1: bisection from [0, max double],
+    a full alphashape per step), with its own alphashape and test: its optimizealpha
+    iterates over a MultiPoint, which shapely 2 refuses. Its stopping rule, a gap of 2 ε,
+    is never met by an α above 2 (the doubles there are further apart): the package runs
+    on to max_iterations=10000 shapes. Here the loop stops at the first step that cannot
+    move (the bounds adjacent doubles), where the package's answer is already fixed.
+    Returns (α, steps)."""
     import alphashape as package
     cloud = shapely.points(points)
 
@@ -50,11 +55,15 @@ def package_bisection(points):
 
     lower, upper = 0.0, sys.float_info.max
     if ok(upper):
-        return 0.0
+        return 0.0, 1
+    steps = 0
     while (upper - lower) > np.finfo(float).eps * 2:
         middle = (upper + lower) * 0.5
+        if middle in (lower, upper):
+            break
         lower, upper = (middle, upper) if ok(middle) else (lower, middle)
-    return lower
+        steps += 1
+    return lower, steps
 
 
 task, n, runs = sys.argv[1], int(float(sys.argv[2])), int(sys.argv[3])
@@ -84,12 +93,13 @@ elif task == "concave_hull":
     result["area_ours"] = alphashade.alpha_shape(points, radius).area
     result["area_theirs"] = shapely.concave_hull(cloud, ratio=0.05).area
 elif task == "optimizealpha":
-    # The package's bisection makes about a thousand shapes: one run each, no warm-up,
+    # The package's bisection makes up to ten thousand shapes: one run each, no warm-up,
     # the answers kept from the timed calls.
     answers = {}
     result = pairs(lambda: answers.update(ours=compat.optimizealpha(points)),
                    lambda: answers.update(theirs=package_bisection(points)), 1, warm=False)
-    result["alpha_ours"], result["alpha_theirs"] = answers["ours"], answers["theirs"]
+    result["alpha_ours"] = answers["ours"]
+    result["alpha_theirs"], result["steps_theirs"] = answers["theirs"]
 else:
     sys.exit(f"unknown task {task}")
 result["points"], result["radius"] = n, radius
