@@ -33,6 +33,25 @@ fn load_weighted(name: &str) -> (Vec<[f64; 2]>, Vec<f64>) {
     (points, weights)
 }
 
+/// The weighted goldens named `<dataset><suffix>`, as (dataset, document).
+fn weighted_goldens(suffix: &str) -> Vec<(String, serde_json::Value)> {
+    let dir = support::root().join("golden/weighted");
+    let mut out: Vec<(String, serde_json::Value)> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|entry| {
+            let path = entry.ok()?.path();
+            let dataset = path
+                .file_name()?
+                .to_str()?
+                .strip_suffix(suffix)?
+                .to_string();
+            Some((dataset, support::read_gz_json(&path)))
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    out
+}
+
 /// Ascending distinct values, merged within the golden's tolerance.
 fn distinct(mut values: Vec<f64>, abs_tol: f64) -> Vec<f64> {
     values.sort_by(f64::total_cmp);
@@ -51,17 +70,9 @@ fn distinct(mut values: Vec<f64>, abs_tol: f64) -> Vec<f64> {
 /// the triangles').
 #[test]
 fn the_values_are_the_goldens_spectrum() {
-    let dir = support::root().join("golden/weighted");
     let mut cases = 0;
-    for entry in std::fs::read_dir(&dir).unwrap() {
-        let path = entry.unwrap().path();
-        let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
-            continue;
-        };
-        let Some(dataset) = name.strip_suffix("__spectrum.json.gz") else {
-            continue;
-        };
-        let golden = support::read_gz_json(&path);
+    for (dataset, golden) in weighted_goldens("__spectrum.json.gz") {
+        let dataset = dataset.as_str();
         let abs_tol = golden["abs_tol"].as_f64().unwrap_or(0.0);
         let (points, weights) = load_weighted(dataset);
         let t = Triangulation::weighted(&points, &weights).unwrap();
@@ -109,17 +120,9 @@ fn the_values_are_the_goldens_spectrum() {
 /// sets (`*__values.json.gz`): attached edges and vertices, hidden points left out.
 #[test]
 fn the_values_are_gudhis_dimension_by_dimension() {
-    let dir = support::root().join("golden/weighted");
     let mut cases = 0;
-    for entry in std::fs::read_dir(&dir).unwrap() {
-        let path = entry.unwrap().path();
-        let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
-            continue;
-        };
-        let Some(dataset) = name.strip_suffix("__values.json.gz") else {
-            continue;
-        };
-        let golden = support::read_gz_json(&path);
+    for (dataset, golden) in weighted_goldens("__values.json.gz") {
+        let dataset = dataset.as_str();
         let (points, weights) = load_weighted(dataset);
         let v = WeightedValues::new(&Triangulation::weighted(&points, &weights).unwrap());
         let mut scale: Vec<f64> = v.triangle_squared.iter().map(|x| x.abs()).collect();
@@ -175,17 +178,9 @@ fn equal_weights_shift_every_value() {
 
 #[test]
 fn the_regular_triangulation_is_cgals_on_every_weighted_golden() {
-    let dir = support::root().join("golden/weighted");
     let mut cases = 0;
-    for entry in std::fs::read_dir(&dir).unwrap() {
-        let path = entry.unwrap().path();
-        let Some(name) = path.file_name().and_then(|n| n.to_str()) else {
-            continue;
-        };
-        let Some(dataset) = name.strip_suffix("__triangulation.json.gz") else {
-            continue;
-        };
-        let golden = support::read_gz_json(&path);
+    for (dataset, golden) in weighted_goldens("__triangulation.json.gz") {
+        let dataset = dataset.as_str();
         let (points, weights) = load_weighted(dataset);
         let t = Triangulation::weighted(&points, &weights).unwrap();
         let list = |k: &str| -> Vec<u32> {

@@ -24,6 +24,29 @@ impl HasPosition for InputVertex {
     }
 }
 
+/// Refuses what no triangulation takes: no points, more than ids can number, a coordinate
+/// outside the range of the exact predicates.
+pub(super) fn check_points(points: &[[f64; 2]]) -> Result<()> {
+    if points.is_empty() {
+        return Err(Error::NoPoints {
+            source_name: "<points>".into(),
+        });
+    }
+    if points.len() >= NONE as usize {
+        return Err(Error::Usage(format!(
+            "{} points: at most {} are supported",
+            points.len(),
+            NONE - 1
+        )));
+    }
+    for (i, p) in points.iter().enumerate() {
+        for &c in p {
+            check_coordinate(c).map_err(|e| e.at("<points>", i + 1))?;
+        }
+    }
+    Ok(())
+}
+
 impl Triangulation {
     /// The strip count `new` uses: one bulk load for small sets, else at least two strips
     /// per thread and at most ~1.25M points a strip (where spade is still fast per point).
@@ -39,23 +62,7 @@ impl Triangulation {
     }
 
     pub(super) fn build(points: &[[f64; 2]], strips: Option<usize>) -> Result<Self> {
-        if points.is_empty() {
-            return Err(Error::NoPoints {
-                source_name: "<points>".into(),
-            });
-        }
-        if points.len() >= NONE as usize {
-            return Err(Error::Usage(format!(
-                "{} points: at most {} are supported",
-                points.len(),
-                NONE - 1
-            )));
-        }
-        for (i, p) in points.iter().enumerate() {
-            for &c in p {
-                check_coordinate(c).map_err(|e| e.at("<points>", i + 1))?;
-            }
-        }
+        check_points(points)?;
         if let Some(line) = Self::collinear(points) {
             return Ok(line);
         }
@@ -157,23 +164,39 @@ impl Triangulation {
             start = end;
         }
         duplicate_groups.sort_unstable_by_key(|g: &Vec<u32>| g[0]);
+        Some(Self::along_a_line(
+            vertices,
+            vertex_input,
+            points.len(),
+            duplicate_groups,
+        ))
+    }
+
+    /// The 1-D triangulation of `vertices` in their order along one line: an edge between
+    /// each two in a row, no triangles.
+    pub(super) fn along_a_line(
+        vertices: Vec<[f64; 2]>,
+        vertex_input: Vec<u32>,
+        input_points: usize,
+        duplicate_groups: Vec<Vec<u32>>,
+    ) -> Self {
         let n = vertices.len() as u32;
         let edges: Vec<[u32; 2]> = (1..n).map(|v| [v - 1, v]).collect();
-        Some(Triangulation {
+        Triangulation {
             edge_triangles: vec![[NONE, NONE]; edges.len()],
             edges,
             vertices,
             vertex_input,
             triangles: Vec::new(),
             triangle_edges: Vec::new(),
-            input_points: points.len(),
+            input_points,
             duplicate_groups,
             twins: Vec::new(),
             input_triangles: Vec::new(),
             triangle_areas: Vec::new(),
             weights: Vec::new(),
             hidden: Vec::new(),
-        })
+        }
     }
 
     /// The flattened triangulation in its canonical order (see [`Self::canonical_order`]),

@@ -65,34 +65,33 @@ impl CoordinateError {
     }
 }
 
-/// Groups identical input points (the triangulation kept one of each, with whichever input
-/// index it saw last), makes every vertex carry its group's smallest index and returns the
-/// groups. Runs only when duplicates exist, so the common case pays no sort.
-pub(super) fn merge_duplicates(points: &[[f64; 2]], vertex_input: &mut [u32]) -> Vec<Vec<u32>> {
+/// The groups of two or more identical input points, each ascending, in no particular
+/// order (`-0.0` and `0.0` are one position).
+pub(super) fn positions_in_groups(points: &[[f64; 2]]) -> Vec<Vec<u32>> {
     let key = |i: u32| {
         let p = points[i as usize];
-        ((p[0] + 0.0).to_bits() as i64, (p[1] + 0.0).to_bits() as i64)
+        ((p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits())
     };
     let mut order: Vec<u32> = (0..points.len() as u32).collect();
     // Any total order that puts equal positions together will do; bits are cheapest.
     order.sort_unstable_by_key(|&i| (key(i), i));
-    let mut representative = vec![0u32; points.len()];
-    let mut groups = Vec::new();
-    let mut start = 0;
-    while start < order.len() {
-        let k = key(order[start]);
-        let mut end = start + 1;
-        while end < order.len() && key(order[end]) == k {
-            end += 1;
+    order
+        .chunk_by(|&i, &j| key(i) == key(j))
+        .filter(|group| group.len() > 1)
+        .map(<[u32]>::to_vec)
+        .collect()
+}
+
+/// Groups identical input points (the triangulation kept one of each, with whichever input
+/// index it saw last), makes every vertex carry its group's smallest index and returns the
+/// groups. Runs only when duplicates exist, so the common case pays no sort.
+pub(super) fn merge_duplicates(points: &[[f64; 2]], vertex_input: &mut [u32]) -> Vec<Vec<u32>> {
+    let mut groups = positions_in_groups(points);
+    let mut representative: Vec<u32> = (0..points.len() as u32).collect();
+    for group in &groups {
+        for &i in group {
+            representative[i as usize] = group[0]; // the smallest index
         }
-        let rep = order[start]; // ascending index within equal keys
-        for &i in &order[start..end] {
-            representative[i as usize] = rep;
-        }
-        if end - start > 1 {
-            groups.push(order[start..end].to_vec());
-        }
-        start = end;
     }
     for v in vertex_input.iter_mut() {
         *v = representative[*v as usize];

@@ -17,10 +17,11 @@
 
 use std::collections::HashMap;
 
-use super::build::InputVertex;
+use super::build::{check_points, InputVertex};
 use super::flips::{coord, perturbed_in_circle};
+use super::input::positions_in_groups;
 use super::spatial_order::hilbert_index;
-use super::{check_coordinate, strips, Triangulation, NONE};
+use super::{strips, Triangulation, NONE};
 use crate::error::{Error, Result};
 use crate::exact::Dyadic;
 
@@ -461,39 +462,21 @@ impl Mesh {
 /// ascending]`, the representative the largest weight (ties: the smallest index); groups
 /// ordered by their smallest index. Also every input point's representative.
 fn weighted_duplicates(points: &[[f64; 2]], weights: &[f64]) -> (Vec<u32>, Vec<Vec<u32>>) {
-    let key = |i: u32| {
-        let p = points[i as usize];
-        ((p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits())
-    };
-    let mut order: Vec<u32> = (0..points.len() as u32).collect();
-    order.sort_unstable_by_key(|&i| (key(i), i));
     let mut representative: Vec<u32> = (0..points.len() as u32).collect();
     let mut groups = Vec::new();
-    let mut start = 0;
-    while start < order.len() {
-        let k = key(order[start]);
-        let mut end = start + 1;
-        while end < order.len() && key(order[end]) == k {
-            end += 1;
+    for group in positions_in_groups(points) {
+        let heaviest = |i: &u32, j: &u32| {
+            weights[*i as usize]
+                .total_cmp(&weights[*j as usize])
+                .then(j.cmp(i))
+        };
+        let rep = group.iter().copied().max_by(heaviest).expect("a group");
+        for &i in &group {
+            representative[i as usize] = rep;
         }
-        if end - start > 1 {
-            let group = &order[start..end];
-            let rep = *group
-                .iter()
-                .max_by(|&&i, &&j| {
-                    weights[i as usize]
-                        .total_cmp(&weights[j as usize])
-                        .then(j.cmp(&i))
-                })
-                .expect("a group");
-            for &i in group {
-                representative[i as usize] = rep;
-            }
-            let mut g = vec![rep];
-            g.extend(group.iter().copied().filter(|&i| i != rep));
-            groups.push(g);
-        }
-        start = end;
+        let mut g = vec![rep];
+        g.extend(group.iter().copied().filter(|&i| i != rep));
+        groups.push(g);
     }
     groups.sort_unstable_by_key(|g| g.iter().copied().min());
     (representative, groups)
@@ -518,11 +501,7 @@ impl Triangulation {
     /// assert!(Triangulation::weighted(&points, &[0.0, f64::NAN, 0.0, 0.0]).is_err());
     /// ```
     pub fn weighted(points: &[[f64; 2]], weights: &[f64]) -> Result<Self> {
-        if points.is_empty() {
-            return Err(Error::NoPoints {
-                source_name: "<points>".into(),
-            });
-        }
+        check_points(points)?;
         if weights.len() != points.len() {
             return Err(Error::Usage(format!(
                 "{} weights for {} points",
@@ -530,24 +509,12 @@ impl Triangulation {
                 points.len()
             )));
         }
-        if points.len() >= NONE as usize {
-            return Err(Error::Usage(format!(
-                "{} points: at most {} are supported",
-                points.len(),
-                NONE - 1
-            )));
-        }
-        for (i, p) in points.iter().enumerate() {
-            for &c in p {
-                check_coordinate(c).map_err(|e| e.at("<points>", i + 1))?;
-            }
-            if !weights[i].is_finite() {
-                return Err(Error::NonFiniteWeight {
-                    source_name: "<points>".into(),
-                    line: i + 1,
-                    value: weights[i],
-                });
-            }
+        if let Some(i) = weights.iter().position(|w| !w.is_finite()) {
+            return Err(Error::NonFiniteWeight {
+                source_name: "<points>".into(),
+                line: i + 1,
+                value: weights[i],
+            });
         }
         let (representative, duplicate_groups) = weighted_duplicates(points, weights);
         let reps: Vec<u32> = (0..points.len() as u32)
@@ -784,23 +751,14 @@ fn collinear(
     hidden.sort_unstable();
     let vertices: Vec<[f64; 2]> = kept.iter().map(|&v| sites[v].p).collect();
     let vertex_input: Vec<u32> = kept.iter().map(|&v| reps[v]).collect();
-    let n = vertices.len() as u32;
-    let edges: Vec<[u32; 2]> = (1..n).map(|v| [v - 1, v]).collect();
-    Triangulation {
-        edge_triangles: vec![[NONE, NONE]; edges.len()],
-        edges,
-        weights: vertex_input.iter().map(|&i| weights[i as usize]).collect(),
-        vertices,
-        vertex_input,
-        triangles: Vec::new(),
-        triangle_edges: Vec::new(),
-        input_points: points.len(),
-        duplicate_groups,
-        twins: Vec::new(),
-        input_triangles: Vec::new(),
-        triangle_areas: Vec::new(),
-        hidden,
-    }
+    let mut t = Triangulation::along_a_line(vertices, vertex_input, points.len(), duplicate_groups);
+    t.weights = t
+        .vertex_input
+        .iter()
+        .map(|&i| weights[i as usize])
+        .collect();
+    t.hidden = hidden;
+    t
 }
 
 #[cfg(test)]
