@@ -555,14 +555,19 @@ impl Triangulation {
             vertex_input,
             triangles,
         };
-        let mut t = Triangulation::from_parts(raw, points.len(), |_| duplicate_groups);
-        t.weights = t
+        let t = Triangulation::from_parts(raw, points.len(), |_| duplicate_groups);
+        Ok(t.with_weights(weights, hidden))
+    }
+
+    /// Each vertex's weight (from its representative's input weight), and the hidden points.
+    fn with_weights(mut self, weights: &[f64], hidden: Vec<u32>) -> Self {
+        self.weights = self
             .vertex_input
             .iter()
             .map(|&i| weights[i as usize])
             .collect();
-        t.hidden = hidden;
-        Ok(t)
+        self.hidden = hidden;
+        self
     }
 }
 
@@ -751,14 +756,8 @@ fn collinear(
     hidden.sort_unstable();
     let vertices: Vec<[f64; 2]> = kept.iter().map(|&v| sites[v].p).collect();
     let vertex_input: Vec<u32> = kept.iter().map(|&v| reps[v]).collect();
-    let mut t = Triangulation::along_a_line(vertices, vertex_input, points.len(), duplicate_groups);
-    t.weights = t
-        .vertex_input
-        .iter()
-        .map(|&i| weights[i as usize])
-        .collect();
-    t.hidden = hidden;
-    t
+    Triangulation::along_a_line(vertices, vertex_input, points.len(), duplicate_groups)
+        .with_weights(weights, hidden)
 }
 
 #[cfg(test)]
