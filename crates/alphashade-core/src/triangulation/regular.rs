@@ -227,7 +227,8 @@ impl Mesh {
         ids
     }
 
-    /// The triangles around interior vertex `v`, counter-clockwise, or `None` on the hull.
+    /// The triangles around interior vertex `v`, counter-clockwise, or `None` on the hull
+    /// (and past 64 triangles: only degrees 3 and 4 are asked for).
     fn star(&self, v: u32) -> Option<Vec<u32>> {
         let start = self.face_of[v as usize];
         let mut out = Vec::new();
@@ -443,8 +444,8 @@ impl Mesh {
         }
     }
 
-    /// Whether every inner edge is regular and every hidden site lies above the lower hull
-    /// where it falls (the check of the result).
+    /// Whether every inner edge is regular under the perturbed power test (the check of the
+    /// result).
     fn is_regular(&self) -> bool {
         (0..self.tri.len()).filter(|&t| self.alive[t]).all(|t| {
             (0..3).all(|k| {
