@@ -14,44 +14,6 @@ fn triangles(t: &Triangulation) -> BTreeSet<[u32; 3]> {
     t.input_triangles().iter().copied().collect()
 }
 
-/// The `x y w` lines of `tests/data/weighted/<name>.txt` (a header line skipped).
-fn load_weighted(name: &str) -> (Vec<[f64; 2]>, Vec<f64>) {
-    let text = std::fs::read_to_string(support::data_path(&format!("weighted/{name}"))).unwrap();
-    let (mut points, mut weights) = (Vec::new(), Vec::new());
-    for line in text.lines() {
-        let Ok(v) = line
-            .split_whitespace()
-            .map(str::parse)
-            .collect::<Result<Vec<f64>, _>>()
-        else {
-            assert!(points.is_empty(), "{name}: {line}");
-            continue;
-        };
-        points.push([v[0], v[1]]);
-        weights.push(v[2]);
-    }
-    (points, weights)
-}
-
-/// The weighted goldens named `<dataset><suffix>`, as (dataset, document).
-fn weighted_goldens(suffix: &str) -> Vec<(String, serde_json::Value)> {
-    let dir = support::root().join("golden/weighted");
-    let mut out: Vec<(String, serde_json::Value)> = std::fs::read_dir(&dir)
-        .unwrap()
-        .filter_map(|entry| {
-            let path = entry.ok()?.path();
-            let dataset = path
-                .file_name()?
-                .to_str()?
-                .strip_suffix(suffix)?
-                .to_string();
-            Some((dataset, support::read_gz_json(&path)))
-        })
-        .collect();
-    out.sort_by(|a, b| a.0.cmp(&b.0));
-    out
-}
-
 /// Ascending distinct values, merged within the golden's tolerance.
 fn distinct(mut values: Vec<f64>, abs_tol: f64) -> Vec<f64> {
     values.sort_by(f64::total_cmp);
@@ -71,10 +33,10 @@ fn distinct(mut values: Vec<f64>, abs_tol: f64) -> Vec<f64> {
 #[test]
 fn the_values_are_the_goldens_spectrum() {
     let mut cases = 0;
-    for (dataset, golden) in weighted_goldens("__spectrum.json.gz") {
+    for (dataset, golden) in support::weighted_goldens("__spectrum.json.gz") {
         let dataset = dataset.as_str();
         let abs_tol = golden["abs_tol"].as_f64().unwrap_or(0.0);
-        let (points, weights) = load_weighted(dataset);
+        let (points, weights) = support::load_weighted(dataset);
         let t = Triangulation::weighted(&points, &weights).unwrap();
         assert_eq!(
             t.hidden_vertices().len() as u64,
@@ -121,9 +83,9 @@ fn the_values_are_the_goldens_spectrum() {
 #[test]
 fn the_values_are_gudhis_dimension_by_dimension() {
     let mut cases = 0;
-    for (dataset, golden) in weighted_goldens("__values.json.gz") {
+    for (dataset, golden) in support::weighted_goldens("__values.json.gz") {
         let dataset = dataset.as_str();
-        let (points, weights) = load_weighted(dataset);
+        let (points, weights) = support::load_weighted(dataset);
         let v = WeightedValues::new(&Triangulation::weighted(&points, &weights).unwrap());
         let mut scale: Vec<f64> = v.triangle_squared.iter().map(|x| x.abs()).collect();
         scale.sort_by(f64::total_cmp);
@@ -179,9 +141,9 @@ fn equal_weights_shift_every_value() {
 #[test]
 fn the_regular_triangulation_is_cgals_on_every_weighted_golden() {
     let mut cases = 0;
-    for (dataset, golden) in weighted_goldens("__triangulation.json.gz") {
+    for (dataset, golden) in support::weighted_goldens("__triangulation.json.gz") {
         let dataset = dataset.as_str();
-        let (points, weights) = load_weighted(dataset);
+        let (points, weights) = support::load_weighted(dataset);
         let t = Triangulation::weighted(&points, &weights).unwrap();
         let list = |k: &str| -> Vec<u32> {
             golden[k]
@@ -285,5 +247,155 @@ fn a_checkerboard_of_two_weights() {
         let hidden = t.hidden_vertices();
         assert_eq!(!hidden.is_empty(), want_hidden, "light {light}");
         assert!(hidden.iter().all(|&i| !heavy[i as usize]));
+    }
+}
+
+/// The weighted shapes at every golden A, both modes — one α at a time, and all of a set's
+/// α in one batch — against CGAL's and GUDHI's (hidden points, duplicates with different
+/// weights, negative A, values exactly −1 and −2 included).
+#[test]
+fn weighted_shapes_are_the_goldens_one_alpha_and_many() {
+    use alphashade::{Alpha, AlphaShape};
+    use std::collections::BTreeMap;
+    let cases = support::weighted_shape_cases();
+    let mut by_set: BTreeMap<String, Vec<_>> = BTreeMap::new();
+    for case in &cases {
+        by_set
+            .entry(case.3["data_file"].as_str().unwrap().to_string())
+            .or_default()
+            .push(case);
+    }
+    for set in by_set.values() {
+        let (points, weights) = support::golden_data(&set[0].3);
+        let family = AlphaShape::weighted(&points, &weights).unwrap();
+        let alphas: Vec<Alpha> = set.iter().map(|c| Alpha::squared(c.1).unwrap()).collect();
+        let batch = family.batch(&alphas);
+        for (name, a, mode, g) in set.iter().copied() {
+            let alpha = Alpha::squared(*a).unwrap();
+            let shape = family.at(alpha, *mode);
+            let d = support::shape_diffs(&shape, family.triangulation(), &points, g);
+            assert!(d.is_empty(), "{name}: {}", d.join("; "));
+            assert_eq!(batch.at(alpha, *mode), shape, "{name}: batch");
+        }
+    }
+    let sentinels = cases
+        .iter()
+        .filter(|c| c.0.starts_with("square_sentinels_w"))
+        .count();
+    assert!(
+        cases.len() >= 90 && sentinels >= 8,
+        "weighted shape goldens missing: {}",
+        cases.len()
+    );
+}
+
+/// Spectrum (every value, negative ones included), persistence and optimal α in A units
+/// against the weighted spectrum goldens.
+#[test]
+fn weighted_spectrum_persistence_and_optimal_are_the_goldens() {
+    use alphashade::{AlphaShape, Mode};
+    let mut cases = 0;
+    for (dataset, golden) in support::weighted_goldens("__spectrum.json.gz") {
+        let abs_tol = golden["abs_tol"].as_f64().unwrap_or(0.0);
+        let close = |a: f64, b: f64| (a - b).abs() <= (1e-9 * a.abs().max(b.abs())).max(abs_tol);
+        let (points, weights) = support::golden_data(&golden);
+        let family = AlphaShape::weighted(&points, &weights).unwrap();
+        for (mode, key) in [
+            (Mode::General, "general"),
+            (Mode::Regularized, "regularized"),
+        ] {
+            let ours = distinct(family.spectrum_squared(mode), abs_tol);
+            let want = distinct(
+                golden[key]["values"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap())
+                    .collect(),
+                abs_tol,
+            );
+            assert_eq!(ours.len(), want.len(), "{dataset} {key}");
+            assert!(
+                ours.iter().zip(&want).all(|(a, b)| close(*a, *b)),
+                "{dataset} {key}"
+            );
+        }
+        for dim in [0usize, 1] {
+            let mut ours: Vec<(f64, f64)> = family
+                .persistence_squared()
+                .iter()
+                .filter(|p| p.dimension == dim)
+                .map(|p| (p.birth, p.death.unwrap_or(f64::INFINITY)))
+                .collect();
+            let mut want: Vec<(f64, f64)> = golden["persistence"][dim.to_string()]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| {
+                    (
+                        p[0].as_f64().unwrap(),
+                        p[1].as_f64().unwrap_or(f64::INFINITY),
+                    )
+                })
+                .collect();
+            ours.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            want.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            assert_eq!(
+                ours.len(),
+                want.len(),
+                "{dataset} H{dim}: {ours:?} vs {want:?}"
+            );
+            for (a, b) in ours.iter().zip(&want) {
+                let death = a.1 == b.1 || close(a.1, b.1);
+                assert!(close(a.0, b.0) && death, "{dataset} H{dim}: {a:?} vs {b:?}");
+            }
+        }
+        let optimal = family.optimal_alpha();
+        for (ours, key) in [
+            (optimal.all_points, "all_points"),
+            (optimal.one_region, "one_region"),
+        ] {
+            let want = golden["optimal"][key].as_f64();
+            match (ours, want) {
+                (Some(a), Some(b)) => assert!(close(a.as_squared(), b), "{dataset} {key}"),
+                (None, None) => {}
+                other => panic!("{dataset} {key}: {other:?}"),
+            }
+        }
+        cases += 1;
+    }
+    assert!(cases >= 4, "weighted spectrum goldens missing: {cases}");
+}
+
+/// Equal weights `w` reproduce every unweighted golden shape at A = r² − w, in both
+/// modes: w = 0 (the weighted path itself) at every golden radius, and w = −r² at one
+/// radius a set (A = 2r² is exact, so every comparison with the exact values is the
+/// unweighted one).
+#[test]
+fn equal_weights_reproduce_the_unweighted_goldens() {
+    use alphashade::{Alpha, AlphaShape};
+    use std::collections::BTreeMap;
+    let mut by_set: BTreeMap<String, Vec<support::ShapeCase>> = BTreeMap::new();
+    for case in support::shape_cases() {
+        by_set.entry(case.dataset.clone()).or_default().push(case);
+    }
+    for (dataset, cases) in &by_set {
+        let points = support::load_points(dataset);
+        let check = |family: &AlphaShape, case: &support::ShapeCase, w: f64| {
+            let r2 = Alpha::radius(case.radius).unwrap().as_squared();
+            let shape = family.at(Alpha::squared(r2 - w).unwrap(), case.mode);
+            let d = support::shape_diffs(&shape, family.triangulation(), &points, &case.golden);
+            assert!(d.is_empty(), "{} w={w}: {}", case.name, d.join("; "));
+        };
+        let zero = AlphaShape::weighted(&points, &vec![0.0; points.len()]).unwrap();
+        cases.iter().for_each(|case| check(&zero, case, 0.0));
+        let finite = cases
+            .iter()
+            .find(|c| c.radius > 0.0 && c.radius.is_finite());
+        if let Some(case) = finite {
+            let w = -Alpha::radius(case.radius).unwrap().as_squared();
+            let shifted = AlphaShape::weighted(&points, &vec![w; points.len()]).unwrap();
+            check(&shifted, case, w);
+        }
     }
 }

@@ -202,8 +202,10 @@ pub fn shape_diffs(
     points: &[[f64; 2]],
     g: &Value,
 ) -> Vec<String> {
+    // Distinct positions: a weighted triangulation's hidden points are not vertices.
+    let hidden = triangulation.hidden_vertices();
     let (unique, duplicates) = (
-        triangulation.unique_points(),
+        triangulation.unique_points() + hidden.len(),
         triangulation.duplicate_groups(),
     );
     let mut d = Vec::new();
@@ -261,6 +263,10 @@ pub fn shape_diffs(
     list("singular_edges", ours_set(&shape.singular_edges), 2);
     let sv: Vec<[u32; 1]> = shape.singular_vertices.iter().map(|&v| [v]).collect();
     list("singular_vertices", ours_set(&sv), 1);
+    if g["weighted"].as_bool() == Some(true) {
+        let hv: Vec<[u32; 1]> = hidden.iter().map(|&v| [v]).collect();
+        list("hidden_vertices", ours_set(&hv), 1);
+    }
     for (name, ours) in [("area", shape.area), ("perimeter", shape.perimeter)] {
         let gold = g[name].as_f64().unwrap();
         if !rel_close(ours, gold, 1e-9) {
@@ -416,4 +422,65 @@ pub fn pairs_diff(ours: &[(f64, f64)], gold: &[(f64, f64)]) -> Option<String> {
             &unmatched[..unmatched.len().min(3)]
         )
     })
+}
+
+/// The `x y w` lines of `tests/data/weighted/<name>.txt` (a header line skipped).
+pub fn load_weighted(name: &str) -> (Vec<[f64; 2]>, Vec<f64>) {
+    let text = std::fs::read_to_string(data_path(&format!("weighted/{name}"))).unwrap();
+    let (mut points, mut weights) = (Vec::new(), Vec::new());
+    for line in text.lines() {
+        let Ok(v) = line
+            .split_whitespace()
+            .map(str::parse)
+            .collect::<Result<Vec<f64>, _>>()
+        else {
+            assert!(points.is_empty(), "{name}: {line}");
+            continue;
+        };
+        points.push([v[0], v[1]]);
+        weights.push(v[2]);
+    }
+    (points, weights)
+}
+
+/// The weighted goldens named `<dataset><suffix>`, as (dataset, document).
+pub fn weighted_goldens(suffix: &str) -> Vec<(String, Value)> {
+    let dir = root().join("golden/weighted");
+    let mut out: Vec<(String, Value)> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|entry| {
+            let path = entry.ok()?.path();
+            let dataset = path
+                .file_name()?
+                .to_str()?
+                .strip_suffix(suffix)?
+                .to_string();
+            Some((dataset, read_gz_json(&path)))
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    out
+}
+
+/// Every weighted shape golden (`<set>__A<A>__<mode>.json.gz`): the case's A, mode, data
+/// and golden.
+pub fn weighted_shape_cases() -> Vec<(String, f64, Mode, Value)> {
+    let mut cases: Vec<_> = weighted_goldens(".json.gz")
+        .into_iter()
+        .filter(|(_, g)| g["kind"] == "shape")
+        .map(|(name, g)| {
+            let a = g["A"].as_f64().unwrap();
+            let mode = g["mode"].as_str().unwrap().parse().unwrap();
+            (name, a, mode, g)
+        })
+        .collect();
+    cases.sort_by(|a, b| a.0.cmp(&b.0));
+    cases
+}
+
+/// The points and weights of a golden's `data_file` (relative to tests/data).
+pub fn golden_data(g: &Value) -> (Vec<[f64; 2]>, Vec<f64>) {
+    let file = g["data_file"].as_str().unwrap();
+    let name = file.strip_prefix("weighted/").unwrap();
+    load_weighted(name.strip_suffix(".txt").unwrap())
 }

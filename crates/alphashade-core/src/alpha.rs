@@ -70,17 +70,29 @@ impl Alpha {
         })
     }
 
-    /// α from the squared radius `r² ≥ 0` (CGAL, GUDHI and PostGIS convention).
+    /// α from the squared radius `r²` (CGAL, GUDHI and PostGIS convention). Any real number
+    /// or `+∞`: a weighted family's values may be negative (at `A` the disk of a point of
+    /// weight `w` has squared radius `w + A`), and a negative `A` has no radius — its
+    /// [`as_radius`](Self::as_radius) is 0, the smallest radius whose α includes it.
     ///
     /// ```
     /// use alphashade_core::Alpha;
     /// assert_eq!(Alpha::squared(0.25).unwrap().as_radius(), 0.5);
     /// assert!(Alpha::squared(f64::NAN).is_err());
+    /// assert!(Alpha::squared(f64::NEG_INFINITY).is_err());
+    /// let below = Alpha::squared(-2.0).unwrap();
+    /// assert_eq!((below.as_squared(), below.as_radius()), (-2.0, 0.0));
+    /// assert!(below < Alpha::squared(-1.0).unwrap() && below < Alpha::radius(0.0).unwrap());
     /// ```
     pub fn squared(r_squared: f64) -> Result<Self> {
-        check("squared radius", r_squared)?;
+        if r_squared.is_nan() || r_squared == f64::NEG_INFINITY {
+            return Err(Error::InvalidAlpha(format!(
+                "the squared radius must be a number below +∞ or +∞ itself, got {r_squared}"
+            )));
+        }
+        // −0 is 0: one zero, whose square root is not −0.
         Ok(Alpha {
-            given: Given::Squared(r_squared.abs()),
+            given: Given::Squared(r_squared + 0.0),
         })
     }
 
@@ -257,6 +269,7 @@ impl PartialOrd for Alpha {
 /// use alphashade_core::{internals::alpha::covering_radius, Alpha};
 /// assert_eq!(covering_radius(f64::INFINITY), f64::INFINITY);
 /// assert_eq!(Alpha::radius(1e-200).unwrap().as_squared(), 5e-324); // rounded up, not to 0
+/// assert_eq!(covering_radius(-3.0), 0.0); // a weighted value below 0
 /// for v in [0.3125, 2.0, 14.5, 1e-300, 7.0e20, 1e-315] {
 ///     let r = covering_radius(v);
 ///     assert!(Alpha::radius(r).unwrap().as_squared() >= v);
@@ -264,6 +277,9 @@ impl PartialOrd for Alpha {
 /// }
 /// ```
 pub fn covering_radius(v: f64) -> f64 {
+    if v <= 0.0 {
+        return 0.0; // radius 0 includes every value up to 0: the weighted ones below it too
+    }
     if v.is_infinite() {
         return f64::INFINITY; // no double's square rounds up to the value: only ∞ covers it
     }

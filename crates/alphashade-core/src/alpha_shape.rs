@@ -57,6 +57,45 @@ impl AlphaShape {
         Self::from_triangulation(Triangulation::new(points)?)
     }
 
+    /// The **weighted** α-shapes of `points` with `weights` (one each, any finite real): at
+    /// the squared value `A` the disk of point `i` has squared radius `wᵢ + A` (CGAL's and
+    /// GUDHI's α; [`Alpha::squared`] takes negative values). Built on the regular
+    /// triangulation ([`Triangulation::weighted`]): points whose power cell is empty are
+    /// hidden, and of identical positions the heaviest is kept. With all weights equal to
+    /// `w` it is the unweighted family with every value shifted by `−w`.
+    ///
+    /// ```
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    /// let family = AlphaShape::weighted(&points, &[0.75, 0.75, 0.75, 0.75, 0.0]).unwrap();
+    /// // The light centre lies in the corners' power cells, not its own: hidden.
+    /// assert_eq!(family.triangulation().hidden_vertices(), &[4]);
+    /// // At A = −0.25 the corners' disks (r² = 0.75 + A) meet at the centre: the square.
+    /// let shape = family.at(Alpha::squared(-0.25).unwrap(), Mode::Regularized);
+    /// assert_eq!((shape.triangles.len(), shape.area), (2, 1.0));
+    /// assert!(family.at(Alpha::squared(-0.3).unwrap(), Mode::Regularized).triangles.is_empty());
+    /// // At A = −0.75 the disks have shrunk to points: they are in, as singular vertices.
+    /// let points_only = family.at(Alpha::squared(-0.75).unwrap(), Mode::General);
+    /// assert_eq!(points_only.singular_vertices, vec![0, 1, 2, 3]);
+    /// assert!(family.at(Alpha::squared(-0.8).unwrap(), Mode::General).singular_vertices.is_empty());
+    /// assert!(AlphaShape::weighted(&points, &[0.0; 4]).is_err()); // one weight a point
+    /// ```
+    pub fn weighted(points: &[[f64; 2]], weights: &[f64]) -> Result<Self> {
+        Self::from_triangulation(Triangulation::weighted(points, weights)?)
+    }
+
+    /// True for a [weighted](Self::weighted) family.
+    ///
+    /// ```
+    /// use alphashade_core::AlphaShape;
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+    /// assert!(!AlphaShape::new(&points).unwrap().is_weighted());
+    /// assert!(AlphaShape::weighted(&points, &[1.0, 2.0, 3.0]).unwrap().is_weighted());
+    /// ```
+    pub fn is_weighted(&self) -> bool {
+        self.triangulation.weights().is_some()
+    }
+
     /// Computes the filtration of an existing triangulation.
     ///
     /// ```
@@ -417,6 +456,23 @@ impl AlphaShape {
         self.filtration.spectrum(mode)
     }
 
+    /// The ascending distinct **squared** values at which the shape in `mode` changes,
+    /// signed: a weighted family's spectrum in CGAL's and GUDHI's unit, every value —
+    /// vertices', and the negative ones — included (GENERAL; REGULARIZED: the triangles').
+    ///
+    /// ```
+    /// use alphashade_core::{AlphaShape, Mode};
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]];
+    /// let family = AlphaShape::weighted(&points, &[0.1, 0.05, 0.0]).unwrap();
+    /// let values = family.spectrum_squared(Mode::General);
+    /// assert_eq!(values[..3], [-0.1, -0.05, 0.0]); // the points enter at −w
+    /// assert_eq!(values.len(), 7); // and three edges and the triangle
+    /// assert_eq!(family.spectrum_squared(Mode::Regularized).len(), 1);
+    /// ```
+    pub fn spectrum_squared(&self, mode: Mode) -> Vec<f64> {
+        self.filtration.spectrum_squared(mode)
+    }
+
     /// Persistence pairs (dimensions 0 and 1) of the GENERAL filtration, as radii.
     ///
     /// ```
@@ -430,6 +486,22 @@ impl AlphaShape {
     /// ```
     pub fn persistence(&self) -> Vec<PersistencePair> {
         topology::persistence(&self.triangulation, &self.filtration)
+    }
+
+    /// Persistence pairs of the GENERAL filtration as **squared** values (signed for a
+    /// weighted family: GUDHI's pairs).
+    ///
+    /// ```
+    /// use alphashade_core::AlphaShape;
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]];
+    /// let family = AlphaShape::weighted(&points, &[0.1, 0.05, 0.0]).unwrap();
+    /// let pairs = family.persistence_squared();
+    /// // The heaviest point is born first and lives on.
+    /// assert!(pairs.iter().any(|p| p.dimension == 0 && p.birth == -0.1 && p.death.is_none()));
+    /// assert_eq!(pairs.iter().filter(|p| p.dimension == 0).count(), 3);
+    /// ```
+    pub fn persistence_squared(&self) -> Vec<PersistencePair> {
+        topology::persistence_squared(&self.triangulation, &self.filtration)
     }
 
     /// The Betti numbers of the GENERAL filtration at every critical radius: `(radius, b0,

@@ -5,7 +5,8 @@
 //!   edge), SINGULAR (GENERAL mode only) with none and its own value ≤ r², else EXTERIOR;
 //! - vertex: REGULAR when it has an interior triangle and is on the hull or not all its
 //!   triangles are interior, INTERIOR when off the hull with all its triangles interior,
-//!   otherwise SINGULAR (GENERAL) or EXTERIOR (REGULARIZED).
+//!   otherwise SINGULAR (GENERAL, once its own value ≤ r²: always for unweighted points,
+//!   which enter at 0) or EXTERIOR.
 //!
 //! This is the CPU mirror of the GPU `classify` kernel: a few comparisons per simplex
 //! against the values of the [`Filtration`].
@@ -162,7 +163,7 @@ impl Classification {
                     f.vertex_last_triangle_squared(),
                 );
                 crate::parallel::map_indices(first.len(), |v| {
-                    classify_vertex(first[v], last[v], r2, mode)
+                    classify_vertex([first[v], last[v], f.vertex_value(v)], r2, mode)
                 })
             },
         );
@@ -277,22 +278,23 @@ pub fn finite_squared_radius(alpha: Alpha) -> f64 {
 }
 
 /// A vertex with CGAL interval (`first`, `last`) triangle values (`+∞`: none / on the hull,
-/// never reached, even by `r2 = +∞`).
+/// never reached, even by `r2 = +∞`) and its own value (`own`: 0 unweighted).
 ///
 /// ```
 /// use alphashade_core::{internals::classification::classify_vertex, Class, Mode};
 /// let inf = f64::INFINITY;
-/// assert_eq!(classify_vertex(2.0, inf, 1.0, Mode::General), Class::Singular);
-/// assert_eq!(classify_vertex(2.0, inf, 1.0, Mode::Regularized), Class::Exterior);
-/// assert_eq!(classify_vertex(0.5, inf, 1.0, Mode::Regularized), Class::Regular); // on the hull
-/// assert_eq!(classify_vertex(0.5, 0.8, 1.0, Mode::Regularized), Class::Interior);
+/// assert_eq!(classify_vertex([2.0, inf, 0.0], 1.0, Mode::General), Class::Singular);
+/// assert_eq!(classify_vertex([2.0, inf, 1.5], 1.0, Mode::General), Class::Exterior); // not yet in
+/// assert_eq!(classify_vertex([2.0, inf, 0.0], 1.0, Mode::Regularized), Class::Exterior);
+/// assert_eq!(classify_vertex([0.5, inf, 0.0], 1.0, Mode::Regularized), Class::Regular); // on the hull
+/// assert_eq!(classify_vertex([0.5, 0.8, 0.0], 1.0, Mode::Regularized), Class::Interior);
 /// ```
 #[inline]
-pub fn classify_vertex(first: f64, last: f64, r2: f64, mode: Mode) -> Class {
+pub fn classify_vertex([first, last, own]: [f64; 3], r2: f64, mode: Mode) -> Class {
     if first > r2 || first == f64::INFINITY {
         match mode {
-            Mode::General => Class::Singular,
-            Mode::Regularized => Class::Exterior,
+            Mode::General if own <= r2 => Class::Singular,
+            _ => Class::Exterior,
         }
     } else if last > r2 || last == f64::INFINITY {
         Class::Regular

@@ -7,6 +7,10 @@
 //!   inside its diametral circle (a *Gabriel* edge), otherwise (an *attached* edge) at the
 //!   value of that attaching triangle — never `(|ab|/2)²` regardless, a known trap.
 //!
+//! A [weighted](Triangulation::weighted) triangulation's simplices take the weighted rules
+//! of [`power_radius`](crate::power_radius) instead (the orthogonal circles; values may be
+//! negative, and each vertex has a value of its own).
+//!
 //! Beside each simplex's own value it keeps CGAL's *interval* for the vertices (first and
 //! last incident triangle), so that classifying at any α is a handful of comparisons.
 //! Computing all of this is the one expensive step after the triangulation; a query at a new
@@ -17,18 +21,21 @@ use std::sync::OnceLock;
 use crate::geometry::in_diametral_circle;
 use crate::triangulation::{Triangulation, NONE};
 
-/// A simplex of the triangulation in the filtration order: an edge or a triangle
-/// (vertices all enter first, at 0).
+/// A simplex of the triangulation in the filtration order: a vertex (weighted families
+/// only: unweighted vertices all enter first, at 0), an edge or a triangle.
 ///
 /// ```
 /// use alphashade_core::{internals::filtration::Filtration, internals::filtration::Simplex, Triangulation};
-/// assert!(Simplex::Edge(9) < Simplex::Triangle(0)); // edges first among equal values
+/// assert!(Simplex::Vertex(9) < Simplex::Edge(0)); // faces first among equal values
+/// assert!(Simplex::Edge(9) < Simplex::Triangle(0));
 /// let t = Triangulation::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
 /// let kinds: Vec<Simplex> = Filtration::new(&t).order().iter().map(|o| o.1).collect();
 /// assert!(matches!(kinds[..], [Simplex::Edge(_), Simplex::Edge(_), Simplex::Edge(_), Simplex::Triangle(0)]));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Simplex {
+    /// Vertex id.
+    Vertex(u32),
     /// Edge id.
     Edge(u32),
     /// Triangle id.
@@ -53,6 +60,8 @@ pub struct Filtration {
     edge_squared: Vec<f64>,
     vertex_first_triangle_squared: Vec<f64>,
     vertex_last_triangle_squared: Vec<f64>,
+    /// Each vertex's own value: weighted families only (unweighted vertices enter at 0).
+    vertex_squared: Option<Vec<f64>>,
     refined_triangles: usize,
     order: OnceLock<Vec<(f64, Simplex)>>,
 }
@@ -69,6 +78,9 @@ impl Filtration {
     /// assert_eq!(f.vertex_first_triangle_squared().len(), t.unique_points());
     /// ```
     pub fn new(t: &Triangulation) -> Self {
+        if t.weights().is_some() {
+            return Self::weighted(t);
+        }
         let triangle_values = triangle_values(t);
         let refined_triangles = triangle_values.iter().filter(|v| v.1).count();
         let triangle_squared: Vec<f64> = triangle_values.into_iter().map(|v| v.0).collect();
@@ -84,7 +96,24 @@ impl Filtration {
             edge_squared,
             vertex_first_triangle_squared: first,
             vertex_last_triangle_squared: last,
+            vertex_squared: None,
             refined_triangles,
+            order: OnceLock::new(),
+        }
+    }
+
+    /// The weighted rules ([`WeightedValues`](crate::power_radius::WeightedValues)): every
+    /// value computed exactly.
+    fn weighted(t: &Triangulation) -> Self {
+        let values = crate::power_radius::WeightedValues::new(t);
+        let (first, last) = vertex_intervals(t, &values.triangle_squared);
+        Filtration {
+            triangle_squared: values.triangle_squared,
+            edge_squared: values.edge_squared,
+            vertex_first_triangle_squared: first,
+            vertex_last_triangle_squared: last,
+            vertex_squared: Some(values.vertex_squared),
+            refined_triangles: 0,
             order: OnceLock::new(),
         }
     }
@@ -142,6 +171,26 @@ impl Filtration {
     pub fn vertex_last_triangle_squared(&self) -> &[f64] {
         &self.vertex_last_triangle_squared
     }
+    /// Each vertex's own value for a weighted family (`−w` for a point in its own power
+    /// cell, else its smallest edge value); `None` when every vertex enters at 0.
+    ///
+    /// ```
+    /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]];
+    /// assert_eq!(Filtration::new(&Triangulation::new(&points).unwrap()).vertex_squared(), None);
+    /// let t = Triangulation::weighted(&points, &[0.5, 0.25, 0.0]).unwrap();
+    /// let mut values = Filtration::new(&t).vertex_squared().unwrap().to_vec();
+    /// values.sort_by(f64::total_cmp);
+    /// assert_eq!(values, [-0.5, -0.25, 0.0]);
+    /// ```
+    pub fn vertex_squared(&self) -> Option<&[f64]> {
+        self.vertex_squared.as_deref()
+    }
+    /// The value of vertex `v` (0 for an unweighted family).
+    #[inline]
+    pub fn vertex_value(&self, v: usize) -> f64 {
+        self.vertex_squared.as_ref().map_or(0.0, |values| values[v])
+    }
     /// How many triangles had an ill-conditioned determinant recomputed exactly.
     ///
     /// ```
@@ -156,8 +205,9 @@ impl Filtration {
         self.refined_triangles
     }
 
-    /// Every edge and triangle sorted by (value, edges before triangles, id): the filtration
-    /// order (a face always precedes its cofaces). Sorted once, on first use.
+    /// Every edge and triangle — and, for a weighted family, every vertex — sorted by
+    /// (value, vertices before edges before triangles, id): the filtration order (a face
+    /// always precedes its cofaces). Sorted once, on first use.
     ///
     /// ```
     /// use alphashade_core::{internals::filtration::Filtration, internals::filtration::Simplex, Triangulation};
@@ -170,18 +220,22 @@ impl Filtration {
     /// ```
     pub fn order(&self) -> &[(f64, Simplex)] {
         crate::parallel::once::<Vec<_>>(&self.order, || {
-            let edges = self.edge_squared.len();
+            let vertices = self.vertex_squared.as_deref().unwrap_or_default();
+            let (v, e) = (vertices.len(), self.edge_squared.len());
             let mut order =
-                crate::parallel::map_indices(edges + self.triangle_squared.len(), |i| {
-                    match i.checked_sub(edges) {
-                        None => (self.edge_squared[i], Simplex::Edge(i as u32)),
-                        Some(t) => (self.triangle_squared[t], Simplex::Triangle(t as u32)),
+                crate::parallel::map_indices(v + e + self.triangle_squared.len(), |i| {
+                    if i < v {
+                        (vertices[i], Simplex::Vertex(i as u32))
+                    } else if i < v + e {
+                        (self.edge_squared[i - v], Simplex::Edge((i - v) as u32))
+                    } else {
+                        let t = i - v - e;
+                        (self.triangle_squared[t], Simplex::Triangle(t as u32))
                     }
                 });
-            // Values are non-negative: their bit patterns sort like the numbers. Sorted by
-            // value alone (one integer compare), then the rare runs of equal values (found
-            // side by side) by simplex.
-            crate::parallel::sort_by_key(&mut order, |&(v, _)| v.to_bits());
+            // Sorted by value alone (one integer compare), then the rare runs of equal
+            // values (found side by side) by simplex.
+            crate::parallel::sort_by_key(&mut order, |&(v, _)| sort_key(v));
             for run in equal_runs(&order) {
                 order[run].sort_unstable_by_key(|&(_, s)| s);
             }
@@ -219,6 +273,35 @@ impl Filtration {
         radii
     }
 
+    /// The ascending distinct values (squared, signed) at which the shape in `mode`
+    /// changes: GENERAL, every simplex's value — vertices included, all at 0 in an
+    /// unweighted family — REGULARIZED, the triangle values. The weighted spectrum in
+    /// CGAL's and GUDHI's unit (CGAL's own spectrum drops the values ≤ 0).
+    ///
+    /// ```
+    /// use alphashade_core::{internals::filtration::Filtration, Mode, Triangulation};
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]];
+    /// let f = Filtration::new(&Triangulation::new(&points).unwrap());
+    /// assert_eq!(f.spectrum_squared(Mode::General)[..3], [0.0, 0.15625, 0.25]);
+    /// let t = Triangulation::weighted(&points, &[0.1, 0.05, 0.0]).unwrap();
+    /// let general = Filtration::new(&t).spectrum_squared(Mode::General);
+    /// assert_eq!(general[..3], [-0.1, -0.05, 0.0]);
+    /// ```
+    pub fn spectrum_squared(&self, mode: crate::Mode) -> Vec<f64> {
+        let vertices_at_zero = mode == crate::Mode::General
+            && self.vertex_squared.is_none()
+            && !self.vertex_first_triangle_squared.is_empty();
+        let mut values: Vec<f64> = vertices_at_zero.then_some(0.0).into_iter().collect();
+        values.extend(
+            self.order()
+                .iter()
+                .filter(|(_, s)| mode == crate::Mode::General || matches!(s, Simplex::Triangle(_)))
+                .map(|&(v, _)| v),
+        );
+        values.dedup();
+        values
+    }
+
     /// True once the order was computed (or installed).
     ///
     /// ```
@@ -247,7 +330,7 @@ impl Filtration {
     pub fn install_order(&self, order: Vec<(f64, Simplex)>) {
         debug_assert!(order
             .windows(2)
-            .all(|w| (w[0].0.to_bits(), w[0].1) <= (w[1].0.to_bits(), w[1].1)));
+            .all(|w| (sort_key(w[0].0), w[0].1) <= (sort_key(w[1].0), w[1].1)));
         let _ = self.order.set(order);
     }
 
@@ -266,9 +349,29 @@ impl Filtration {
         (self.triangle_squared.capacity()
             + self.edge_squared.capacity()
             + self.vertex_first_triangle_squared.capacity()
-            + self.vertex_last_triangle_squared.capacity())
+            + self.vertex_last_triangle_squared.capacity()
+            + self.vertex_squared.as_ref().map_or(0, Vec::capacity))
             * 8
             + self.order.get().map_or(0, |o| o.capacity() * 16)
+    }
+}
+
+/// An integer that sorts like the value (`-0` as `0`; values are never NaN): the bits of a
+/// non-negative double with the sign bit set, the complement of a negative one's.
+///
+/// ```
+/// use alphashade_core::internals::filtration::sort_key;
+/// let values = [f64::NEG_INFINITY, -2.0, -1e-300, 0.0, 5e-324, 0.25, f64::MAX, f64::INFINITY];
+/// assert!(values.windows(2).all(|w| sort_key(w[0]) < sort_key(w[1])));
+/// assert_eq!(sort_key(-0.0), sort_key(0.0));
+/// ```
+#[inline]
+pub fn sort_key(value: f64) -> u64 {
+    let bits = (value + 0.0).to_bits();
+    if bits >> 63 == 0 {
+        bits | 1 << 63
+    } else {
+        !bits
     }
 }
 

@@ -113,7 +113,7 @@ pub fn plateaus(t: &Triangulation, f: &Filtration) -> Vec<Plateau> {
         .iter()
         .filter_map(|&(v, s)| match s {
             Simplex::Triangle(tri) => Some((v, tri)),
-            Simplex::Edge(_) => None,
+            Simplex::Vertex(_) | Simplex::Edge(_) => None,
         })
         .collect();
     let mut i = 0;

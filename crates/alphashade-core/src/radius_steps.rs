@@ -86,10 +86,12 @@ pub struct RadiusSteps {
     edge_one: Vec<u8>,
     edge_both: Vec<u8>,
     edge_own: Vec<u8>,
-    /// By vertex: the first step it has an interior triangle, and the first it has only
-    /// interior triangles (off the hull).
+    /// By vertex: the first step it has an interior triangle, the first it has only
+    /// interior triangles (off the hull), and (weighted families only; else empty, read
+    /// as step 0) the first with its own value in.
     vertex_some: Vec<u8>,
     vertex_all: Vec<u8>,
+    vertex_own: Vec<u8>,
 }
 
 /// Simplices classified a chunk at a time, each chunk's loop over plain arrays.
@@ -201,6 +203,9 @@ impl RadiusSteps {
                 )
             },
         );
+        let vertex_own = f.vertex_squared().map_or_else(Vec::new, |own| {
+            map(own.len(), |v| first_step(&radii, |r2| own[v] <= r2))
+        });
         Some(RadiusSteps {
             squared_radii: radii,
             triangle,
@@ -209,6 +214,7 @@ impl RadiusSteps {
             edge_own,
             vertex_some,
             vertex_all,
+            vertex_own,
         })
     }
 
@@ -256,13 +262,13 @@ impl RadiusSteps {
                     .max(general * is_in(own))
             })
         };
-        // Off every interior triangle: SINGULAR (GENERAL) or EXTERIOR; else on one,
-        // REGULAR while not all of its triangles are interior, then INTERIOR.
+        // Off every interior triangle: SINGULAR (GENERAL, its own value in) or EXTERIOR;
+        // else on one, REGULAR while not all of its triangles are interior, then INTERIOR.
         let vertices = || {
-            let columns = [&self.vertex_some[..], &self.vertex_all, &[]];
-            classes(columns, move |some, all, _| {
+            let columns = [&self.vertex_some[..], &self.vertex_all, &self.vertex_own];
+            classes(columns, move |some, all, own| {
                 let on = is_in(some);
-                on * (2 + is_in(all)) + (1 - on) * general
+                on * (2 + is_in(all)) + (1 - on) * general * is_in(own)
             })
         };
         let (triangles, (edges, vertices)) =
@@ -283,6 +289,7 @@ impl RadiusSteps {
             + self.edge_own.capacity()
             + self.vertex_some.capacity()
             + self.vertex_all.capacity()
+            + self.vertex_own.capacity()
     }
 }
 

@@ -8,8 +8,8 @@ use crate::parallel::join;
 use crate::triangulation::{Triangulation, NONE};
 use crate::union_find::{unite_smallest, DisjointSets};
 
-/// `[b0, b1]` of the complex: in GENERAL mode all vertices, the non-exterior edges and the
-/// interior triangles; in REGULARIZED mode only the interior triangles and their faces.
+/// `[b0, b1]` of the complex: in GENERAL mode the vertices in it (all of them, unweighted),
+/// the non-exterior edges and the interior triangles; in REGULARIZED mode only the interior triangles and their faces.
 /// `b0` by union-find, `b1` from the Euler characteristic `V − E + T = b0 − b1` (the complex
 /// is planar, so `b2 = 0`).
 ///
@@ -27,11 +27,7 @@ pub fn betti(t: &Triangulation, c: &Classification, mode: Mode) -> [usize; 2] {
         Mode::General => k != Class::Exterior,
         Mode::Regularized => k == Class::Regular || k == Class::Interior,
     };
-    let vertices = c
-        .vertices
-        .iter()
-        .filter(|&&k| mode == Mode::General || k != Class::Exterior)
-        .count();
+    let vertices = c.vertices.iter().filter(|&&k| k != Class::Exterior).count();
     let triangles = c
         .triangles
         .iter()
@@ -69,7 +65,7 @@ pub(crate) fn betti_from_regions(
     triangles: usize,
     boundary: &[u32],
 ) -> [usize; 2] {
-    let counted = |k: Class| mode == Mode::General || k != Class::Exterior;
+    let counted = |k: Class| k != Class::Exterior;
     let vertices = c.vertices.iter().filter(|&&k| counted(k)).count();
     // Every interior triangle has three edges: an interior edge is on two of them, a
     // regular edge on one.
@@ -130,9 +126,9 @@ pub(crate) fn betti_from_regions(
 }
 
 /// The Betti curve of the GENERAL α-complex: `(radius, b0, b1)` at radius 0 and after each
-/// step of the spectrum (values with one covering radius are one step), by
-/// one union-find sweep: b0 drops when an edge joins two components, and
-/// `b1 = b0 − V + E − T`.
+/// step of the spectrum (values with one covering radius are one step; a weighted family's
+/// values up to 0 are all at radius 0), by one union-find sweep: b0 grows when a vertex
+/// enters and drops when an edge joins two components, and `b1 = b0 − V + E − T`.
 ///
 /// ```
 /// use alphashade_core::{internals::topology, AlphaShape};
@@ -144,17 +140,27 @@ pub(crate) fn betti_from_regions(
 /// ```
 pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)> {
     let order = f.order();
-    let v = t.unique_points();
-    let mut sets = DisjointSets::new(v);
-    let (mut b0, mut edges, mut triangles) = (v, 0usize, 0usize);
-    let mut out = vec![(0.0, v, 0)];
+    let mut sets = DisjointSets::new(t.unique_points());
+    // Unweighted vertices are all in from the start; weighted ones enter in the order.
+    let v0 = if f.vertex_squared().is_some() {
+        0
+    } else {
+        t.unique_points()
+    };
+    let (mut v, mut b0, mut edges, mut triangles) = (v0, v0, 0usize, 0usize);
+    let mut out = Vec::new();
     let mut i = 0;
-    while i < order.len() {
+    // The first group is radius 0: the values up to 0 (weighted families), maybe none.
+    let mut group = 0.0;
+    loop {
         // The values up to the group's radius's own α² share its covering radius.
-        let group = covering_radius(order[i].0);
         let reach = Alpha::radius(group).map_or(f64::INFINITY, |a| a.as_squared());
         while i < order.len() && order[i].0 <= reach {
             match order[i].1 {
+                Simplex::Vertex(_) => {
+                    v += 1;
+                    b0 += 1;
+                }
                 Simplex::Edge(e) => {
                     edges += 1;
                     let [a, b] = t.edges()[e as usize];
@@ -168,11 +174,16 @@ pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)
         }
         let b1 = (b0 + edges) - (v + triangles);
         out.push((group, b0, b1));
+        match order.get(i) {
+            Some(&(value, _)) => group = covering_radius(value),
+            None => break,
+        }
     }
     out
 }
 
-/// One persistence pair of the GENERAL α-filtration, as radii; `death: None` is infinite.
+/// One persistence pair of the GENERAL α-filtration, as radii ([`persistence`]) or as
+/// squared values ([`persistence_squared`]); `death: None` is infinite.
 ///
 /// ```
 /// use alphashade_core::{AlphaShape, PersistencePair};
@@ -187,16 +198,16 @@ pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)
 pub struct PersistencePair {
     /// Homology dimension (0: components, 1: holes).
     pub dimension: usize,
-    /// Radius at which the class is born.
+    /// Radius (or squared value) at which the class is born.
     pub birth: f64,
-    /// Radius at which it dies (`None`: never).
+    /// Radius (or squared value) at which it dies (`None`: never).
     pub death: Option<f64>,
 }
 
 /// Persistence pairs of dimensions 0 and 1 of the GENERAL filtration (like GUDHI), in
 /// O(n α(n)) after the sort:
 /// - H0: union-find over vertices in filtration order; an edge joining two components kills
-///   one (all vertices are born at 0).
+///   the younger (unweighted vertices are all born at 0, weighted ones at their values).
 /// - H1: by planar duality, an edge that does not merge vertex components creates a cycle;
 ///   going backwards over the triangles (the outer face first, born at +∞), the edge merges
 ///   two dual components and the younger one — the smaller top value — is the triangle that
@@ -209,7 +220,8 @@ pub struct PersistencePair {
 /// cycle-creating edge by its two sides being in different dual components, with no word
 /// from the forward sweep.
 ///
-/// Zero-length pairs are dropped. Radii, not squared radii.
+/// Zero-length pairs are dropped. Radii: each value's covering radius (a weighted
+/// family's values up to 0 all at radius 0), pairs of no length in radius dropped too.
 ///
 /// ```
 /// use alphashade_core::{internals::topology::persistence, AlphaShape};
@@ -221,39 +233,74 @@ pub struct PersistencePair {
 /// assert!(hole.birth < hole.death.unwrap());
 /// ```
 pub fn persistence(t: &Triangulation, f: &Filtration) -> Vec<PersistencePair> {
+    persistence_squared(t, f)
+        .into_iter()
+        .filter_map(|p| {
+            let birth = covering_radius(p.birth);
+            let death = p.death.map(covering_radius);
+            (death.is_none_or(|d| d > birth)).then_some(PersistencePair { birth, death, ..p })
+        })
+        .collect()
+}
+
+/// [`persistence`] in the filtration's own unit: squared values, signed for a weighted
+/// family (GUDHI's), pairs born and dying at one value dropped.
+///
+/// ```
+/// use alphashade_core::{internals::topology::persistence_squared, AlphaShape};
+/// let family = AlphaShape::new(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]]).unwrap();
+/// let pairs = persistence_squared(family.triangulation(), family.filtration());
+/// // The edge of length 1 merges two points at (1/2)².
+/// assert!(pairs.iter().any(|p| p.dimension == 0 && p.death == Some(0.25)));
+/// ```
+pub fn persistence_squared(t: &Triangulation, f: &Filtration) -> Vec<PersistencePair> {
     let order = f.order();
-    let (mut out, holes) = join(|| components(t, order), || holes(t, f, order));
+    let (mut out, holes) = join(|| components(t, f, order), || holes(t, f, order));
     out.extend(holes);
     out
 }
 
-/// The H0 pairs: the forward sweep over the edges.
-fn components(t: &Triangulation, order: &[(f64, Simplex)]) -> Vec<PersistencePair> {
+/// The H0 pairs: the forward sweep over the edges, each component known by its eldest
+/// vertex (smallest value, then id).
+fn components(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<PersistencePair> {
     let mut out = Vec::with_capacity(t.unique_points());
     let mut vertices = DisjointSets::new(t.unique_points());
+    let n = t.unique_points() as u32;
+    let mut eldest: Vec<u32> = (0..n).collect();
+    let birth = |v: u32| f.vertex_value(v as usize);
     // The edges' ends gathered first (see `holes`).
     let ends: Vec<(f64, [u32; 2])> = order
         .iter()
         .filter_map(|&(value, s)| match s {
             Simplex::Edge(e) => Some((value, t.edges()[e as usize])),
-            Simplex::Triangle(_) => None,
+            Simplex::Vertex(_) | Simplex::Triangle(_) => None,
         })
         .collect();
     for (value, [a, b]) in ends {
-        if vertices.union(a, b).is_some() && value > 0.0 {
+        let (ra, rb) = (vertices.find(a), vertices.find(b));
+        let Some(root) = vertices.union(ra, rb) else {
+            continue;
+        };
+        // The elder (smaller value, then id) lives on; the younger dies here.
+        let (x, y) = (eldest[ra as usize], eldest[rb as usize]);
+        let (elder, younger) = if (birth(x), x) <= (birth(y), y) {
+            (x, y)
+        } else {
+            (y, x)
+        };
+        eldest[root as usize] = elder;
+        if value > birth(younger) {
             out.push(PersistencePair {
                 dimension: 0,
-                birth: 0.0,
-                death: Some(covering_radius(value)),
+                birth: birth(younger),
+                death: Some(value),
             });
         }
     }
-    let components = (0..t.unique_points() as u32)
-        .filter(|&v| vertices.find(v) == v)
-        .count();
-    out.extend((0..components).map(|_| PersistencePair {
+    let roots = (0..n).filter(|&v| vertices.find(v) == v);
+    out.extend(roots.map(|v| PersistencePair {
         dimension: 0,
-        birth: 0.0,
+        birth: birth(eldest[v as usize]),
         death: None,
     }));
     out
@@ -274,7 +321,7 @@ fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<Per
         .rev()
         .filter_map(|&(value, s)| match s {
             Simplex::Edge(e) => Some((value, t.edge_triangles()[e as usize])),
-            Simplex::Triangle(_) => None,
+            Simplex::Vertex(_) | Simplex::Triangle(_) => None,
         })
         .collect();
     for (value, sides) in sides {
@@ -282,12 +329,10 @@ fn holes(t: &Triangulation, f: &Filtration, order: &[(f64, Simplex)]) -> Vec<Per
         let Some(death) = dual.union(a, b) else {
             continue; // an edge of the minimum spanning tree: it merged vertex components
         };
-        // A pair whose ends share their covering radius has no length in radius.
-        let (birth, death) = (covering_radius(value), covering_radius(death));
-        if death > birth && death.is_finite() {
+        if death > value && death.is_finite() {
             out.push(PersistencePair {
                 dimension: 1,
-                birth,
+                birth: value,
                 death: Some(death),
             });
         }

@@ -63,8 +63,16 @@ impl GpuAlphaShape {
     /// assert_eq!(gpu.filtration().triangle_squared(), cpu.triangle_squared());
     /// let sliver = Triangulation::new(&[[-1e60, 0.0], [1e60, 0.0], [0.0, 1e-40]]).unwrap();
     /// assert!(GpuAlphaShape::new(&ctx, sliver).is_err());
+    /// let weighted = Triangulation::weighted(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], &[1.0; 3]).unwrap();
+    /// assert!(GpuAlphaShape::new(&ctx, weighted).is_err()); // the CPU's
     /// ```
     pub fn new(ctx: &GpuContext, triangulation: Triangulation) -> Result<Self, GpuError> {
+        if triangulation.weights().is_some() {
+            // The kernels classify vertices as entering at 0: weighted ones have values.
+            return Err(GpuError::Shape(alphashade_core::Error::Usage(
+                "weighted points are classified on the CPU: the GPU kernels take no weights".into(),
+            )));
+        }
         let filtration = Filtration::new(&triangulation);
         ctx.scoped(|| {
             let resident = Resident::upload(ctx, &triangulation, &filtration)?;
