@@ -1,7 +1,8 @@
 //! The union of disks (inclusion–exclusion over the α-complex) against closed forms for two
 //! and three disks, an independent exact computation from the union's boundary arcs
 //! (brute force over all pairs, no complex), and a seeded Monte-Carlo count within its
-//! stated error.
+//! stated error — of equal disks, and of weighted points' disks of squared radii w + A
+//! (over the weighted α-complex).
 
 use std::f64::consts::PI;
 
@@ -23,33 +24,41 @@ fn close(a: f64, b: f64, tolerance: f64) -> bool {
 /// every other disk (all pairs, O(n²)), integrated with Green's theorem. Independent of the
 /// triangulation and of inclusion–exclusion.
 fn boundary_arcs_oracle(points: &[[f64; 2]], r: f64) -> (f64, f64) {
-    let mut unique: Vec<[f64; 2]> = points.to_vec();
-    unique.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    unique.dedup();
+    discs_boundary_oracle(&points.iter().map(|&p| (p, r)).collect::<Vec<_>>())
+}
+
+/// [`boundary_arcs_oracle`] for discs of any radii (`(centre, radius)`; of identical
+/// centres the largest counts).
+fn discs_boundary_oracle(discs: &[([f64; 2], f64)]) -> (f64, f64) {
+    let mut unique: Vec<([f64; 2], f64)> = discs.to_vec();
+    unique.sort_by(|a, b| (a.0, -a.1).partial_cmp(&(b.0, -b.1)).unwrap());
+    unique.dedup_by(|later, first| later.0 == first.0);
     // Green's theorem is origin-free; a nearby origin keeps its terms from cancelling.
-    let origin = unique[0];
-    for p in &mut unique {
+    let origin = unique[0].0;
+    for (p, _) in &mut unique {
         *p = [p[0] - origin[0], p[1] - origin[1]];
     }
     let (mut area, mut perimeter) = (0.0, 0.0);
-    for (i, c) in unique.iter().enumerate() {
+    for (i, &(c, r)) in unique.iter().enumerate() {
         // Covered angular intervals on circle i, in [0, 2π).
         let mut covered: Vec<(f64, f64)> = Vec::new();
         let mut swallowed = false;
-        for (j, o) in unique.iter().enumerate() {
+        for (j, &(o, other)) in unique.iter().enumerate() {
             if i == j {
                 continue;
             }
             let d = (o[0] - c[0]).hypot(o[1] - c[1]);
-            if d >= 2.0 * r {
-                continue;
+            if d >= r + other || d <= r - other {
+                continue; // apart, or disc j inside disc i: none of circle i covered
             }
-            if d == 0.0 {
-                swallowed = true;
+            if d <= other - r {
+                swallowed = true; // circle i inside disc j
                 break;
             }
             let phi = (o[1] - c[1]).atan2(o[0] - c[0]).rem_euclid(2.0 * PI);
-            let h = (d / (2.0 * r)).acos();
+            // (d² + r² − other²) / 2dr, exactly d / 2r for equal radii (tangent discs are
+            // ill-conditioned: acos near 1).
+            let h = (d / (2.0 * r) + (r - other) * (r + other) / (2.0 * d * r)).acos();
             let (lo, hi) = (phi - h, phi + h);
             if lo < 0.0 {
                 covered.push((lo + 2.0 * PI, 2.0 * PI));
@@ -233,6 +242,118 @@ fn monte_carlo_count_agrees_within_its_error() {
         "{} vs {estimate} ± {standard_error}",
         u.area
     );
+}
+
+/// The discs of weighted points at A (squared radii w + A; none where that is negative).
+fn weighted_discs(points: &[[f64; 2]], weights: &[f64], a: f64) -> Vec<([f64; 2], f64)> {
+    points
+        .iter()
+        .zip(weights)
+        .filter(|(_, &w)| w + a > 0.0)
+        .map(|(&p, &w)| (p, (w + a).sqrt()))
+        .collect()
+}
+
+/// Weighted discs against their boundary arcs: random weights (many points hidden), mixed
+/// radii, tiny points in big discs, negative weights, at A from below 0 to past the hull.
+#[test]
+fn weighted_discs_match_the_boundary_arcs() {
+    let mut rng = ChaCha8Rng::seed_from_u64(29);
+    let points = alphashade::generate::uniform(300, 5);
+    let spacing2 = 1.0 / 300.0;
+    let random: Vec<f64> = (0..300)
+        .map(|_| spacing2 * rng.random_range(-1.0..3.0))
+        .collect();
+    let mixed: Vec<f64> = (0..300)
+        .map(|_| match rng.random_bool(0.1) {
+            true => rng.random_range(0.03f64..0.1).powi(2),
+            false => 0.0,
+        })
+        .collect();
+    let negative: Vec<f64> = random.iter().map(|w| w - 3.0 * spacing2).collect();
+    for (name, weights) in [
+        ("random", &random),
+        ("mixed", &mixed),
+        ("negative", &negative),
+    ] {
+        let family = AlphaShape::weighted(&points, weights).unwrap();
+        assert!(!family.triangulation().hidden_vertices().is_empty() || name == "mixed");
+        for a in [
+            -0.5 * spacing2,
+            0.0,
+            0.3 * spacing2,
+            spacing2,
+            4.0 * spacing2,
+            0.05,
+            0.5,
+        ] {
+            let u = family.union_of_disks(Alpha::squared(a).unwrap());
+            let discs = weighted_discs(&points, weights, a);
+            if discs.is_empty() {
+                assert_eq!(
+                    (u.area, u.perimeter, u.vertices),
+                    (0.0, 0.0, 0),
+                    "{name} A={a}"
+                );
+                continue;
+            }
+            let (area, perimeter) = discs_boundary_oracle(&discs);
+            let scale_area: f64 = discs.iter().map(|d| PI * d.1 * d.1).sum();
+            let scale_length: f64 = discs.iter().map(|d| 2.0 * PI * d.1).sum();
+            assert!(
+                (u.area - area).abs() <= 1e-9 * scale_area,
+                "{name} A={a}: {} vs {area}",
+                u.area
+            );
+            assert!(
+                (u.perimeter - perimeter).abs() <= 1e-9 * scale_length,
+                "{name} A={a}: {} vs {perimeter}",
+                u.perimeter
+            );
+        }
+    }
+}
+
+/// Three discs in a row, each meeting its neighbours only: three discs less two lenses;
+/// and equal weights give the equal discs' union.
+#[test]
+fn weighted_discs_in_closed_form_and_under_equal_weights() {
+    let points = [[0.0, 0.0], [3.0, 0.0], [6.5, 0.0]];
+    let weights = [3.0, 4.0, 2.0];
+    let a = 1.0; // radii 2, √5, √3
+    let u = AlphaShape::weighted(&points, &weights)
+        .unwrap()
+        .union_of_disks(Alpha::squared(a).unwrap());
+    let r = [2.0f64, 5f64.sqrt(), 3f64.sqrt()];
+    let lens = |d: f64, p: f64, q: f64| {
+        let h = |r: f64, o: f64| ((d * d + r * r - o * o) / (2.0 * d * r)).acos();
+        let segment = |r: f64, h: f64| 0.5 * r * r * (2.0 * h - (2.0 * h).sin());
+        let (hp, hq) = (h(p, q), h(q, p));
+        (segment(p, hp) + segment(q, hq), 2.0 * (hp * p + hq * q))
+    };
+    let (l1, a1) = lens(3.0, r[0], r[1]);
+    let (l2, a2) = lens(3.5, r[1], r[2]);
+    let discs: f64 = r.iter().map(|r| PI * r * r).sum();
+    let circles: f64 = r.iter().map(|r| 2.0 * PI * r).sum();
+    assert!((u.area - (discs - l1 - l2)).abs() < 1e-13, "{u:?}");
+    assert!((u.perimeter - (circles - a1 - a2)).abs() < 1e-13, "{u:?}");
+    assert_eq!((u.vertices, u.edges, u.triangles), (3, 2, 0));
+    // Equal weights w at A: the equal discs of radius √(w + A).
+    let points = alphashade::generate::clusters(400, 4, 0.08, 3);
+    let family = AlphaShape::weighted(&points, &vec![0.0004; 400]).unwrap();
+    for a in [0.0, 0.0005, 0.002] {
+        let weighted = family.union_of_disks(Alpha::squared(a).unwrap());
+        let equal = union(&points, (0.0004f64 + a).sqrt());
+        assert_eq!(
+            (weighted.edges, weighted.triangles),
+            (equal.edges, equal.triangles),
+            "A={a}"
+        );
+        assert!(
+            close(weighted.area, equal.area, 1e-12)
+                && close(weighted.perimeter, equal.perimeter, 1e-12)
+        );
+    }
 }
 
 #[test]

@@ -1,8 +1,9 @@
 //! The union of disks of radius `r` around the points (Edelsbrunner's survey §5; "The union
 //! of balls and its dual shape", 1995): its area and perimeter by inclusion–exclusion over
-//! the α-complex at `r`.
+//! the α-complex at `r`. For weighted points the disks differ: at `A` point `i`'s has
+//! squared radius `wᵢ + A`, and the weighted α-complex at `A` is their nerve.
 //!
-//! The α-complex at `r` is the nerve of the disks clipped to their Voronoi cells, so the
+//! The α-complex at `r` is the nerve of the disks clipped to their Voronoi (power) cells, so the
 //! short inclusion–exclusion formula over its simplices is exact — no sampling, no
 //! arrangement:
 //!
@@ -13,7 +14,7 @@
 //! and the same with boundary lengths for the perimeter: circle `i` contributes its length,
 //! minus its arcs inside each neighbour in the complex, plus its arcs inside each pair of
 //! neighbours that span a triangle of the complex. Pair terms are lens formulas; the triple
-//! terms integrate the three boundary arcs of `D_i ∩ D_j ∩ D_k` with Green's theorem.
+//! terms integrate the boundary arcs of `D_i ∩ D_j ∩ D_k` with Green's theorem.
 //! The sums are compensated.
 //!
 //! ```
@@ -46,13 +47,18 @@ use crate::triangulation::Triangulation;
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DiskUnion {
-    /// The disks' radius `r`.
+    /// The disks' radius `r` (a weighted family's disks have radii `√(wᵢ + A)`: see
+    /// `squared`).
     pub radius: f64,
+    /// The α as a squared value: `r²`, or for weighted points the `A` of every disk's
+    /// squared radius `wᵢ + A`.
+    pub squared: f64,
     /// Area of the union.
     pub area: f64,
     /// Length of the union's boundary (outer boundary and the boundaries of its holes).
     pub perimeter: f64,
-    /// Disks (distinct points: duplicates are one disk).
+    /// Disks (distinct points: duplicates are one disk; of weighted points, those in the
+    /// complex at `A` — the others are covered by their neighbours').
     pub vertices: usize,
     /// Edges of the α-complex at `r`: pairs of overlapping Voronoi-clipped disks.
     pub edges: usize,
@@ -60,8 +66,9 @@ pub struct DiskUnion {
     pub triangles: usize,
 }
 
-/// The union of the disks of radius `alpha` (as a radius) around the vertices of `t`.
-/// An infinite radius covers the plane: infinite area, no boundary.
+/// The union of the disks of radius `alpha` (as a radius) around the vertices of `t` — of a
+/// weighted `t`, the disks of squared radius `wᵢ + A` (`A = alpha.as_squared()`). An
+/// infinite radius covers the plane: infinite area, no boundary.
 ///
 /// ```
 /// use alphashade_core::{internals::disks::union_of_disks, Alpha, internals::filtration::Filtration, Triangulation};
@@ -74,12 +81,12 @@ pub struct DiskUnion {
 /// assert_eq!((plane.area, plane.perimeter), (f64::INFINITY, 0.0));
 /// ```
 pub fn union_of_disks(t: &Triangulation, f: &Filtration, alpha: Alpha) -> DiskUnion {
-    let r = alpha.as_radius();
-    let r2 = alpha.as_squared();
+    let (r, a) = (alpha.as_radius(), alpha.as_squared());
     let vertices = t.vertices();
-    if r2.is_infinite() {
+    if a.is_infinite() {
         return DiskUnion {
             radius: r,
+            squared: a,
             area: f64::INFINITY,
             perimeter: 0.0,
             vertices: vertices.len(),
@@ -87,41 +94,56 @@ pub fn union_of_disks(t: &Triangulation, f: &Filtration, alpha: Alpha) -> DiskUn
             triangles: f.triangle_squared().len(),
         };
     }
+    // Each disk's radius: the α's, or √(wᵢ + A).
+    let radius = |v: u32| match t.weights() {
+        None => r,
+        Some(w) => (w[v as usize] + a).max(0.0).sqrt(),
+    };
     let mut area = CompensatedSum::default();
     let mut perimeter = CompensatedSum::default();
-    area.add(vertices.len() as f64 * PI * r * r);
-    perimeter.add(vertices.len() as f64 * 2.0 * PI * r);
+    let mut disks = 0;
+    for v in 0..vertices.len() {
+        if f.vertex_value(v) <= a {
+            disks += 1;
+            let r = radius(v as u32);
+            area.add(PI * r * r);
+            perimeter.add(2.0 * PI * r);
+        }
+    }
 
     let mut edges = 0;
-    for (e, &[a, b]) in t.edges().iter().enumerate() {
-        if f.edge_squared()[e] > r2 {
+    for (e, &[p, q]) in t.edges().iter().enumerate() {
+        if f.edge_squared()[e] > a {
             continue;
         }
         edges += 1;
-        let d = distance(vertices[a as usize], vertices[b as usize]);
-        let half_angle = inside_half_angle(d, r);
-        // The lens: two circular segments of angle 2·half_angle.
-        area.add(-r * r * (2.0 * half_angle - (2.0 * half_angle).sin()));
+        let d = distance(vertices[p as usize], vertices[q as usize]);
+        let (rp, rq) = (radius(p), radius(q));
+        let (hp, hq) = (inside_half_angle(d, rp, rq), inside_half_angle(d, rq, rp));
+        // The lens: a circular segment of each disk, of angle 2·h.
+        area.add(-segment(rp, hp) - segment(rq, hq));
         // Each circle loses its arc inside the other disk.
-        perimeter.add(-2.0 * (2.0 * half_angle * r));
+        perimeter.add(-2.0 * (hp * rp + hq * rq));
     }
 
     let mut triangles = 0;
     for (i, tri) in t.triangles().iter().enumerate() {
-        if f.triangle_squared()[i] > r2 {
+        if f.triangle_squared()[i] > a {
             continue;
         }
         triangles += 1;
-        let (a, l) = triple_intersection(tri.map(|v| vertices[v as usize]), r);
-        area.add(a);
-        perimeter.add(l);
+        let corners = tri.map(|v| vertices[v as usize]);
+        let (area_in, length) = triple_intersection(corners, tri.map(radius));
+        area.add(area_in);
+        perimeter.add(length);
     }
 
     DiskUnion {
         radius: r,
+        squared: a,
         area: area.value(),
         perimeter: perimeter.value(),
-        vertices: vertices.len(),
+        vertices: disks,
         edges,
         triangles,
     }
@@ -131,22 +153,32 @@ fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
     (b[0] - a[0]).hypot(b[1] - a[1])
 }
 
-/// Half the angle, seen from a circle's centre, of its arc inside an equal disk whose
-/// centre is `d` away (`d ≤ 2r` in the complex; clamped against rounding).
-fn inside_half_angle(d: f64, r: f64) -> f64 {
-    (d / (2.0 * r)).clamp(0.0, 1.0).acos()
+/// The area of the circular segment of a disk of radius `r` cut off by a chord seen at
+/// angle `2h` from its centre (`h` up to π: more than half the disk).
+fn segment(r: f64, h: f64) -> f64 {
+    0.5 * r * r * (2.0 * h - (2.0 * h).sin())
 }
 
-/// Area and boundary length of `D_a ∩ D_b ∩ D_c` for disks of radius `r` centred at the
-/// corners of a triangle whose circumradius is at most `r` (so the intersection holds the
-/// circumcentre and is not empty).
+/// Half the angle, seen from the centre of a circle of radius `r`, of its arc inside a disk
+/// of radius `other` whose centre is `d` away: 0 when they do not meet, π when the disk
+/// holds the whole circle (clamped against rounding).
+fn inside_half_angle(d: f64, r: f64, other: f64) -> f64 {
+    // (d² + r² − other²) / 2dr, written so equal radii give d / 2r exactly (r² − other²
+    // would drop a tiny d² against r²).
+    (d / (2.0 * r) + (r - other) * (r + other) / (2.0 * d * r))
+        .clamp(-1.0, 1.0)
+        .acos()
+}
+
+/// Area and boundary length of `D_a ∩ D_b ∩ D_c` for disks of radii `radii` centred at the
+/// corners of a triangle of the complex (so the intersection is not empty).
 ///
 /// The boundary is made of the arcs of each circle inside the two other disks; on circle
-/// `i`, the arc inside disk `j` is the angular interval of half-width `acos(d/2r) ≤ π/2`
-/// around the direction to `j`, so the arc inside both is the intersection of two
-/// intervals shorter than π: one interval or none. Green's theorem over the arcs,
-/// traversed counter-clockwise, gives the area.
-fn triple_intersection(corners: [[f64; 2]; 3], r: f64) -> (f64, f64) {
+/// `i`, the arc inside disk `j` is the angular interval of half-width `h_ij` around the
+/// direction to `j`, so the arc inside both is the intersection of two intervals: none, one
+/// or (disks of different radii) two pieces. Green's theorem over the arcs, traversed
+/// counter-clockwise, gives the area.
+fn triple_intersection(corners: [[f64; 2]; 3], radii: [f64; 3]) -> (f64, f64) {
     // Relative to one corner: the area does not depend on the origin, and small
     // coordinates keep the Green terms from cancelling.
     let o = corners[0];
@@ -155,32 +187,54 @@ fn triple_intersection(corners: [[f64; 2]; 3], r: f64) -> (f64, f64) {
     let mut length = 0.0;
     for i in 0..3 {
         let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+        let r = radii[i];
         let toward = |m: usize| {
             let d = [c[m][0] - c[i][0], c[m][1] - c[i][1]];
-            (d[1].atan2(d[0]), inside_half_angle(d[0].hypot(d[1]), r))
+            (
+                d[1].atan2(d[0]),
+                inside_half_angle(d[0].hypot(d[1]), r, radii[m]),
+            )
         };
-        let (phi_j, h_j) = toward(j);
-        let (phi_k, h_k) = toward(k);
-        // Angles relative to the direction of j; δ in (−π, π].
-        let mut delta = phi_k - phi_j;
-        if delta > PI {
-            delta -= 2.0 * PI;
-        } else if delta <= -PI {
-            delta += 2.0 * PI;
-        }
-        let lo = (-h_j).max(delta - h_k);
-        let hi = h_j.min(delta + h_k);
-        if hi <= lo {
-            continue;
-        }
-        let (t1, t2) = (phi_j + lo, phi_j + hi);
         let [cx, cy] = c[i];
-        // ½ ∮ (x dy − y dx) along x = cx + r cos θ, y = cy + r sin θ.
-        area += 0.5
-            * (r * r * (t2 - t1) + r * cx * (t2.sin() - t1.sin()) - r * cy * (t2.cos() - t1.cos()));
-        length += r * (t2 - t1);
+        for (t1, t2) in arcs_in_both(toward(j), toward(k)) {
+            // ½ ∮ (x dy − y dx) along x = cx + r cos θ, y = cy + r sin θ.
+            area += 0.5
+                * (r * r * (t2 - t1) + r * cx * (t2.sin() - t1.sin())
+                    - r * cy * (t2.cos() - t1.cos()));
+            length += r * (t2 - t1);
+        }
     }
     (area, length)
+}
+
+/// The pieces `(from, to)` of the intersection of two arcs of a circle, each given as
+/// (direction, half-width ≤ π).
+fn arcs_in_both((phi_j, h_j): (f64, f64), (phi_k, h_k): (f64, f64)) -> Vec<(f64, f64)> {
+    if h_j >= PI && h_k >= PI {
+        return vec![(phi_j - PI, phi_j + PI)];
+    }
+    if h_k >= PI {
+        return vec![(phi_j - h_j, phi_j + h_j)];
+    }
+    if h_j >= PI {
+        return vec![(phi_k - h_k, phi_k + h_k)];
+    }
+    // Angles relative to the direction of j; δ in (−π, π]. Both arcs are shorter than the
+    // circle: the copies of k's a turn apart meet j's in disjoint pieces.
+    let mut delta = phi_k - phi_j;
+    if delta > PI {
+        delta -= 2.0 * PI;
+    } else if delta <= -PI {
+        delta += 2.0 * PI;
+    }
+    [-2.0 * PI, 0.0, 2.0 * PI]
+        .into_iter()
+        .filter_map(|turn| {
+            let lo = (-h_j).max(delta + turn - h_k);
+            let hi = h_j.min(delta + turn + h_k);
+            (hi > lo).then_some((phi_j + lo, phi_j + hi))
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -191,7 +245,7 @@ mod tests {
     fn reuleaux_triangle_is_the_triple_intersection_of_an_equilateral_triangle() {
         let s = 2.0;
         let corners = [[0.0, 0.0], [s, 0.0], [s / 2.0, s * 3f64.sqrt() / 2.0]];
-        let (area, length) = triple_intersection(corners, s);
+        let (area, length) = triple_intersection(corners, [s; 3]);
         assert!((area - (PI - 3f64.sqrt()) * s * s / 2.0).abs() < 1e-14);
         assert!((length - PI * s).abs() < 1e-14);
     }
@@ -202,9 +256,9 @@ mod tests {
         // intersection is that lens.
         let r = 1.0;
         let corners = [[-0.9, 0.0], [0.9, 0.0], [0.0, 0.05]];
-        let (area, length) = triple_intersection(corners, r);
-        let h = inside_half_angle(1.8, r);
-        let lens = r * r * (2.0 * h - (2.0 * h).sin());
+        let (area, length) = triple_intersection(corners, [r; 3]);
+        let h = inside_half_angle(1.8, r, r);
+        let lens = 2.0 * segment(r, h);
         assert!((area - lens).abs() < 1e-14, "{area} vs {lens}");
         assert!((length - 4.0 * h * r).abs() < 1e-14);
     }
