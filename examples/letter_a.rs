@@ -85,6 +85,7 @@ pub fn write_picture(
         mesh: None,
         crs: None,
         per_region: false,
+        hidden_vertices: None,
     };
     let path = out_dir.join("letter_a.svg");
     doc.write_file(&path)?;

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use alphashade::internals::topology;
 use alphashade::io::json::JsonObject;
 use alphashade::io::output::write_file_atomically;
-use alphashade::io::read::{read_points_file_with, InputFormat, ReadOptions};
+use alphashade::io::read::{read_file, InputFormat, PointFile, ReadOptions, WeightColumn};
 use alphashade::io::table::write_betti_curve;
 use alphashade::io::{Crs, OutputFormat};
 use alphashade::{Alpha, AlphaShape, Mode};
@@ -30,17 +30,18 @@ pub struct InputArgs {
 }
 
 impl InputArgs {
-    /// The points of the input (`--crs` is for `shape`, whose outputs carry it).
-    pub fn read(&self) -> Result<Vec<[f64; 2]>, Failure> {
+    /// The points of the input, and their weights with `--weights`/`--radii` (`--crs` is
+    /// for `shape`, whose outputs carry it).
+    pub fn read(&self) -> Result<PointFile, Failure> {
         if self.columns.crs.is_some() {
             return Err(Failure::User(
                 "--crs: only shape writes a CRS (JSON, GeoJSON, a .prj beside WKT); this command writes none".into(),
             ));
         }
-        Ok(read_points_file_with(
+        Ok(read_file(
             &self.input,
             self.input_format,
-            &self.columns.options(),
+            &self.columns.options()?,
         )?)
     }
 }
@@ -68,18 +69,40 @@ pub struct ColumnArgs {
     /// `crs` member, a LAS header's). Written to JSON and GeoJSON, and as a `.prj` beside WKT.
     #[arg(long, value_name = "CRS", value_parser = parse_crs)]
     pub crs: Option<Crs>,
+    /// Weighted points (delimited text): each point's weight w — the squared radius of its
+    /// disk, any real number — from the column named w or weight, else the third. The α is
+    /// then CGAL's and GUDHI's squared value A (`--alpha-squared A`, negative allowed): at A
+    /// point i's disk has squared radius w + A.
+    #[arg(long, conflicts_with = "radii")]
+    pub weights: bool,
+    /// Weighted points given by radius r ≥ 0 (w = r²), from the column named r or radius,
+    /// else the third.
+    #[arg(long)]
+    pub radii: bool,
+    /// The header's name of the weight (or radius) column.
+    #[arg(long, value_name = "NAME")]
+    pub weight_column: Option<String>,
 }
 
 impl ColumnArgs {
-    pub fn options(&self) -> ReadOptions {
-        ReadOptions {
+    pub fn options(&self) -> Result<ReadOptions, Failure> {
+        if self.weight_column.is_some() && !self.weights && !self.radii {
+            return Err(Failure::User(
+                "--weight-column names the column of --weights or --radii: pass one of them".into(),
+            ));
+        }
+        Ok(ReadOptions {
             x_column: self.x_column.clone(),
             y_column: self.y_column.clone(),
             decimal_comma: self.decimal_comma,
             classes: (!self.classes.is_empty()).then(|| self.classes.clone()),
             every: self.every,
             crs: self.crs.clone(),
-        }
+            weights: (self.weights || self.radii).then(|| WeightColumn {
+                name: self.weight_column.clone(),
+                radius: self.radii,
+            }),
+        })
     }
 }
 
@@ -178,9 +201,10 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
             args.format
         )));
     }
-    let points = args.input.read()?;
+    let input = args.input.read()?;
     let engine = Engine::new(args.backend, false)?;
-    let family = engine.build(&points)?;
+    let family = engine.build(&input.points, input.weights.as_deref())?;
+    let weighted = input.weights.is_some();
     // The filtration order from the GPU radix sort when there is one (equal to the CPU's).
     family.sort()?;
     let (t, f) = (family.triangulation(), family.filtration());
@@ -196,22 +220,37 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
     // persistence sweeps run (they leave a core idle part of the time).
     emit(&args.output, &args.input.input, |w| {
         std::thread::scope(|scope| {
-            let sweeps = scope.spawn(|| topology::persistence_and_optimal(t, f));
-            let values = f.spectrum(args.mode);
+            let sweeps = scope.spawn(|| match weighted {
+                true => (
+                    topology::persistence_squared(t, f),
+                    topology::optimal_alpha(t, f),
+                ),
+                false => topology::persistence_and_optimal(t, f),
+            });
             let mut json = JsonObject::new(&mut *w)?;
             json.field("mode", args.mode.name())?;
             json.field("backend", family.backend())?;
             json.field("adapter", &adapter.as_deref())?;
-            json.numbers("values", &values)?;
+            // Weighted: every value in A units, signed; else the critical radii.
+            if weighted {
+                json.field("weighted", &true)?;
+                json.numbers("values_squared", &f.spectrum_squared(args.mode))?;
+            } else {
+                json.numbers("values", &f.spectrum(args.mode))?;
+            }
             let (pairs, optimal) = sweeps
                 .join()
                 .map_err(|_| std::io::Error::other("the persistence sweep failed"))?;
+            let unit = |a: Alpha| match weighted {
+                true => a.as_squared(),
+                false => a.as_radius(),
+            };
             json.persistence("persistence", &pairs)?;
             json.field(
                 "optimal",
                 &OptimalDocument {
-                    one_region: optimal.one_region.map(|a| a.as_radius()),
-                    all_points: optimal.all_points.map(|a| a.as_radius()),
+                    one_region: optimal.one_region.map(unit),
+                    all_points: optimal.all_points.map(unit),
                 },
             )?;
             json.end()?;
@@ -235,8 +274,14 @@ pub struct DisksArgs {
     /// The disks' radius r.
     #[arg(long, value_name = "R")]
     pub radius: Option<f64>,
-    /// The disks' squared radius r².
-    #[arg(long, value_name = "A")]
+    /// The disks' squared radius r²; for weighted points (`--weights`, `--radii`) the A of
+    /// every disk's squared radius w + A (negative allowed).
+    #[arg(
+        long,
+        value_name = "A",
+        visible_alias = "alpha-squared",
+        allow_negative_numbers = true
+    )]
     pub radius_squared: Option<f64>,
     /// Only json is available.
     #[arg(long, default_value = "json")]
@@ -249,8 +294,12 @@ pub struct DisksArgs {
 /// The `disks` JSON.
 #[derive(serde::Serialize)]
 struct DisksDocument {
-    radius: f64,
+    /// None for weighted points: their disks' radii differ.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    radius: Option<f64>,
     squared: f64,
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    weighted: bool,
     area: f64,
     perimeter: f64,
     input_points: usize,
@@ -277,12 +326,28 @@ pub fn disks(args: DisksArgs) -> Result<(), Failure> {
             "--radius: expected a finite radius (infinite disks cover the plane)".into(),
         ));
     }
-    let points = args.input.read()?;
-    let family = AlphaShape::new(&points)?;
+    let input = args.input.read()?;
+    let (family, weighted) = match &input.weights {
+        Some(w) => (AlphaShape::weighted(&input.points, w)?, true),
+        None if args.radius.is_none() && alpha.as_squared() < 0.0 => {
+            return Err(Failure::User(format!(
+                "--radius-squared {}: a squared radius is ≥ 0 (a negative A is for weighted points: --weights)",
+                alpha.as_squared()
+            )))
+        }
+        None => (AlphaShape::new(&input.points)?, false),
+    };
+    if weighted && args.radius.is_some() {
+        return Err(Failure::User(
+            "--radius: weighted disks have radii √(w + A) of their own: give --alpha-squared A"
+                .into(),
+        ));
+    }
     let union = family.union_of_disks(alpha);
     let doc = DisksDocument {
-        radius: alpha.as_radius(),
+        radius: (!weighted).then_some(alpha.as_radius()),
         squared: alpha.as_squared(),
+        weighted,
         area: union.area,
         perimeter: union.perimeter,
         input_points: family.triangulation().input_points(),

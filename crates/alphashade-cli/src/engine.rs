@@ -112,10 +112,22 @@ impl Engine {
         }
     }
 
-    /// Builds the filtration of `points`.
-    pub fn build(&self, points: &[[f64; 2]]) -> Result<Family<'_>, Failure> {
-        let triangulation = Triangulation::new(points)?;
-        let Some(ctx) = self.gpu_for(points.len()) else {
+    /// Builds the filtration of `points` (with `weights`: the weighted one, which the CPU
+    /// computes; `--backend gpu` is then refused).
+    pub fn build(
+        &self,
+        points: &[[f64; 2]],
+        weights: Option<&[f64]>,
+    ) -> Result<Family<'_>, Failure> {
+        let triangulation = match weights {
+            Some(w) => Triangulation::weighted(points, w)?,
+            None => Triangulation::new(points)?,
+        };
+        let gpu = match weights {
+            Some(_) if self.backend != gpu::Backend::Gpu => None,
+            _ => self.gpu_for(points.len()),
+        };
+        let Some(ctx) = gpu else {
             return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)?));
         };
         match GpuAlphaShape::new(ctx, triangulation.clone()) {
@@ -303,7 +315,7 @@ mod tests {
                 gpu: OnceLock::from(Some(ctx.clone())),
                 quiet: true,
             };
-            let family = engine.build(&points).unwrap();
+            let family = engine.build(&points, None).unwrap();
             assert_eq!(family.backend(), "gpu");
             ctx.device().destroy();
             match (

@@ -53,7 +53,16 @@ polygons' holes; the Betti numbers b0 and b1 count parts that touch at a single 
 and the cycles such a touch closes as holes";
 
 pub fn suggest(args: SuggestArgs) -> Result<(), Failure> {
-    let points = args.input.read()?;
+    let input = args.input.read()?;
+    if input.weights.is_some() {
+        // Its plateaus are intervals of one radius: weighted disks have one each.
+        return Err(Failure::User(
+            "suggest ranks the plateaus of unweighted shapes over the radius; for weighted \
+             points, `alphashade spectrum --weights` lists every value A and the optimal ones"
+                .into(),
+        ));
+    }
+    let points = input.points;
     let family = AlphaShape::new(&points)?;
     let plateaus = family.plateaus();
     let unique = family.triangulation().unique_points();

@@ -33,8 +33,9 @@ pub struct ShapeArgs {
     /// α as the radius r of the empty disk; several: `--alpha 0.1,0.2,0.5`.
     #[arg(long, value_name = "R", value_delimiter = ',', value_parser = parse_number)]
     pub alpha: Vec<f64>,
-    /// α as the squared radius r² (CGAL, GUDHI, PostGIS).
-    #[arg(long, value_name = "A", value_delimiter = ',', value_parser = parse_number)]
+    /// α as the squared radius r² (CGAL, GUDHI, PostGIS); for weighted points (`--weights`,
+    /// `--radii`) the A of every disk's squared radius w + A, negative allowed.
+    #[arg(long, value_name = "A", value_delimiter = ',', value_parser = parse_number, allow_negative_numbers = true)]
     pub alpha_squared: Vec<f64>,
     /// α as the inverse radius 1/r (Python `alphashape`).
     #[arg(long, value_name = "A", value_delimiter = ',', value_parser = parse_number)]
@@ -70,10 +71,11 @@ pub struct ShapeArgs {
     pub format: Option<OutputFormat>,
     /// Output names in a directory: {stem} (the input's file name without extension),
     /// {input} (the input's path, separators as `_`), {parent} (its folder's name),
-    /// {radius}, {alpha} (as given, in its convention), {index} (of the α, from 0) and
-    /// {ext} (of the format).
-    #[arg(long, default_value = "{stem}_r{radius}.{ext}")]
-    pub name_template: String,
+    /// {radius}, {squared} (r², or A for weighted points), {alpha} (as given, in its
+    /// convention), {index} (of the α, from 0) and {ext} (of the format). Default:
+    /// `{stem}_r{radius}.{ext}`, for weighted points `{stem}_A{squared}.{ext}`.
+    #[arg(long)]
+    pub name_template: Option<String>,
     /// Write a summary of every (input, α) — area, regions, holes, b0, b1, timings, errors —
     /// as JSON, or CSV for a `.csv` path (`-`: standard output). Regions are the shape's
     /// edge-connected parts and holes its polygons' holes; b0 and b1 count parts that touch

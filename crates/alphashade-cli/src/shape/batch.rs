@@ -142,18 +142,19 @@ impl Batch<'_> {
         };
         self.progress.set_message(format!("{name}: reading"));
         let start = Instant::now();
-        let (points, crs) = match read_file(input, self.args.input_format, &self.read_options) {
-            Ok(file) => (file.points, file.crs),
-            Err(e) => {
-                self.progress.inc(self.choice.count() as u64);
-                return failed(e.into(), None);
-            }
-        };
+        let (points, crs, weights) =
+            match read_file(input, self.args.input_format, &self.read_options) {
+                Ok(file) => (file.points, file.crs, file.weights),
+                Err(e) => {
+                    self.progress.inc(self.choice.count() as u64);
+                    return failed(e.into(), None);
+                }
+            };
         let read_ms = ms(start.elapsed());
         self.progress
             .set_message(format!("{name}: {} points: triangulating", points.len()));
         let start = Instant::now();
-        let family = match self.engine.build(&points) {
+        let family = match self.engine.build(&points, weights.as_deref()) {
             Ok(f) => f,
             Err(e) => {
                 self.progress.inc(self.choice.count() as u64);
@@ -189,7 +190,8 @@ impl Batch<'_> {
             let mut run = Run {
                 input: name.clone(),
                 alpha: Some(self.given_text(alpha, index)),
-                radius: Some(alpha.as_radius()),
+                // Weighted disks have radii of their own: the row says A.
+                radius: (!family.family().is_weighted()).then(|| alpha.as_radius()),
                 squared: Some(alpha.as_squared()),
                 mode: self.args.mode.name(),
                 backend: Some(family.backend()),
@@ -291,13 +293,18 @@ impl Batch<'_> {
         let doc = ShapeDocument {
             shape: &shape,
             points,
-            unique_points: family.triangulation().unique_points(),
+            unique_points: family.triangulation().unique_points()
+                + family.triangulation().hidden_vertices().len(),
             duplicates: family.triangulation().duplicate_groups(),
             backend: family.backend(),
             adapter: adapter.as_deref(),
             mesh: mesh.as_ref(),
             crs,
             per_region: self.args.explode,
+            hidden_vertices: family
+                .family()
+                .is_weighted()
+                .then(|| family.triangulation().hidden_vertices()),
         };
         let write = |w: &mut dyn Write| write_shape(&doc, self.format, w);
         let start = Instant::now();

@@ -39,8 +39,13 @@ fn plan(
                     p.display()
                 )));
             }
-            let template =
-                Template::new(&args.name_template, choice.count() > 1, inputs.len() > 1)?;
+            let weighted = args.columns.weights || args.columns.radii;
+            let default = match weighted {
+                true => naming::WEIGHTED_TEMPLATE,
+                false => naming::DEFAULT_TEMPLATE,
+            };
+            let text = args.name_template.as_deref().unwrap_or(default);
+            let template = Template::new(text, choice.count() > 1, inputs.len() > 1)?;
             Destination::Directory(p.clone(), template)
         }
         None if units > 1 => {
@@ -140,13 +145,18 @@ fn plan(
     Ok((destination, format, paths))
 }
 
-/// What one output holds, in a line: `out.json: radius 0.05, 1 region, 1 hole, area 0.38`.
+/// What one output holds, in a line: `out.json: radius 0.05, 1 region, 1 hole, area 0.38`
+/// (of weighted points: `A -0.07, …`).
 fn result_line(r: &Run) -> String {
     use crate::suggest::counted;
+    let alpha = match (r.radius, r.squared) {
+        (Some(radius), _) => format!("radius {}", number(radius)),
+        (None, Some(a)) => format!("A {}", number(a)),
+        (None, None) => "α ?".into(),
+    };
     format!(
-        "{}: radius {}, {}, {}, area {}",
+        "{}: {alpha}, {}, {}, area {}",
         r.output.as_deref().unwrap_or("<stdout>"),
-        r.alpha.as_deref().unwrap_or("?"),
         counted(r.regions.unwrap_or(0), "region"),
         counted(r.holes.unwrap_or(0), "hole"),
         r.area.unwrap_or(0.0)
@@ -191,7 +201,7 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
         destination,
         paths: Mutex::new(paths),
         progress: progress_bar(units as u64, args.quiet),
-        read_options: args.columns.options(),
+        read_options: args.columns.options()?,
         inputs,
         finisher: sender,
     };

@@ -15,7 +15,14 @@ pub struct Template {
 }
 
 /// The placeholders a template may hold.
-const PLACEHOLDERS: [&str; 7] = ["stem", "input", "parent", "radius", "alpha", "index", "ext"];
+const PLACEHOLDERS: [&str; 8] = [
+    "stem", "input", "parent", "radius", "squared", "alpha", "index", "ext",
+];
+
+/// The default name of an output in a directory; of weighted points (whose disks have radii
+/// of their own), named by the α's squared value A.
+pub const DEFAULT_TEMPLATE: &str = "{stem}_r{radius}.{ext}";
+pub const WEIGHTED_TEMPLATE: &str = "{stem}_A{squared}.{ext}";
 
 impl Template {
     /// Checks `text`: known placeholders, no path separator, and what several α
@@ -47,8 +54,8 @@ impl Template {
             return bad("a name in the output directory, without a path separator");
         }
         let has = |wanted: &[&str]| wanted.iter().any(|w| names.contains(w));
-        if several_alphas && !has(&["radius", "alpha", "index"]) {
-            return bad("several α need {radius}, {alpha} or {index} in the name");
+        if several_alphas && !has(&["radius", "squared", "alpha", "index"]) {
+            return bad("several α need {radius}, {squared}, {alpha} or {index} in the name");
         }
         if several_inputs && !has(&["stem", "input"]) {
             return bad("several inputs need {stem} or {input} in the name");
@@ -59,7 +66,9 @@ impl Template {
     /// Whether the name depends on the α's value (so an automatic α names it only once
     /// it is known).
     pub fn names_the_alpha(&self) -> bool {
-        self.text.contains("{radius}") || self.text.contains("{alpha}")
+        ["{radius}", "{squared}", "{alpha}"]
+            .iter()
+            .any(|p| self.text.contains(p))
     }
 
     /// The name of the output of `input` at `alpha` (the `index`th α) in format `ext`.
@@ -92,6 +101,7 @@ impl Template {
             .replace("{input}", &whole)
             .replace("{parent}", &parent)
             .replace("{radius}", &number(alpha.as_radius()))
+            .replace("{squared}", &number(alpha.as_squared()))
             .replace("{alpha}", given)
             .replace("{index}", &index.to_string())
             .replace("{ext}", ext)

@@ -139,7 +139,7 @@ impl std::str::FromStr for OutputFormat {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false };
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
 /// let mut wkt = Vec::new();
 /// alphashade_core::io::write_shape(&doc, alphashade_core::io::OutputFormat::Wkt, &mut wkt).unwrap();
 /// assert!(String::from_utf8(wkt).unwrap().starts_with("MULTIPOLYGON"));
@@ -150,7 +150,8 @@ pub struct ShapeDocument<'a> {
     pub shape: &'a Shape,
     /// Input coordinates, by input index.
     pub points: &'a [[f64; 2]],
-    /// Number of unique points.
+    /// Number of unique points (distinct positions: a weighted family's hidden points
+    /// included).
     pub unique_points: usize,
     /// Groups of identical input points.
     pub duplicates: &'a [Vec<u32>],
@@ -166,6 +167,10 @@ pub struct ShapeDocument<'a> {
     /// GeoJSON: one feature per region, each with its area, perimeter and holes, instead of
     /// one MultiPolygon feature with the shape's measures.
     pub per_region: bool,
+    /// A weighted family's hidden points (input indices, ascending: the points whose power
+    /// cell is empty, no vertex); `None` for unweighted points. JSON then says
+    /// `"weighted": true` and lists them as `hidden_vertices`.
+    pub hidden_vertices: Option<&'a [u32]>,
 }
 
 impl<'a> ShapeDocument<'a> {
@@ -188,13 +193,14 @@ impl<'a> ShapeDocument<'a> {
         ShapeDocument {
             shape,
             points,
-            unique_points: t.unique_points(),
+            unique_points: t.unique_points() + t.hidden_vertices().len(),
             duplicates: t.duplicate_groups(),
             backend: "cpu",
             adapter: None,
             mesh: None,
             crs: None,
             per_region: false,
+            hidden_vertices: family.is_weighted().then(|| t.hidden_vertices()),
         }
     }
 

@@ -13,7 +13,9 @@ use super::document::ShapeDocument;
 
 #[derive(Serialize)]
 struct AlphaJson {
-    radius: f64,
+    /// None for weighted points: their disks' radii differ (`√(w + A)`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    radius: Option<f64>,
     squared: f64,
 }
 
@@ -37,7 +39,7 @@ impl Serialize for Polygon {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false };
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
 /// let mut json = Vec::new();
 /// alphashade_core::io::json::write_json(&doc, &mut json).unwrap();
 /// let json = String::from_utf8(json).unwrap();
@@ -46,7 +48,7 @@ impl Serialize for Polygon {
 pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
     let s = doc.shape;
     let alpha = AlphaJson {
-        radius: s.alpha.as_radius(),
+        radius: doc.hidden_vertices.is_none().then(|| s.alpha.as_radius()),
         squared: s.alpha.as_squared(),
     };
     let mut json = JsonObject::new(out)?;
@@ -60,6 +62,10 @@ pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> st
     json.field("input_points", &doc.points.len())?;
     json.field("unique_points", &doc.unique_points)?;
     json.array("duplicates", doc.duplicates)?;
+    if let Some(hidden) = doc.hidden_vertices {
+        json.field("weighted", &true)?;
+        json.array("hidden_vertices", hidden)?;
+    }
     json.index_array("triangles", &s.triangles)?;
     json.index_array("regular_edges", &s.regular_edges)?;
     json.index_array("singular_edges", &s.singular_edges)?;
@@ -401,6 +407,10 @@ mod tests {
         input_points: usize,
         unique_points: usize,
         duplicates: &'a [Vec<u32>],
+        #[serde(skip_serializing_if = "Option::is_none")]
+        weighted: Option<bool>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        hidden_vertices: Option<&'a [u32]>,
         triangles: &'a [[u32; 3]],
         regular_edges: &'a [[u32; 2]],
         singular_edges: &'a [[u32; 2]],
@@ -438,25 +448,29 @@ mod tests {
 
     /// `write_json` writes exactly what serde_json writes for the whole `ShapeJson` struct,
     /// on shapes with duplicates, holes, singular simplices, and lists longer than the
-    /// blocks formatted in parallel.
+    /// blocks formatted in parallel; weighted ones too.
     #[test]
     fn field_by_field_json_equals_the_struct() {
         let mut points = generate::annulus(100_000, 0.3, 1.0, 5);
         points.extend_from_within(..10);
-        let family = AlphaShape::new(&points).unwrap();
-        for (radius, mode) in [
-            (0.004, Mode::General),
-            (0.01, Mode::Regularized),
-            (1e-9, Mode::General),
+        let plain = AlphaShape::new(&points).unwrap();
+        let weights: Vec<f64> = (0..points.len()).map(|i| (i % 7) as f64 * 1e-5).collect();
+        let weighted = AlphaShape::weighted(&points, &weights).unwrap();
+        assert!(!weighted.triangulation().hidden_vertices().is_empty());
+        for (family, radius, mode) in [
+            (&plain, 0.004, Mode::General),
+            (&plain, 0.01, Mode::Regularized),
+            (&plain, 1e-9, Mode::General),
+            (&weighted, 0.004, Mode::General),
         ] {
             let shape = family.at(Alpha::radius(radius).unwrap(), mode);
-            let doc = ShapeDocument::cpu(&shape, &points, &family);
+            let doc = ShapeDocument::cpu(&shape, &points, family);
             let mut ours = Vec::new();
             write_json(&doc, &mut ours).unwrap();
             let s = doc.shape;
             let reference = ShapeJson {
                 alpha: AlphaJson {
-                    radius: s.alpha.as_radius(),
+                    radius: (!family.is_weighted()).then(|| s.alpha.as_radius()),
                     squared: s.alpha.as_squared(),
                 },
                 mode: s.mode.name(),
@@ -466,6 +480,8 @@ mod tests {
                 input_points: doc.points.len(),
                 unique_points: doc.unique_points,
                 duplicates: doc.duplicates,
+                weighted: family.is_weighted().then_some(true),
+                hidden_vertices: doc.hidden_vertices,
                 triangles: &s.triangles,
                 regular_edges: &s.regular_edges,
                 singular_edges: &s.singular_edges,

@@ -15,7 +15,7 @@ use crate::io::document::ShapeDocument;
 /// # use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// # let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// # let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false };
+/// # let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
 /// // The unit square spans PNG_SIZE pixels, plus a margin of 20 on each side.
 /// assert_eq!(PNG_SIZE, 1000.0);
 /// assert_eq!(render(&doc).unwrap().width(), 1040);
@@ -35,7 +35,7 @@ fn paint(rgba: [u8; 4]) -> Paint<'static> {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false };
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
 /// let pixmap = alphashade_core::io::picture::png::render(&doc).unwrap();
 /// assert_eq!((pixmap.width(), pixmap.height()), (1040, 1040));
 /// assert_eq!(pixmap.pixel(5, 5).unwrap().red(), 255); // the white margin
@@ -118,7 +118,7 @@ pub fn render(doc: &ShapeDocument<'_>) -> std::io::Result<Pixmap> {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false };
+/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
 /// let mut bytes = Vec::new();
 /// alphashade_core::io::picture::png::write_png(&doc, &mut bytes).unwrap();
 /// assert!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"));

@@ -89,7 +89,11 @@ pub(super) fn read_geojson<R: Read>(
             }
         }
     }
-    Ok(PointFile { points, crs })
+    Ok(PointFile {
+        points,
+        crs,
+        weights: None,
+    })
 }
 
 #[cfg(test)]

@@ -101,7 +101,11 @@ fn decode<R: Read + Seek + Send + Sync + 'static>(
             message: format!("none of its {record} points has a class among --class {classes:?}"),
         });
     }
-    Ok(PointFile { points, crs })
+    Ok(PointFile {
+        points,
+        crs,
+        weights: None,
+    })
 }
 
 /// Why a file's header cannot be what it claims, checked before the `las` and `laz` readers

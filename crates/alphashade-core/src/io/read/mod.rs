@@ -59,6 +59,36 @@ pub struct ReadOptions {
     /// The CRS of the points, stated: it replaces what the file says (or that it says
     /// nothing).
     pub crs: Option<Crs>,
+    /// Delimited text: read a weight for each point too (see [`WeightColumn`]). Refused for
+    /// the other formats.
+    pub weights: Option<WeightColumn>,
+}
+
+/// Where a point's weight is in delimited text, and whether it is written as a radius.
+///
+/// The column: the one named [`name`](Self::name) in the header; else one named `w` or
+/// `weight` (with [`radius`](Self::radius): `r` or `radius`); else the one left when a
+/// header or line has three fields (the third without a header). A weight is any finite
+/// number, negative ones included; a radius is `≥ 0` and gives the weight `r²` (rounded to
+/// the nearest double). NaN or an infinity is an error naming the line.
+///
+/// ```
+/// use alphashade_core::io::read::{read_with, InputFormat, ReadOptions, WeightColumn};
+/// let weights = ReadOptions { weights: Some(WeightColumn::default()), ..Default::default() };
+/// let file = read_with("0 0 1.5\n1 0 -2\n".as_bytes(), "w.txt", InputFormat::Text, &weights).unwrap();
+/// assert_eq!(file.weights, Some(vec![1.5, -2.0]));
+/// let radii = ReadOptions { weights: Some(WeightColumn { radius: true, name: None }), ..Default::default() };
+/// let file = read_with("id,radius,x,y\n7,3,0,0\n".as_bytes(), "r.csv", InputFormat::Text, &radii).unwrap();
+/// assert_eq!((file.points, file.weights), (vec![[0.0, 0.0]], Some(vec![9.0])));
+/// let bad = read_with("0 0 1\n1 0 nan\n".as_bytes(), "w.txt", InputFormat::Text, &weights).unwrap_err();
+/// assert_eq!(bad.to_string(), "w.txt:2: weight NaN is not a finite number");
+/// ```
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct WeightColumn {
+    /// The header's name of the column (default: `w`/`weight`, or `r`/`radius`).
+    pub name: Option<String>,
+    /// The column holds radii `r ≥ 0`: the weight is `r²`.
+    pub radius: bool,
 }
 
 /// The points of a file and the CRS it came with.
@@ -69,6 +99,8 @@ pub struct PointFile {
     /// The file's CRS (a GeoJSON `crs` member, a LAS header's), or the one stated in the
     /// [`ReadOptions`]; `None` when neither says.
     pub crs: Option<Crs>,
+    /// Each point's weight, when [`ReadOptions::weights`] asked for them.
+    pub weights: Option<Vec<f64>>,
 }
 
 /// Why a field is no coordinate.
@@ -256,6 +288,7 @@ pub fn read_file(
     let format = format.unwrap_or_else(|| InputFormat::from_path(path));
     #[cfg(feature = "las")]
     if format == InputFormat::Las {
+        refuse_weights(&name, format, options)?;
         let reader = std::io::BufReader::with_capacity(1 << 20, file);
         return finish(
             las::read_las(reader, &name, options)?,
@@ -331,15 +364,14 @@ pub fn read_with<R: BufRead>(
             format.name()
         )));
     }
+    refuse_weights(source_name, format, options)?;
     let file = match format {
-        InputFormat::Text => PointFile {
-            points: text::read_text(reader, source_name, options)?,
-            crs: None,
-        },
+        InputFormat::Text => text::read_text(reader, source_name, options)?,
         InputFormat::GeoJson => geojson::read_geojson(reader, source_name, options.crs.is_some())?,
         InputFormat::Ply => PointFile {
             points: ply::read_ply(reader, source_name)?,
             crs: None,
+            weights: None,
         },
         #[cfg(feature = "las")]
         InputFormat::Las => {
@@ -360,6 +392,18 @@ pub fn read_with<R: BufRead>(
     finish(file, source_name, format, options)
 }
 
+/// Weights are a column of delimited text: asked of another format, an error.
+fn refuse_weights(source_name: &str, format: InputFormat, options: &ReadOptions) -> Result<()> {
+    if options.weights.is_some() && format != InputFormat::Text {
+        return Err(Error::Usage(format!(
+            "{source_name}: weights (--weights, --radii) are read from a column of delimited \
+             text: this input is {}",
+            format.name()
+        )));
+    }
+    Ok(())
+}
+
 /// What every format does after reading: thinning (LAS thins as it reads), the stated CRS,
 /// and no empty point sets.
 fn finish(
@@ -370,6 +414,9 @@ fn finish(
 ) -> Result<PointFile> {
     if let (Some(n), false) = (options.every, format == InputFormat::Las) {
         file.points = file.points.into_iter().step_by(n.get()).collect();
+        if let Some(weights) = file.weights.take() {
+            file.weights = Some(weights.into_iter().step_by(n.get()).collect());
+        }
     }
     if options.crs.is_some() {
         file.crs = options.crs.clone();

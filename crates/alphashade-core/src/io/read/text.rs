@@ -19,7 +19,8 @@
 use std::io::{BufRead, Read};
 
 use super::{
-    parse_error, shown, skip_byte_order_mark, ReadOptions, Refused, MAX_LINE_BYTES, MAX_POINTS,
+    parse_error, shown, skip_byte_order_mark, PointFile, ReadOptions, Refused, MAX_LINE_BYTES,
+    MAX_POINTS,
 };
 use crate::error::{Error, Result};
 use crate::triangulation::check_coordinate;
@@ -35,6 +36,9 @@ struct Layout {
     fields: usize,
     fields_from: usize,
     decimal_comma: bool,
+    /// The column of the weights, if asked for, and whether it holds radii.
+    weight: Option<usize>,
+    radius: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -157,6 +161,8 @@ impl Layout {
             fields: names.len(),
             fields_from: line_no,
             decimal_comma: options.decimal_comma,
+            weight: None,
+            radius: options.weights.as_ref().is_some_and(|w| w.radius),
         };
         let listed = || {
             names
@@ -177,6 +183,23 @@ impl Layout {
                     "--x/--y name columns, but the first line '{}' is no header",
                     shown(line)
                 ));
+            }
+            if let Some(asked) = &options.weights {
+                if asked.name.is_some() {
+                    return Err(format!(
+                        "--weight-column names a column, but the first line '{}' is no header",
+                        shown(line)
+                    ));
+                }
+                if names.len() < 3 {
+                    return Err(format!(
+                        "{}: the weight is the third field, but '{}' has {}",
+                        layout.weight_flag(),
+                        shown(line),
+                        names.len()
+                    ));
+                }
+                layout.weight = Some(2);
             }
             return Ok((layout, false));
         }
@@ -208,6 +231,9 @@ impl Layout {
             Some((x, y)) if x != y => {
                 layout.x = x;
                 layout.y = y;
+                if let Some(asked) = &options.weights {
+                    layout.weight = Some(layout.weight_column(&names, asked, listed())?);
+                }
                 Ok((layout, true))
             }
             _ => Err(format!(
@@ -216,6 +242,100 @@ impl Layout {
                 listed()
             )),
         }
+    }
+
+    /// `--weights` or `--radii`, as the messages name it.
+    fn weight_flag(&self) -> &'static str {
+        if self.radius {
+            "--radii"
+        } else {
+            "--weights"
+        }
+    }
+
+    /// The header's column of the weights (x and y already found): by name, else the one
+    /// left of three.
+    fn weight_column(
+        &self,
+        names: &[String],
+        asked: &super::WeightColumn,
+        listed: String,
+    ) -> std::result::Result<usize, String> {
+        let find = |wanted: &str| {
+            names
+                .iter()
+                .position(|n| n.trim_matches('"').eq_ignore_ascii_case(wanted.trim()))
+        };
+        if let Some(name) = &asked.name {
+            return match find(name) {
+                Some(c) if c != self.x && c != self.y => Ok(c),
+                Some(_) => Err(format!(
+                    "--weight-column '{}' is the x or y column",
+                    shown(name)
+                )),
+                None => Err(format!(
+                    "no column '{}' in the header (columns: {listed})",
+                    shown(name)
+                )),
+            };
+        }
+        let defaults: &[&str] = if self.radius {
+            &["r", "radius"]
+        } else {
+            &["w", "weight"]
+        };
+        let named = defaults.iter().find_map(|d| find(d));
+        let left = (names.len() == 3).then(|| 3 - self.x - self.y);
+        named.or(left).ok_or_else(|| {
+            format!(
+                "{}: the header's columns {listed} name no {} column: name it with \
+                 --weight-column NAME",
+                self.weight_flag(),
+                defaults.join(" or ")
+            )
+        })
+    }
+
+    /// The weight in `field` (a radius squared with `--radii`), or why it is none.
+    fn weight(&self, field: &str) -> std::result::Result<f64, BlockError> {
+        let owned;
+        let text = if self.decimal_comma && field.contains(',') {
+            owned = field.replacen(',', ".", 1);
+            owned.as_str()
+        } else {
+            field
+        };
+        let what = if self.radius { "radius" } else { "weight" };
+        let value: f64 = text
+            .parse()
+            .map_err(|_| BlockError::Parse(format!("{what} '{}' is not a number", shown(field))))?;
+        if !value.is_finite() {
+            return Err(BlockError::Weight(value));
+        }
+        let mantissa = text.trim_start_matches(['+', '-']).split(['e', 'E']).next();
+        if value == 0.0 && mantissa.is_some_and(|m| m.bytes().any(|b| (b'1'..=b'9').contains(&b))) {
+            return Err(BlockError::Parse(format!(
+                "{what} {} is too small for a double: it would be read as 0",
+                shown(field)
+            )));
+        }
+        if !self.radius {
+            return Ok(value + 0.0);
+        }
+        if value < 0.0 {
+            return Err(BlockError::Parse(format!(
+                "radius {} is negative (a negative weight is given with --weights)",
+                shown(field)
+            )));
+        }
+        let squared = value * value;
+        if squared.is_infinite() {
+            return Err(BlockError::Parse(format!(
+                "radius {}: its square is beyond the doubles",
+                shown(field)
+            )));
+        }
+        Ok(squared)
     }
 
     /// The coordinate in `field`, or why it is none.
@@ -243,8 +363,13 @@ impl Layout {
 }
 
 impl Layout {
-    /// The point on a data line with these `fields`, or what is wrong with it.
-    fn point(&self, line: &str, fields: &[&str]) -> std::result::Result<[f64; 2], BlockError> {
+    /// The point on a data line with these `fields` and its weight (0 when none is read),
+    /// or what is wrong with them.
+    fn point(
+        &self,
+        line: &str,
+        fields: &[&str],
+    ) -> std::result::Result<([f64; 2], f64), BlockError> {
         if line.contains('\0') {
             return Err(BlockError::Parse(
                 "a NUL byte: binary data, not text".into(),
@@ -271,8 +396,12 @@ impl Layout {
                 check_coordinate(x)
                     .and_then(|_| check_coordinate(y))
                     .map_err(BlockError::Coordinate)?;
+                let weight = match self.weight {
+                    Some(column) => self.weight(fields[column])?,
+                    None => 0.0,
+                };
                 // +0.0: -0.0 and 0.0 are one position.
-                Ok([x + 0.0, y + 0.0])
+                Ok(([x + 0.0, y + 0.0], weight))
             }
             (Err(Refused::OutOfRange(e)), _) | (_, Err(Refused::OutOfRange(e))) => {
                 Err(BlockError::Parse(e))
@@ -294,6 +423,8 @@ impl Layout {
 /// One block of text lines, parsed.
 struct TextBlock {
     points: Vec<[f64; 2]>,
+    /// The points' weights, when the layout reads them.
+    weights: Vec<f64>,
     lines: usize,
     /// The first error: its line (1-based within the block) and what.
     error: Option<(usize, BlockError)>,
@@ -301,6 +432,8 @@ struct TextBlock {
 
 enum BlockError {
     Parse(String),
+    /// A weight that is NaN or infinite.
+    Weight(f64),
     Coordinate(crate::triangulation::CoordinateError),
 }
 
@@ -333,6 +466,7 @@ fn valid_lines(block: &[u8]) -> (&str, bool) {
 fn parse_text_block(block: &[u8], layout: &Layout, skip: usize) -> TextBlock {
     let mut out = TextBlock {
         points: Vec::with_capacity(block.len() / 24),
+        weights: Vec::new(),
         lines: 0,
         error: None,
     };
@@ -380,7 +514,12 @@ fn parse_text_block(block: &[u8], layout: &Layout, skip: usize) -> TextBlock {
             layout.point(line, &scratch)
         };
         match point {
-            Ok(p) => out.points.push(p),
+            Ok((p, w)) => {
+                out.points.push(p);
+                if layout.weight.is_some() {
+                    out.weights.push(w);
+                }
+            }
             Err(e) => {
                 out.error = Some((line_no, e));
                 return out;
@@ -415,12 +554,13 @@ pub(super) fn read_text<R: BufRead>(
     mut reader: R,
     source_name: &str,
     options: &ReadOptions,
-) -> Result<Vec<[f64; 2]>> {
+) -> Result<PointFile> {
     // 1 MiB blocks, four a core at a time: a file of a few megabytes (1e5 points) is
     // already parsed on every core.
     const BLOCK: usize = 1 << 20;
     let in_flight = 4 * crate::parallel::threads();
     let mut points: Vec<[f64; 2]> = Vec::new();
+    let mut weights: Vec<f64> = Vec::new();
     let mut lines_before = 0usize;
     let mut layout: Option<Layout> = None;
     let mut carry: Vec<u8> = Vec::new(); // a line cut by the end of a block
@@ -498,6 +638,11 @@ pub(super) fn read_text<R: BufRead>(
                 return Err(match message {
                     BlockError::Parse(message) => parse_error(source_name, at(line), message),
                     BlockError::Coordinate(e) => e.at(source_name, at(line)),
+                    BlockError::Weight(value) => Error::NonFiniteWeight {
+                        source_name: source_name.into(),
+                        line: at(line),
+                        value,
+                    },
                 });
             }
             if points.len() + parsed.points.len() > MAX_POINTS {
@@ -515,6 +660,14 @@ pub(super) fn read_text<R: BufRead>(
                 )
             })?;
             points.extend_from_slice(&parsed.points);
+            weights.try_reserve(parsed.weights.len()).map_err(|_| {
+                parse_error(
+                    source_name,
+                    at(parsed.lines),
+                    "not enough memory for the weights",
+                )
+            })?;
+            weights.extend_from_slice(&parsed.weights);
             lines_before += parsed.lines;
         }
     }
@@ -528,7 +681,11 @@ pub(super) fn read_text<R: BufRead>(
             ),
         ));
     }
-    Ok(points)
+    Ok(PointFile {
+        points,
+        crs: None,
+        weights: options.weights.is_some().then_some(weights),
+    })
 }
 
 /// The layout from the first line of `block` that is not blank or a comment (the block's
@@ -560,6 +717,8 @@ fn layout_of(
             fields: 2,
             fields_from: lines_before + 1,
             decimal_comma: false,
+            weight: None,
+            radius: false,
         };
         (layout, 0)
     }))
