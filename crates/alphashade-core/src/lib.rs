@@ -32,6 +32,7 @@ mod area_filter;
 mod batch;
 mod classification;
 mod disks;
+mod double_double;
 mod error;
 mod exact;
 mod filtration;

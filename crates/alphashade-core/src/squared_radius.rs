@@ -11,6 +11,7 @@
 //! with big integers. An edge's value is a sum of exact products: its rounding comes from
 //! error-free expansions alone.
 
+use crate::double_double::{in_range, two_product, Dd};
 use crate::exact::{round_up, Dyadic};
 use crate::geometry::expansion::{two_diff, two_sum};
 use crate::geometry::is_ill_conditioned;
@@ -140,79 +141,6 @@ fn grow(e: &mut [f64; 16], mut len: usize, terms: &[f64]) -> usize {
     len
 }
 
-/// `a · b = hi + lo` exactly, by Dekker's splitting (no fused multiply-add: without the
-/// target feature it is a library call, several times slower here). Exact for the
-/// magnitudes it is used at (below 2^996, products above the subnormals).
-#[inline(always)]
-fn two_product(a: f64, b: f64) -> (f64, f64) {
-    let split = |x: f64| {
-        let t = 134_217_729.0 * x; // 2^27 + 1
-        let hi = t - (t - x);
-        (hi, x - hi)
-    };
-    let p = a * b;
-    let ((ah, al), (bh, bl)) = (split(a), split(b));
-    (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
-}
-
-/// A double-double `hi + lo`, `|lo| ≤ ulp(hi) / 2`.
-#[derive(Clone, Copy)]
-struct Dd {
-    hi: f64,
-    lo: f64,
-}
-
-impl Dd {
-    /// `hi + lo` renormalised, for `|hi| ≥ |lo|` (Dekker's fast two-sum).
-    #[inline(always)]
-    fn quick(hi: f64, lo: f64) -> Dd {
-        let s = hi + lo;
-        Dd {
-            hi: s,
-            lo: lo - (s - hi),
-        }
-    }
-
-    /// The accurate sum (the determinant's cancellation needs it).
-    #[inline(always)]
-    fn add(self, o: Dd) -> Dd {
-        let (s, e) = two_sum(self.hi, o.hi);
-        let (t, f) = two_sum(self.lo, o.lo);
-        let r = Dd::quick(s, e + t);
-        Dd::quick(r.hi, r.lo + f)
-    }
-
-    /// The sum of two positive numbers: no cancellation, so the short form is as accurate.
-    #[inline(always)]
-    fn add_positive(self, o: Dd) -> Dd {
-        let (s, e) = two_sum(self.hi, o.hi);
-        Dd::quick(s, e + (self.lo + o.lo))
-    }
-
-    #[inline(always)]
-    fn neg(self) -> Dd {
-        Dd {
-            hi: -self.hi,
-            lo: -self.lo,
-        }
-    }
-
-    #[inline(always)]
-    fn mul(self, o: Dd) -> Dd {
-        let (p, e) = two_product(self.hi, o.hi);
-        Dd::quick(p, e + (self.hi * o.lo + self.lo * o.hi))
-    }
-
-    /// One correction step after the double quotient: about 2⁻¹⁰⁴ relative.
-    #[inline(always)]
-    fn div(self, o: Dd) -> Dd {
-        let q = self.hi / o.hi;
-        let (p, e) = two_product(q, o.hi);
-        let r = ((self.hi - p) - e) + self.lo - q * o.lo;
-        Dd::quick(q, r / o.hi)
-    }
-}
-
 /// The relative error bound of [`triangle_double_double`] before rounding: the operations
 /// contribute a few 2⁻¹⁰⁶ each, the determinant's cancellation (bounded by the
 /// ill-conditioning filter's 2¹⁰) about 2⁻⁹³; 2⁻⁸⁰ leaves a wide margin.
@@ -296,13 +224,6 @@ fn power_of_two(k: i64) -> Option<f64> {
     (-1022..=1023)
         .contains(&k)
         .then(|| f64::from_bits(((1023 + k) as u64) << 52))
-}
-
-/// Inside `[2^-900, 2^1000]`: where the double-double bound holds (no subnormal parts) and
-/// nothing overflows.
-fn in_range(x: f64) -> bool {
-    (f64::from_bits(0x07b0_0000_0000_0000)..=f64::from_bits(0x7e70_0000_0000_0000))
-        .contains(&x.abs())
 }
 
 /// The triangle's value from big integers, rounded up.
