@@ -127,6 +127,52 @@ fn classify_and_compact_equal_the_cpu() {
     }
 }
 
+/// Weighted families on the GPU: the classes of every weighted golden case (hidden points,
+/// negative A, vertices not yet born, values exactly −1 and −2) are the CPU's, bit for bit,
+/// the shape the golden's; and an unweighted family at a negative A has no vertex, as on
+/// the CPU.
+#[test]
+fn weighted_classes_equal_the_cpu_on_every_weighted_golden() {
+    let Some(ctx) = context(false) else { return };
+    let cases = support::weighted_shape_cases();
+    assert!(cases.len() >= 90);
+    let mut families: std::collections::HashMap<String, (AlphaShape, GpuAlphaShape)> =
+        Default::default();
+    for (name, a, mode, g) in &cases {
+        let file = g["data_file"].as_str().unwrap().to_string();
+        let (points, weights) = support::golden_data(g);
+        let (cpu, gpu) = families.entry(file).or_insert_with(|| {
+            let t = Triangulation::weighted(&points, &weights).unwrap();
+            let gpu = GpuAlphaShape::new(&ctx, t.clone()).unwrap();
+            (AlphaShape::from_triangulation(t).unwrap(), gpu)
+        });
+        let alpha = Alpha::squared(*a).unwrap();
+        assert_eq!(
+            cpu.classify(alpha, *mode),
+            gpu.classify(alpha, *mode).unwrap(),
+            "{name}"
+        );
+        let shape = gpu.at(alpha, *mode).unwrap();
+        let d = support::shape_diffs(&shape, cpu.triangulation(), &points, g);
+        assert!(d.is_empty(), "{name} on the GPU: {}", d.join("; "));
+    }
+    // The order a weighted family sorts "on the GPU" is the CPU's.
+    let (cpu, gpu) = families.values().next().unwrap();
+    gpu.sort_on_gpu().unwrap();
+    assert_eq!(gpu.filtration().order(), cpu.filtration().order());
+    let points = alphashade::generate::uniform(500, 3);
+    let plain = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
+    let below = Alpha::squared(-1e-3).unwrap();
+    let classes = plain.classify(below, Mode::General).unwrap();
+    assert!(classes.vertices.iter().all(|&c| c == Class::Exterior));
+    assert_eq!(
+        classes,
+        AlphaShape::new(&points)
+            .unwrap()
+            .classify(below, Mode::General)
+    );
+}
+
 #[test]
 fn f32_tier_agrees_with_f64_away_from_ties() {
     let Some(ctx) = context(true) else { return };

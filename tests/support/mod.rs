@@ -484,3 +484,72 @@ pub fn golden_data(g: &Value) -> (Vec<[f64; 2]>, Vec<f64>) {
     let name = file.strip_prefix("weighted/").unwrap();
     load_weighted(name.strip_suffix(".txt").unwrap())
 }
+
+/// A golden's persistence pairs of dimension `dim` as (birth, death), a `null` death as ∞.
+pub fn golden_pairs(g: &Value, dim: usize) -> Vec<(f64, f64)> {
+    g["persistence"][dim.to_string()]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            (
+                p[0].as_f64().unwrap(),
+                p[1].as_f64().unwrap_or(f64::INFINITY),
+            )
+        })
+        .collect()
+}
+
+/// Two values of a weighted golden agree: within 1e-9 relative, or its absolute floor
+/// `abs_tol` (values may be 0 or negative); infinities only with themselves.
+pub fn weighted_close(a: f64, b: f64, abs_tol: f64) -> bool {
+    a == b || (a - b).abs() <= (1e-9 * a.abs().max(b.abs())).max(abs_tol)
+}
+
+/// Pairs sorted, the same number, each close (see [`weighted_close`]).
+pub fn weighted_pairs_equal(
+    mut ours: Vec<(f64, f64)>,
+    mut gold: Vec<(f64, f64)>,
+    abs_tol: f64,
+) -> bool {
+    ours.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    gold.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    ours.len() == gold.len()
+        && ours
+            .iter()
+            .zip(&gold)
+            .all(|(a, b)| weighted_close(a.0, b.0, abs_tol) && weighted_close(a.1, b.1, abs_tol))
+}
+
+/// The backends the binary's paths are tested on: `cpu`, and `gpu` where an adapter answers
+/// (always where a GPU is required, as in CI: a missing one then fails the paths).
+pub fn cli_backends(binary: &str) -> &'static [&'static str] {
+    let probe = std::process::Command::new(binary)
+        .args(["shape", "--backend", "gpu", "--alpha", "1", "-q"])
+        .arg(data_path("three_points"))
+        .output()
+        .unwrap();
+    if probe.status.code() == Some(3) && !gpu_required() {
+        eprintln!(
+            "GPU CLI paths NOT RUN: {}",
+            String::from_utf8_lossy(&probe.stderr)
+        );
+        &["cpu"]
+    } else {
+        &["cpu", "gpu"]
+    }
+}
+
+/// `json` with the GPU's `backend` and `adapter` fields made the CPU's.
+pub fn as_cpu(json: &[u8]) -> Vec<u8> {
+    let text = String::from_utf8(json.to_vec()).expect("JSON is UTF-8");
+    let value: Value = serde_json::from_str(&text).expect("the output is JSON");
+    if value["backend"] != "gpu" {
+        return json.to_vec();
+    }
+    let adapter = serde_json::to_string(&value["adapter"]).unwrap();
+    let gpu = format!(r#""backend":"gpu","adapter":{adapter}"#);
+    assert!(text.contains(&gpu), "the GPU fields as written");
+    text.replacen(&gpu, r#""backend":"cpu","adapter":null"#, 1)
+        .into_bytes()
+}

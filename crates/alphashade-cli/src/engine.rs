@@ -112,8 +112,7 @@ impl Engine {
         }
     }
 
-    /// Builds the filtration of `points` (with `weights`: the weighted one, which the CPU
-    /// computes; `--backend gpu` is then refused).
+    /// Builds the filtration of `points` (with `weights`: the weighted one).
     pub fn build(
         &self,
         points: &[[f64; 2]],
@@ -123,11 +122,7 @@ impl Engine {
             Some(w) => Triangulation::weighted(points, w)?,
             None => Triangulation::new(points)?,
         };
-        let gpu = match weights {
-            Some(_) if self.backend != gpu::Backend::Gpu => None,
-            _ => self.gpu_for(points.len()),
-        };
-        let Some(ctx) = gpu else {
+        let Some(ctx) = self.gpu_for(points.len()) else {
             return Ok(Family::Cpu(AlphaShape::from_triangulation(triangulation)?));
         };
         match GpuAlphaShape::new(ctx, triangulation.clone()) {

@@ -84,20 +84,6 @@ fn arg(radius: f64) -> String {
     }
 }
 
-/// `json` with the GPU's `backend` and `adapter` fields made the CPU's.
-fn as_cpu(json: &[u8]) -> Vec<u8> {
-    let text = String::from_utf8(json.to_vec()).expect("JSON is UTF-8");
-    let value: serde_json::Value = serde_json::from_str(&text).expect("the output is JSON");
-    if value["backend"] != "gpu" {
-        return json.to_vec();
-    }
-    let adapter = serde_json::to_string(&value["adapter"]).unwrap();
-    let gpu = format!(r#""backend":"gpu","adapter":{adapter}"#);
-    assert!(text.contains(&gpu), "the GPU fields as written");
-    text.replacen(&gpu, r#""backend":"cpu","adapter":null"#, 1)
-        .into_bytes()
-}
-
 fn failed(o: &Output) -> Option<String> {
     (!o.status.success()).then(|| {
         format!(
@@ -217,20 +203,7 @@ fn paths() -> Vec<(&'static str, PathFn)> {
 #[test]
 fn every_cli_path_matches_every_golden() {
     let inputs = inputs();
-    let probe = bin()
-        .args(["shape", "--backend", "gpu", "--alpha", "1", "-q"])
-        .arg(support::data_path("three_points"))
-        .output()
-        .unwrap();
-    let backends: &[&str] = if probe.status.code() == Some(3) && !support::gpu_required() {
-        eprintln!(
-            "GPU CLI paths NOT RUN: {}",
-            String::from_utf8_lossy(&probe.stderr)
-        );
-        &["cpu"]
-    } else {
-        &["cpu", "gpu"]
-    };
+    let backends = support::cli_backends(env!("CARGO_BIN_EXE_alphashade"));
     // By (data set, radius bits, mode): the JSON, and how it differs from the golden case.
     type Reference = (Vec<u8>, Vec<String>);
     let mut references: HashMap<(String, u64, &str), Reference> = HashMap::new();
@@ -299,7 +272,7 @@ fn every_cli_path_matches_every_golden() {
                         }
                         if check.output.is_empty() {
                             failures.push(format!("{at}: no output"));
-                        } else if as_cpu(&check.output) != *reference {
+                        } else if support::as_cpu(&check.output) != *reference {
                             failures.push(format!("{at}: not the reference's bytes"));
                         }
                     }

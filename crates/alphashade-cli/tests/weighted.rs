@@ -1,7 +1,8 @@
 //! Weighted points through the binary: `shape`, `spectrum` and `disks` with `--weights` (and
-//! `--radii`) against the weighted goldens — one α a run and every golden A of a set in one
-//! run — each shape byte for byte the JSON of the library's shape, itself checked against
-//! the golden; and what a weight column can hold that is refused (exit 2, the line named).
+//! `--radii`) against the weighted goldens — one α a run on the CPU and the GPU, and every
+//! golden A of a set in one run — each shape byte for byte the JSON of the library's shape,
+//! itself checked against the golden; and what a weight column can hold that is refused
+//! (exit 2, the line named).
 
 #[path = "../../../tests/support/mod.rs"]
 mod support;
@@ -46,6 +47,7 @@ fn shape_with_weights_is_every_golden_one_alpha_and_many() {
         by_set.entry(file).or_default().push(case);
     }
     let tmp = tempfile::tempdir().unwrap();
+    let backends = support::cli_backends(env!("CARGO_BIN_EXE_alphashade"));
     let mut checked = 0;
     for (file, cases) in &by_set {
         let (points, weights) = support::golden_data(&cases[0].3);
@@ -53,24 +55,26 @@ fn shape_with_weights_is_every_golden_one_alpha_and_many() {
         let data = support::root().join("data").join(file);
         for mode in [Mode::General, Mode::Regularized] {
             let these: Vec<_> = cases.iter().filter(|c| c.2 == mode).collect();
-            // One α a run, to standard output.
+            // One α a run, to standard output, on each backend.
             for (name, a, _, g) in &these {
-                let o = bin()
-                    .args(["shape", "--weights", "-q", "--mode", mode.name()])
-                    .arg(format!("--alpha-squared={a:?}"))
-                    .arg(&data)
-                    .output()
-                    .unwrap();
                 let want = reference(&family, &points, *a, mode, g);
-                assert!(
-                    ok(&o) == want,
-                    "{name}: the CLI's JSON differs from the library's"
-                );
-                let json: Value = serde_json::from_slice(&o.stdout).unwrap();
-                assert_eq!(json["weighted"], true);
-                assert_eq!(json["hidden_vertices"], g["hidden_vertices"], "{name}");
-                assert!(json["alpha"].get("radius").is_none(), "{name}");
-                checked += 1;
+                for &backend in backends {
+                    let o = bin()
+                        .args(["shape", "--weights", "-q", "--mode", mode.name()])
+                        .args(["--backend", backend])
+                        .arg(format!("--alpha-squared={a:?}"))
+                        .arg(&data)
+                        .output()
+                        .unwrap();
+                    let json: Value = serde_json::from_slice(ok(&o)).unwrap();
+                    assert_eq!(json["backend"], backend, "{name}");
+                    let same = support::as_cpu(&o.stdout) == want;
+                    assert!(same, "{name} on the {backend}: not the library's JSON");
+                    assert_eq!(json["weighted"], true);
+                    assert_eq!(json["hidden_vertices"], g["hidden_vertices"], "{name}");
+                    assert!(json["alpha"].get("radius").is_none(), "{name}");
+                    checked += 1;
+                }
             }
             // Every A of the set in one run, into a directory (named by A).
             let list: Vec<String> = these.iter().map(|c| format!("{:?}", c.1)).collect();
@@ -107,7 +111,7 @@ fn spectrum_with_weights_is_every_golden() {
     let mut cases = 0;
     for (dataset, golden) in support::weighted_goldens("__spectrum.json.gz") {
         let abs_tol = golden["abs_tol"].as_f64().unwrap_or(0.0);
-        let close = |a: f64, b: f64| (a - b).abs() <= (1e-9 * a.abs().max(b.abs())).max(abs_tol);
+        let close = |a: f64, b: f64| support::weighted_close(a, b, abs_tol);
         let data = support::root()
             .join("data")
             .join(golden["data_file"].as_str().unwrap());
@@ -145,43 +149,20 @@ fn spectrum_with_weights_is_every_golden() {
                 }
             }
             // Births and deaths in A units: the golden's pairs, dimension by dimension.
-            for dim in [0u64, 1] {
-                let pairs = |list: Vec<(f64, f64)>| {
-                    let mut l = list;
-                    l.sort_by(|x, y| x.partial_cmp(y).unwrap());
-                    l
-                };
-                let ours = pairs(
-                    json["persistence"]
-                        .as_array()
-                        .unwrap()
-                        .iter()
-                        .filter(|p| p["dim"] == dim)
-                        .map(|p| {
-                            let death = p["death"].as_f64().unwrap_or(f64::INFINITY);
-                            (p["birth"].as_f64().unwrap(), death)
-                        })
-                        .collect(),
-                );
-                let want = pairs(
-                    golden["persistence"][dim.to_string()]
-                        .as_array()
-                        .unwrap()
-                        .iter()
-                        .map(|p| {
-                            (
-                                p[0].as_f64().unwrap(),
-                                p[1].as_f64().unwrap_or(f64::INFINITY),
-                            )
-                        })
-                        .collect(),
-                );
-                assert_eq!(ours.len(), want.len(), "{dataset} H{dim}");
-                let same = |(a, b): (&(f64, f64), &(f64, f64))| {
-                    close(a.0, b.0) && (a.1 == b.1 || close(a.1, b.1))
-                };
+            for dim in [0usize, 1] {
+                let ours: Vec<(f64, f64)> = json["persistence"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .filter(|p| p["dim"] == dim as u64)
+                    .map(|p| {
+                        let death = p["death"].as_f64().unwrap_or(f64::INFINITY);
+                        (p["birth"].as_f64().unwrap(), death)
+                    })
+                    .collect();
+                let want = support::golden_pairs(&golden, dim);
                 assert!(
-                    ours.iter().zip(&want).all(same),
+                    support::weighted_pairs_equal(ours.clone(), want.clone(), abs_tol),
                     "{dataset} H{dim}: {ours:?} vs {want:?}"
                 );
             }
@@ -278,18 +259,6 @@ fn weights_that_are_refused() {
         "0 0 1\n1 0 -2\n",
         &["shape", "--radii", "--alpha-squared", "1"],
         "radius -2 is negative",
-    );
-    refused(
-        "0 0 1\n1 0 1\n0 1 1\n",
-        &[
-            "shape",
-            "--weights",
-            "--alpha-squared",
-            "1",
-            "--backend",
-            "gpu",
-        ],
-        "the GPU kernels take no weights",
     );
     refused("0 0 1\n", &["suggest", "--weights"], "spectrum --weights");
     refused(

@@ -16,6 +16,7 @@ struct Params {
     general: u32,      // 1: GENERAL mode, 0: REGULARIZED
     values_split: u32, // the edges: triangle values below this in `triangle_value`, the
                        // rest in `triangle_value_high` (two bindings when one is too small)
+    weighted: u32,     // 1: the vertices have values of their own in `vertex_own`; 0: all 0
 }
 
 @group(0) @binding(0) var<uniform> params: Params;
@@ -28,6 +29,7 @@ struct Params {
 @group(0) @binding(7) var<storage, read_write> edge_class: array<u32>;
 @group(0) @binding(8) var<storage, read_write> vertex_class: array<u32>;
 @group(0) @binding(9) var<storage, read> triangle_value_high: array<real>;
+@group(0) @binding(10) var<storage, read> vertex_own: array<real>; // weighted: −w, or later
 
 fn element(wid: vec3<u32>, lid: u32) -> u32 {
     return (wid.x + wid.y * params.grid_width) * WORKGROUP + lid;
@@ -84,7 +86,12 @@ fn classify_vertices(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invoc
     }
     var kind = INTERIOR;
     if (vertex_first[v] > params.squared_radius) {
-        kind = select(EXTERIOR, SINGULAR, params.general == 1u);
+        // In the complex from its own value on (0 unweighted: a negative α has none).
+        var own = real(0.0);
+        if (params.weighted == 1u) {
+            own = vertex_own[v];
+        }
+        kind = select(EXTERIOR, SINGULAR, params.general == 1u && own <= params.squared_radius);
     } else if (vertex_last[v] > params.squared_radius) {
         kind = REGULAR;
     }

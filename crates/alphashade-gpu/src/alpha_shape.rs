@@ -63,16 +63,8 @@ impl GpuAlphaShape {
     /// assert_eq!(gpu.filtration().triangle_squared(), cpu.triangle_squared());
     /// let sliver = Triangulation::new(&[[-1e60, 0.0], [1e60, 0.0], [0.0, 1e-40]]).unwrap();
     /// assert!(GpuAlphaShape::new(&ctx, sliver).is_err());
-    /// let weighted = Triangulation::weighted(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], &[1.0; 3]).unwrap();
-    /// assert!(GpuAlphaShape::new(&ctx, weighted).is_err()); // the CPU's
     /// ```
     pub fn new(ctx: &GpuContext, triangulation: Triangulation) -> Result<Self, GpuError> {
-        if triangulation.weights().is_some() {
-            // The kernels classify vertices as entering at 0: weighted ones have values.
-            return Err(GpuError::Shape(alphashade_core::Error::Usage(
-                "weighted points are classified on the CPU: the GPU kernels take no weights".into(),
-            )));
-        }
         let filtration = Filtration::new(&triangulation);
         ctx.scoped(|| {
             let resident = Resident::upload(ctx, &triangulation, &filtration)?;
@@ -103,6 +95,12 @@ impl GpuAlphaShape {
     /// ```
     pub fn sort_on_gpu(&self) -> Result<(), GpuError> {
         if self.filtration().is_sorted() {
+            return Ok(());
+        }
+        if self.filtration().vertex_squared().is_some() {
+            // A weighted order holds vertices and negative values, which the f32 keys do
+            // not: the CPU sorts it.
+            self.filtration().order();
             return Ok(());
         }
         let order = self.ctx.scoped(|| {

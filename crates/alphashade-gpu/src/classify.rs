@@ -149,7 +149,8 @@ impl Classify {
                 // The nearest f32: the f32 tier is exact only away from ties (see Precision).
                 Precision::F32 => (r2 as f32).min(f32::MAX).to_le_bytes().to_vec(),
             };
-            for w in [count, grid_width, general, values_split] {
+            let weighted = u32::from(r.vertex_own.is_some());
+            for w in [count, grid_width, general, values_split, weighted] {
                 b.extend_from_slice(&w.to_le_bytes());
             }
             b
@@ -193,6 +194,15 @@ impl Classify {
                         (4, kernel::window(&r.vertex_first, w, real)),
                         (5, kernel::window(&r.vertex_last, w, real)),
                         (8, kernel::window(&r.vertex_class, w, 4)),
+                        // Unweighted: never read (any buffer of the window's size).
+                        (
+                            10,
+                            kernel::window(
+                                r.vertex_own.as_ref().unwrap_or(&r.vertex_first),
+                                w,
+                                real,
+                            ),
+                        ),
                     ]
                 }),
             ),

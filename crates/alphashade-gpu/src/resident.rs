@@ -17,6 +17,7 @@ use crate::kernel;
 /// | `edge_triangles` | `array<u32>`, 2 per edge, `0xffffffff` = outer face | edge |
 /// | `triangle_value`, `edge_value` | `array<real>` (f32 tier: × scale²) | triangle, edge |
 /// | `vertex_first`, `vertex_last` | `array<real>` | vertex |
+/// | `vertex_own` (weighted families only) | `array<real>` | vertex |
 /// | `triangle_class`, `edge_class`, `vertex_class` | `array<u32>`: 0 exterior, 1 singular, 2 regular, 3 interior | simplex |
 ///
 /// ```
@@ -50,6 +51,9 @@ pub struct Resident {
     pub vertex_first: wgpu::Buffer,
     /// Largest triangle value per vertex (+∞ on the hull).
     pub vertex_last: wgpu::Buffer,
+    /// A weighted family's vertex values (`Filtration::vertex_squared`); `None` when every
+    /// vertex enters at 0.
+    pub vertex_own: Option<wgpu::Buffer>,
     /// Class per triangle after a classification.
     pub triangle_class: wgpu::Buffer,
     /// Class per edge.
@@ -122,6 +126,10 @@ impl Resident {
             edge_value: values("edge_value", f.edge_squared())?,
             vertex_first: values("vertex_first", f.vertex_first_triangle_squared())?,
             vertex_last: values("vertex_last", f.vertex_last_triangle_squared())?,
+            vertex_own: match f.vertex_squared() {
+                Some(own) => Some(values("vertex_own", own)?),
+                None => None,
+            },
             triangle_class: kernel::scratch(ctx, "triangle_class", nt * 4)?,
             edge_class: kernel::scratch(ctx, "edge_class", ne * 4)?,
             vertex_class: kernel::scratch(ctx, "vertex_class", nv * 4)?,
