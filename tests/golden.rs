@@ -29,17 +29,7 @@ fn every_golden_spectrum_matches() {
                 .filter(|p| p.dimension == dim)
                 .map(|p| (p.birth, p.death.unwrap_or(f64::INFINITY)))
                 .collect();
-            let gold: Vec<(f64, f64)> = g["persistence"][dim.to_string()]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|p| {
-                    (
-                        p[0].as_f64().unwrap(),
-                        p[1].as_f64().unwrap_or(f64::INFINITY),
-                    )
-                })
-                .collect();
+            let gold = support::golden_pairs(&g, dim);
             if let Some(d) = support::pairs_diff(&ours, &gold) {
                 failures.push(format!("{dataset} persistence dim {dim}: {d}"));
             }

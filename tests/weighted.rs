@@ -69,7 +69,7 @@ fn the_values_are_the_goldens_spectrum() {
                 want.len()
             );
             for (a, b) in ours.iter().zip(&want) {
-                let close = (a - b).abs() <= (1e-9 * a.abs().max(b.abs())).max(abs_tol);
+                let close = support::weighted_close(*a, *b, abs_tol);
                 assert!(close, "{dataset} {mode}: {a} vs {b}");
             }
         }
@@ -107,7 +107,7 @@ fn the_values_are_gudhis_dimension_by_dimension() {
             let far = ours
                 .iter()
                 .zip(&want)
-                .filter(|(a, b)| (*a - *b).abs() > (1e-9 * a.abs().max(b.abs())).max(abs_tol))
+                .filter(|(a, b)| !support::weighted_close(**a, **b, abs_tol))
                 .count();
             assert_eq!(far, 0, "{dataset} dimension {dim}: {far} values differ");
         }
@@ -297,7 +297,7 @@ fn weighted_spectrum_persistence_and_optimal_are_the_goldens() {
     let mut cases = 0;
     for (dataset, golden) in support::weighted_goldens("__spectrum.json.gz") {
         let abs_tol = golden["abs_tol"].as_f64().unwrap_or(0.0);
-        let close = |a: f64, b: f64| (a - b).abs() <= (1e-9 * a.abs().max(b.abs())).max(abs_tol);
+        let close = |a: f64, b: f64| support::weighted_close(a, b, abs_tol);
         let (points, weights) = support::golden_data(&golden);
         let family = AlphaShape::weighted(&points, &weights).unwrap();
         for (mode, key) in [
@@ -321,34 +321,17 @@ fn weighted_spectrum_persistence_and_optimal_are_the_goldens() {
             );
         }
         for dim in [0usize, 1] {
-            let mut ours: Vec<(f64, f64)> = family
+            let ours: Vec<(f64, f64)> = family
                 .persistence_squared()
                 .iter()
                 .filter(|p| p.dimension == dim)
                 .map(|p| (p.birth, p.death.unwrap_or(f64::INFINITY)))
                 .collect();
-            let mut want: Vec<(f64, f64)> = golden["persistence"][dim.to_string()]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|p| {
-                    (
-                        p[0].as_f64().unwrap(),
-                        p[1].as_f64().unwrap_or(f64::INFINITY),
-                    )
-                })
-                .collect();
-            ours.sort_by(|a, b| a.partial_cmp(b).unwrap());
-            want.sort_by(|a, b| a.partial_cmp(b).unwrap());
-            assert_eq!(
-                ours.len(),
-                want.len(),
+            let want = support::golden_pairs(&golden, dim);
+            assert!(
+                support::weighted_pairs_equal(ours.clone(), want.clone(), abs_tol),
                 "{dataset} H{dim}: {ours:?} vs {want:?}"
             );
-            for (a, b) in ours.iter().zip(&want) {
-                let death = a.1 == b.1 || close(a.1, b.1);
-                assert!(close(a.0, b.0) && death, "{dataset} H{dim}: {a:?} vs {b:?}");
-            }
         }
         let optimal = family.optimal_alpha();
         for (ours, key) in [

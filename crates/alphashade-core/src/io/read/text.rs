@@ -296,15 +296,19 @@ impl Layout {
         })
     }
 
+    /// `field` with its decimal comma made a point, when the file has them.
+    fn decimal<'f>(&self, field: &'f str) -> std::borrow::Cow<'f, str> {
+        if self.decimal_comma && field.contains(',') {
+            field.replacen(',', ".", 1).into()
+        } else {
+            field.into()
+        }
+    }
+
     /// The weight in `field` (a radius squared with `--radii`), or why it is none.
     fn weight(&self, field: &str) -> std::result::Result<f64, BlockError> {
-        let owned;
-        let text = if self.decimal_comma && field.contains(',') {
-            owned = field.replacen(',', ".", 1);
-            owned.as_str()
-        } else {
-            field
-        };
+        let text = self.decimal(field);
+        let text = text.as_ref();
         let what = if self.radius { "radius" } else { "weight" };
         let value: f64 = text
             .parse()
@@ -340,14 +344,7 @@ impl Layout {
 
     /// The coordinate in `field`, or why it is none.
     fn number(&self, field: &str) -> std::result::Result<f64, Refused> {
-        let owned;
-        let text = if self.decimal_comma && field.contains(',') {
-            owned = field.replacen(',', ".", 1);
-            owned.as_str()
-        } else {
-            field
-        };
-        match super::parse_coordinate(text) {
+        match super::parse_coordinate(&self.decimal(field)) {
             Err(Refused::NotANumber(_))
                 if !self.decimal_comma && looks_like_separated_number(field) =>
             {
