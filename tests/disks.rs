@@ -356,6 +356,18 @@ fn weighted_discs_in_closed_form_and_under_equal_weights() {
     }
 }
 
+/// A disc shrunk to its centre (A = −w) beside a disc it touches: no lens, no NaN.
+#[test]
+fn a_disc_of_radius_zero() {
+    let family = AlphaShape::weighted(&[[0.0, 0.0], [1.0, 0.0]], &[0.0, 1.0]).unwrap();
+    let u = family.union_of_disks(Alpha::squared(0.0).unwrap());
+    assert_eq!(u.edges, 1);
+    assert!(
+        (u.area - PI).abs() < 1e-15 && (u.perimeter - 2.0 * PI).abs() < 1e-15,
+        "{u:?}"
+    );
+}
+
 #[test]
 fn tiny_and_huge_radii() {
     let points = alphashade::generate::uniform(500, 3);

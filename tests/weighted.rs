@@ -382,3 +382,44 @@ fn equal_weights_reproduce_the_unweighted_goldens() {
         }
     }
 }
+
+/// Several α at once (the batch's radius steps) give the shapes of one α at a time, negative
+/// A included: no unweighted vertex is in below 0, weighted ones from their own values on.
+#[test]
+fn a_batch_at_negative_a_is_one_alpha_at_a_time() {
+    use alphashade::{Alpha, AlphaShape, Mode};
+    let points = alphashade::generate::uniform(400, 8);
+    let weights: Vec<f64> = (0..400).map(|i| (i % 5) as f64 * 1e-3 - 2e-3).collect();
+    let alphas: Vec<Alpha> = [-3e-3, -1e-3, -1e-12, 0.0, 5e-4, 2e-3]
+        .iter()
+        .map(|&a| Alpha::squared(a).unwrap())
+        .collect();
+    for family in [
+        AlphaShape::new(&points).unwrap(),
+        AlphaShape::weighted(&points, &weights).unwrap(),
+    ] {
+        let batch = family.batch(&alphas);
+        for &alpha in &alphas {
+            for mode in [Mode::General, Mode::Regularized] {
+                let one = family.at(alpha, mode);
+                assert_eq!(
+                    batch.at(alpha, mode),
+                    one,
+                    "{} {mode:?}",
+                    alpha.as_squared()
+                );
+                if !family.is_weighted() && alpha.as_squared() < 0.0 {
+                    assert!(one.singular_vertices.is_empty() && one.betti == [0, 0]);
+                }
+            }
+        }
+    }
+}
+
+/// Weights far apart enough to overflow an edge's value are refused, not left out of every
+/// shape.
+#[test]
+fn values_beyond_the_doubles_are_refused() {
+    let e = alphashade::AlphaShape::weighted(&[[0.0, 0.0], [1.0, 0.0]], &[0.0, 1e200]).unwrap_err();
+    assert!(e.to_string().contains("scale the weights"), "{e}");
+}

@@ -31,6 +31,10 @@ fn gpu_error(e: GpuError) -> PyErr {
 fn alpha(kind: &str, value: f64) -> PyResult<Alpha> {
     match kind {
         "radius" => Alpha::radius(value),
+        // A negative A is for weighted points, which this module does not take.
+        "squared" if value < 0.0 => Err(alphashade::Error::InvalidAlpha(format!(
+            "the squared radius must be a non-negative number, got {value}"
+        ))),
         "squared" => Alpha::squared(value),
         "inverse" => Alpha::inverse(value),
         "inverse_squared" => Alpha::inverse_squared(value),

@@ -202,6 +202,13 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
         )));
     }
     let input = args.input.read()?;
+    if args.betti_curve && input.weights.is_some() {
+        return Err(Failure::User(
+            "--betti-curve: its rows are radii; for weighted points the persistence pairs \
+             (in A units) give the Betti numbers at every A"
+                .into(),
+        ));
+    }
     let engine = Engine::new(args.backend, false)?;
     let family = engine.build(&input.points, input.weights.as_deref())?;
     let weighted = input.weights.is_some();

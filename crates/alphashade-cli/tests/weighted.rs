@@ -261,6 +261,27 @@ fn weights_that_are_refused() {
         "radius -2 is negative",
     );
     refused("0 0 1\n", &["suggest", "--weights"], "spectrum --weights");
+    let three = "0 0 1\n1 0 1\n0 1 1\n";
+    refused(
+        three,
+        &["shape", "--weights", "--auto", "outline"],
+        "--auto outline",
+    );
+    refused(
+        three,
+        &["spectrum", "--weights", "--betti-curve"],
+        "--betti-curve",
+    );
+    refused(
+        "0 0\n1 0\n0 1\n",
+        &["shape", "--alpha-squared=-1"],
+        "a negative A is for weighted",
+    );
+    refused(
+        "w,y,z\n0,0,1\n1,0,1\n",
+        &["shape", "--weights", "--x", "w", "--alpha-squared", "1"],
+        "the column 'w' is the x or y column",
+    );
     refused(
         "0 0\n1 0\n",
         &["shape", "--weight-column", "w", "--alpha", "1"],

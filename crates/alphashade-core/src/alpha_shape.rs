@@ -132,6 +132,16 @@ impl AlphaShape {
                 a[0], a[1], b[0], b[1], c[0], c[1]
             )));
         }
+        // Weighted discs of very different sizes can make an edge's or a vertex's value
+        // overflow as well.
+        let edges = filtration.edge_squared().iter();
+        let vertices = filtration.vertex_squared().unwrap_or_default().iter();
+        if let Some(v) = edges.chain(vertices).find(|v| v.is_infinite()) {
+            return Err(Error::ValueBeyondRange(format!(
+                "a value of the weighted filtration is {v}: the weights differ by more than \
+                 the squared distances can hold in a double; scale the weights and the data"
+            )));
+        }
         Ok(AlphaShape {
             triangulation,
             filtration,

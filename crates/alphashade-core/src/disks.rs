@@ -163,6 +163,9 @@ fn segment(r: f64, h: f64) -> f64 {
 /// of radius `other` whose centre is `d` away: 0 when they do not meet, π when the disk
 /// holds the whole circle (clamped against rounding).
 fn inside_half_angle(d: f64, r: f64, other: f64) -> f64 {
+    if r == 0.0 {
+        return 0.0; // a disc shrunk to its centre (A = −w) has no boundary to cover
+    }
     // (d² + r² − other²) / 2dr, written so equal radii give d / 2r exactly (r² − other²
     // would drop a tiny d² against r²).
     (d / (2.0 * r) + (r - other) * (r + other) / (2.0 * d * r))

@@ -244,7 +244,8 @@ impl Filtration {
     }
 
     /// The ascending distinct positive critical **radii** at which the shape in `mode`
-    /// changes: GENERAL, the triangle and edge values; REGULARIZED, the triangle values.
+    /// changes: GENERAL, the triangle and edge values (and a weighted family's positive
+    /// vertex values); REGULARIZED, the triangle values.
     /// Each is the smallest radius whose α includes its value ([`covering_radius`]), so a
     /// radius read off the spectrum and given back as α selects exactly that step; values
     /// equal exactly (the two triangles of a cocircular square) are equal doubles, one step.

@@ -92,6 +92,9 @@ pub struct RadiusSteps {
     vertex_some: Vec<u8>,
     vertex_all: Vec<u8>,
     vertex_own: Vec<u8>,
+    /// The first step at or above 0, where unweighted vertices are in (0 when weighted:
+    /// `vertex_own` says).
+    zero_step: u8,
 }
 
 /// Simplices classified a chunk at a time, each chunk's loop over plain arrays.
@@ -206,6 +209,10 @@ impl RadiusSteps {
         let vertex_own = f.vertex_squared().map_or_else(Vec::new, |own| {
             map(own.len(), |v| first_step(&radii, |r2| own[v] <= r2))
         });
+        let zero_step = match f.vertex_squared() {
+            Some(_) => 0,
+            None => first_step(&radii, |r2| 0.0 <= r2),
+        };
         Some(RadiusSteps {
             squared_radii: radii,
             triangle,
@@ -215,6 +222,7 @@ impl RadiusSteps {
             vertex_some,
             vertex_all,
             vertex_own,
+            zero_step,
         })
     }
 
@@ -264,11 +272,12 @@ impl RadiusSteps {
         };
         // Off every interior triangle: SINGULAR (GENERAL, its own value in) or EXTERIOR;
         // else on one, REGULAR while not all of its triangles are interior, then INTERIOR.
+        let zero = self.zero_step;
         let vertices = || {
             let columns = [&self.vertex_some[..], &self.vertex_all, &self.vertex_own];
             classes(columns, move |some, all, own| {
                 let on = is_in(some);
-                on * (2 + is_in(all)) + (1 - on) * general * is_in(own)
+                on * (2 + is_in(all)) + (1 - on) * general * is_in(own.max(zero))
             })
         };
         let (triangles, (edges, vertices)) =

@@ -134,6 +134,13 @@ impl AlphaChoice {
             refuse_repeats(&alphas, |i| format!("--{flag} {}", values[i]))?;
             Ok::<_, Failure>(alphas)
         };
+        let weighted = args.columns.weights || args.columns.radii;
+        if let Some(a) = args.alpha_squared.iter().find(|&&a| a < 0.0 && !weighted) {
+            return Err(Failure::User(format!(
+                "--alpha-squared {a}: a squared radius is ≥ 0 (a negative A is for weighted \
+                 points: --weights or --radii)"
+            )));
+        }
         let alphas = if !args.alpha.is_empty() {
             convert("alpha", &args.alpha, Alpha::radius)?
         } else if !args.alpha_squared.is_empty() {
@@ -217,27 +224,34 @@ fn read_radii(path: &Path) -> Result<Vec<Alpha>, Failure> {
 
 fn auto_alpha(spec: &str, family: &Family<'_>) -> Result<Alpha, Failure> {
     let family = family.family();
-    let found = match spec {
-        "outline" => family.outline_alpha(),
-        "one-region" => family.optimal_alpha().one_region,
-        "all-points" => family.optimal_alpha().all_points,
-        _ => match spec.strip_prefix("components=").map(str::parse::<usize>) {
-            Some(Ok(k)) if (1..=family.triangulation().unique_points()).contains(&k) => {
-                family.optimal_alpha_for_components(k)
-            }
-            Some(Ok(k)) if k >= 1 => {
-                return Err(Failure::User(format!(
-                    "--auto {spec}: {k} regions cannot be asked of {} points",
-                    family.triangulation().unique_points()
-                )))
-            }
-            _ => {
-                return Err(Failure::User(format!(
+    let found =
+        match spec {
+            // Plateaus are intervals of one radius: weighted discs have radii of their own.
+            "outline" if family.is_weighted() => return Err(Failure::User(
+                "--auto outline: its plateaus are intervals of one radius; for weighted points \
+                 take one-region, all-points or components=K"
+                    .into(),
+            )),
+            "outline" => family.outline_alpha(),
+            "one-region" => family.optimal_alpha().one_region,
+            "all-points" => family.optimal_alpha().all_points,
+            _ => match spec.strip_prefix("components=").map(str::parse::<usize>) {
+                Some(Ok(k)) if (1..=family.triangulation().unique_points()).contains(&k) => {
+                    family.optimal_alpha_for_components(k)
+                }
+                Some(Ok(k)) if k >= 1 => {
+                    return Err(Failure::User(format!(
+                        "--auto {spec}: {k} regions cannot be asked of {} points",
+                        family.triangulation().unique_points()
+                    )))
+                }
+                _ => {
+                    return Err(Failure::User(format!(
                 "--auto {spec}: expected outline, one-region, all-points or components=K (K ≥ 1)"
             )))
-            }
-        },
-    };
+                }
+            },
+        };
     found.ok_or_else(|| {
         Failure::User(format!(
             "--auto {spec}: no α qualifies (the points have no triangles: fewer than 3 or all collinear)"

@@ -168,7 +168,10 @@ impl Batch<'_> {
                     self.progress.suspend(|| {
                         eprintln!(
                             "alphashade: {name}: --auto {spec} chose {}",
-                            crate::suggest::conventions(a[0])
+                            match family.family().is_weighted() {
+                                true => format!("--alpha-squared {}", a[0].as_squared()),
+                                false => crate::suggest::conventions(a[0]),
+                            }
                         )
                     });
                 }

@@ -285,6 +285,14 @@ impl Layout {
             &["w", "weight"]
         };
         let named = defaults.iter().find_map(|d| find(d));
+        if let Some(c) = named.filter(|&c| c == self.x || c == self.y) {
+            return Err(format!(
+                "{}: the column '{}' is the x or y column: name the weight's with \
+                 --weight-column NAME",
+                self.weight_flag(),
+                shown(&names[c])
+            ));
+        }
         let left = (names.len() == 3).then(|| 3 - self.x - self.y);
         named.or(left).ok_or_else(|| {
             format!(
