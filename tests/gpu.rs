@@ -10,6 +10,7 @@ mod support;
 
 use alphashade::gpu::{ContextOptions, GpuAlphaShape, GpuContext, Precision};
 use alphashade::{Alpha, AlphaShape, Class, Mode, Triangulation};
+use serde_json::Value;
 
 fn context(force_f32: bool) -> Option<GpuContext> {
     gpu_support::gpu_context_of(force_f32)
@@ -156,10 +157,12 @@ fn weighted_classes_equal_the_cpu_on_every_weighted_golden() {
         let d = support::shape_diffs(&shape, cpu.triangulation(), &points, g);
         assert!(d.is_empty(), "{name} on the GPU: {}", d.join("; "));
     }
-    // The order a weighted family sorts "on the GPU" is the CPU's.
-    let (cpu, gpu) = families.values().next().unwrap();
-    gpu.sort_on_gpu().unwrap();
-    assert_eq!(gpu.filtration().order(), cpu.filtration().order());
+    // The radix sort orders weighted families (vertices, negative values, −0 beside +0) as
+    // the CPU does.
+    for (file, (cpu, gpu)) in &families {
+        gpu.sort_on_gpu().unwrap();
+        assert_orders_equal(file, cpu.filtration().order(), gpu.filtration().order());
+    }
     let points = alphashade::generate::uniform(500, 3);
     let plain = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
     let below = Alpha::squared(-1e-3).unwrap();
@@ -210,6 +213,47 @@ fn f32_tier_agrees_with_f64_away_from_ties() {
     }
 }
 
+/// The f32 tier on every weighted golden set: the order is the CPU's (the values are the
+/// CPU's, uploaded), and the classes are the CPU's at A in the middle of wide gaps of the
+/// spectrum, negative A included.
+#[test]
+fn f32_tier_classifies_weighted_families_away_from_ties() {
+    let Some(ctx) = context(true) else { return };
+    let mut files: Vec<(String, Value)> = support::weighted_shape_cases()
+        .into_iter()
+        .map(|(_, _, _, g)| (g["data_file"].as_str().unwrap().to_string(), g))
+        .collect();
+    files.sort_by(|a, b| a.0.cmp(&b.0));
+    files.dedup_by(|a, b| a.0 == b.0);
+    assert!(files.len() >= 9);
+    let mut compared = 0;
+    for (file, g) in &files {
+        let (points, weights) = support::golden_data(g);
+        let t = Triangulation::weighted(&points, &weights).unwrap();
+        let cpu = AlphaShape::from_triangulation(t.clone()).unwrap();
+        let gpu = GpuAlphaShape::new(&ctx, t).unwrap();
+        gpu.sort_on_gpu().unwrap();
+        assert_orders_equal(file, cpu.filtration().order(), gpu.filtration().order());
+        let values = cpu.spectrum_squared(Mode::General);
+        let wide = values
+            .windows(2)
+            .filter(|w| w[1] - w[0] > 0.01 * w[0].abs().max(w[1].abs()));
+        for w in wide.step_by(3).take(6) {
+            let alpha = Alpha::squared(0.5 * (w[0] + w[1])).unwrap();
+            for mode in [Mode::General, Mode::Regularized] {
+                assert_eq!(
+                    cpu.classify(alpha, mode),
+                    gpu.classify(alpha, mode).unwrap(),
+                    "{file} A={} {mode:?}",
+                    alpha.as_squared()
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared >= 40, "{compared} classifications compared");
+}
+
 #[test]
 fn radix_sort_is_a_stable_sort_on_odd_sizes() {
     use alphashade::gpu::compact::Compact;
@@ -235,6 +279,64 @@ fn radix_sort_is_a_stable_sort_on_odd_sizes() {
     }
 }
 
+fn assert_orders_equal(
+    name: &str,
+    cpu: &[(f64, alphashade::internals::filtration::Simplex)],
+    gpu: &[(f64, alphashade::internals::filtration::Simplex)],
+) {
+    assert_eq!(cpu.len(), gpu.len(), "{name}");
+    if let Some(i) =
+        (0..cpu.len()).find(|&i| cpu[i].0.to_bits() != gpu[i].0.to_bits() || cpu[i].1 != gpu[i].1)
+    {
+        panic!(
+            "{name}: orders differ at {i}: cpu {:?} gpu {:?}",
+            cpu[i], gpu[i]
+        );
+    }
+}
+
+/// Weighted orders of odd sizes: weights that make many values negative, signed zero
+/// weights, equal weights (runs of equal values of all
+/// three kinds) and f32-equal values of different f64 values.
+#[test]
+fn gpu_weighted_order_equals_the_cpu_order() {
+    let Some(ctx) = context(false) else { return };
+    for n in [3usize, 4, 257, 1025, 15_071] {
+        let points = alphashade::generate::uniform(n, n as u64 + 1);
+        let spacing = 1.0 / n as f64;
+        let families = [
+            (
+                "random",
+                (0..n)
+                    .map(|i| ((i * 7919) % 13) as f64 * spacing / 4.0)
+                    .collect(),
+            ),
+            // Signed zero weights: every vertex value is +0 (0 − w), ordered by index.
+            (
+                "signed_zeros",
+                (0..n)
+                    .map(|i| if i % 2 == 0 { 0.0 } else { -0.0 })
+                    .collect(),
+            ),
+            ("equal", vec![0.5; n]),
+            (
+                "tiny",
+                (0..n)
+                    .map(|i| (i % 3) as f64 * 1e-300 - 1e-300)
+                    .collect::<Vec<f64>>(),
+            ),
+        ];
+        for (kind, weights) in families {
+            let t = Triangulation::weighted(&points, &weights).unwrap();
+            let cpu = AlphaShape::from_triangulation(t.clone()).unwrap();
+            let gpu = GpuAlphaShape::new(&ctx, t).unwrap();
+            gpu.sort_on_gpu().unwrap();
+            let name = format!("{kind}_{n}");
+            assert_orders_equal(&name, cpu.filtration().order(), gpu.filtration().order());
+        }
+    }
+}
+
 #[test]
 fn gpu_filtration_order_equals_the_cpu_order() {
     let Some(ctx) = context(false) else { return };
@@ -242,14 +344,7 @@ fn gpu_filtration_order_equals_the_cpu_order() {
         let cpu = AlphaShape::new(&points).unwrap();
         let gpu = GpuAlphaShape::new(&ctx, Triangulation::new(&points).unwrap()).unwrap();
         gpu.sort_on_gpu().unwrap();
-        let (a, b) = (cpu.filtration().order(), gpu.filtration().order());
-        assert_eq!(a.len(), b.len(), "{name}");
-        assert!(
-            a.iter()
-                .zip(b)
-                .all(|(x, y)| x.0.to_bits() == y.0.to_bits() && x.1 == y.1),
-            "{name}: orders differ"
-        );
+        assert_orders_equal(&name, cpu.filtration().order(), gpu.filtration().order());
         assert_eq!(
             cpu.spectrum(Mode::General),
             gpu.filtration().spectrum(Mode::General),
@@ -492,6 +587,39 @@ fn arrays_larger_than_one_binding_are_walked_in_windows() {
                     .zip(ob)
                     .all(|(x, y)| x.1 == y.1),
                 "{name}"
+            );
+        }
+    }
+    // A weighted family in 8 KiB bindings: its keys (vertices, edges, triangles) span windows.
+    let small = GpuContext::new(&ContextOptions {
+        max_binding_bytes: Some(8192),
+        ..Default::default()
+    })
+    .unwrap();
+    let points = alphashade::generate::uniform(900, 4);
+    let weights: Vec<f64> = (0..900).map(|i| (i % 7) as f64 * 2e-5 - 4e-5).collect();
+    let t = Triangulation::weighted(&points, &weights).unwrap();
+    assert!(4 * (t.edges().len() + t.triangles().len()) > 2 * 8192);
+    let cpu = AlphaShape::from_triangulation(t.clone()).unwrap();
+    let gpu = GpuAlphaShape::new(&small, t).unwrap();
+    gpu.sort_on_gpu().unwrap();
+    assert_orders_equal(
+        "weighted, 8 KiB bindings",
+        cpu.filtration().order(),
+        gpu.filtration().order(),
+    );
+    if exact_adapter(&small) {
+        let values = cpu.spectrum_squared(Mode::General);
+        for a in values
+            .iter()
+            .step_by(values.len() / 6 + 1)
+            .chain(&[-1.0, f64::INFINITY])
+        {
+            let alpha = Alpha::squared(*a).unwrap();
+            assert_eq!(
+                gpu.classify(alpha, Mode::General).unwrap(),
+                cpu.classify(alpha, Mode::General),
+                "weighted, 8 KiB bindings, A={a}"
             );
         }
     }

@@ -3,10 +3,12 @@
 // look-back, no spin waits, no subgroup operations, 8.5 KiB of workgroup memory (inside
 // WebGPU's default 16 KiB). CPU mirror: `radix_sort::sort_cpu` (a stable sort by key).
 //
-//   make_keys  keys = f32 bits of the filtration values (monotone for values ≥ 0); payload =
-//              edge id, or triangle id | 0x80000000. Edges fill the first elements, padded
-//              to a whole tile (PAD_KEY / PAD, dropped after the sort), then the triangles:
-//              edges come first at equal value, as on the CPU.
+//   make_keys  keys = the f32 filtration values as integers that sort like them (a
+//              non-negative value's bits with the sign bit set, a negative one's complement;
+//              −0 as +0); payload = the element's position. The host lays out the vertices
+//              (weighted families), the edges and the triangles one after the other, each
+//              padded to a whole tile (PAD_KEY, dropped after the sort): a stable sort keeps
+//              faces first at equal value, as on the CPU.
 //   count      tile_counts[digit · tiles + tile] = elements of that digit in the tile
 //   (scan)     exclusive prefix of tile_counts: compact.wgsl's scan_blocks
 //   scatter    each element to tile_counts[digit · tiles + tile] + its rank in the tile
@@ -24,7 +26,6 @@ const PER_THREAD = 8u;
 const TILE = 1024u; // THREADS * PER_THREAD
 const DIGITS = 16u;
 const PAD_KEY = 0xffffffffu;
-const PAD = 0x7fffffffu;
 // Set by the host when the keys span more than one window: only then does a scatter test
 // whether a position falls in its destination window (a cost on every element otherwise).
 override windowed: bool = true;
@@ -56,6 +57,18 @@ var<workgroup> histogram: array<atomic<u32>, 16>;
 var<workgroup> ranks: array<u32, 2048>; // [digit * THREADS + thread]
 var<workgroup> partial: array<u32, 128>;
 
+// CPU mirror: `filtration::sort_key` (on the f64 value).
+fn order_key(value: f32) -> u32 {
+    let bits = bitcast<u32>(value);
+    if (bits == 0x80000000u) {
+        return 0x80000000u; // −0 sorts as +0
+    }
+    if ((bits >> 31u) == 0u) {
+        return bits | 0x80000000u;
+    }
+    return ~bits;
+}
+
 fn tile_index(wid: vec3<u32>) -> u32 {
     return wid.x + wid.y * params.grid_width;
 }
@@ -68,13 +81,11 @@ fn make_keys(@builtin(workgroup_id) wid: vec3<u32>, @builtin(local_invocation_in
         if (i >= params.count) {
             return;
         }
+        keys_out[i] = PAD_KEY;
         if (i < params.valid) {
-            keys_out[i] = bitcast<u32>(f32(simplex_value[i]));
-            values_out[i] = params.payload + i;
-        } else {
-            keys_out[i] = PAD_KEY;
-            values_out[i] = PAD;
+            keys_out[i] = order_key(f32(simplex_value[i]));
         }
+        values_out[i] = params.payload + i;
     }
 }
 

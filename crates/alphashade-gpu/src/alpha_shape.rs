@@ -97,12 +97,6 @@ impl GpuAlphaShape {
         if self.filtration().is_sorted() {
             return Ok(());
         }
-        if self.filtration().vertex_squared().is_some() {
-            // A weighted order holds vertices and negative values, which the f32 keys do
-            // not: the CPU sorts it.
-            self.filtration().order();
-            return Ok(());
-        }
         let order = self.ctx.scoped(|| {
             RadixSort::new(&self.ctx).filtration_order(
                 &self.ctx,

@@ -1,8 +1,9 @@
-//! `radix_sort.wgsl`: the filtration order on the GPU — every edge and triangle sorted by
-//! value (f32 keys, 8 stable passes of 4 bits), then the few runs of equal f32 keys ordered by
-//! their f64 values on the CPU, which makes it exactly `Filtration::order()`.
+//! `radix_sort.wgsl`: the filtration order on the GPU — every vertex (weighted families),
+//! edge and triangle sorted by value (order-preserving keys of the f32 values, negative ones
+//! included; 8 stable passes of 4 bits), then the few runs of equal keys ordered by their f64
+//! values on the CPU, which makes it exactly `Filtration::order()`.
 
-use alphashade_core::internals::filtration::{Filtration, Simplex};
+use alphashade_core::internals::filtration::{sort_key, Filtration, Simplex};
 
 use crate::compact::Compact;
 use crate::context::GpuContext;
@@ -20,12 +21,30 @@ use crate::resident::Resident;
 pub const SOURCE: &str = include_str!("../shaders/radix_sort.wgsl");
 
 const TILE: u32 = 1024;
-const TRIANGLE: u32 = 0x8000_0000;
-/// The payload of the padding between the edges and the triangles (never an edge id: a
-/// triangulation has fewer than 2³¹ − 1 edges in any buffer a device allows).
-const PAD: u32 = 0x7fff_ffff;
-/// The key of the padding: the largest.
-const PAD_KEY: u32 = u32::MAX;
+
+/// What a section of the keys holds.
+#[derive(Clone, Copy)]
+enum Kind {
+    Vertex,
+    Edge,
+    Triangle,
+}
+
+/// One kind of simplex in the keys: its values and the position of its first key.
+struct Section<'a> {
+    values: &'a wgpu::Buffer,
+    first: u32,
+    count: u32,
+    kind: Kind,
+}
+
+fn too_many(f: &Filtration) -> GpuError {
+    GpuError::TooLarge(format!(
+        "{} edges and {} triangles are more simplices than the sort indexes",
+        f.edge_squared().len(),
+        f.triangle_squared().len()
+    ))
+}
 
 /// The parameters of one dispatch (the shader's `Params`).
 #[derive(Default, Clone, Copy)]
@@ -139,7 +158,8 @@ impl RadixSort {
         Ok(keys.into_iter().zip(values).collect())
     }
 
-    /// The whole filtration order of the resident values, equal to [`Filtration::order`].
+    /// The whole filtration order of the resident values, equal to [`Filtration::order`]
+    /// (a weighted family's vertices and negative values included).
     ///
     /// ```
     /// use alphashade_core::{internals::filtration::Filtration, Triangulation};
@@ -158,53 +178,64 @@ impl RadixSort {
         r: &Resident,
         f: &Filtration,
     ) -> Result<Vec<(f64, Simplex)>, GpuError> {
-        let edges = f.edge_squared().len() as u32;
-        let triangles = f.triangle_squared().len() as u32;
-        // Edges, padding to a whole tile, triangles: every window starts on a tile.
-        let edges_padded = edges.next_multiple_of(TILE);
-        let n = edges_padded
-            .checked_add(triangles)
-            .filter(|&n| edges < PAD && n < u32::MAX);
-        let Some(n) = n else {
-            return Err(GpuError::TooLarge(format!(
-                "{edges} edges and {triangles} triangles are more simplices than the sort indexes"
-            )));
-        };
+        let vertices = f.vertex_squared().unwrap_or_default();
+        // The sections of the keys, faces first (a stable sort keeps them first at equal
+        // keys, as on the CPU), each padded to a whole tile so that every window starts on one.
+        let mut sections: Vec<Section> = Vec::new();
+        let mut next = 0u32;
+        let parts = [
+            (r.vertex_own.as_ref(), vertices.len(), Kind::Vertex),
+            (Some(&r.edge_value), f.edge_squared().len(), Kind::Edge),
+            (
+                Some(&r.triangle_value),
+                f.triangle_squared().len(),
+                Kind::Triangle,
+            ),
+        ];
+        for (values, count, kind) in parts {
+            // An unweighted family has no vertex values (and uploads none).
+            let Some(values) = values.filter(|_| count > 0) else {
+                continue;
+            };
+            let count = u32::try_from(count).map_err(|_| too_many(f))?;
+            sections.push(Section {
+                values,
+                first: next,
+                count,
+                kind,
+            });
+            next = next
+                .checked_add(count.next_multiple_of(TILE))
+                .ok_or_else(|| too_many(f))?;
+        }
+        let n = next;
         if n == 0 {
             return Ok(Vec::new());
         }
         let k = kernel::scratch(ctx, "keys", 4 * n as u64)?;
         let v = kernel::scratch(ctx, "payloads", 4 * n as u64)?;
         let real = kernel::real_size(ctx.precision());
-        // (values, first key, how many keys, how many with a value, first payload)
-        let mut jobs = Vec::new();
-        for w in kernel::windows(ctx, edges_padded, real, TILE) {
-            let valid = w.len.min(edges - w.first);
-            jobs.push((&r.edge_value, w.first, w.len, valid, w.first));
-        }
-        for w in kernel::windows(ctx, triangles, real, TILE) {
-            jobs.push((
-                &r.triangle_value,
-                edges_padded + w.first,
-                w.len,
-                w.len,
-                w.first | TRIANGLE,
-            ));
-        }
-        let dispatches: Vec<_> = jobs
-            .into_iter()
-            .map(|(values, first, len, valid, payload)| {
-                let grid = kernel::grid(ctx, len, TILE);
+        let mut dispatches = Vec::new();
+        for s in &sections {
+            for w in kernel::windows(ctx, s.count.next_multiple_of(TILE), real, TILE) {
+                let valid = w.len.min(s.count - w.first);
+                let grid = kernel::grid(ctx, w.len, TILE);
                 let params = Params {
-                    count: len,
+                    count: w.len,
                     grid_width: grid.2,
                     valid,
-                    payload,
+                    payload: s.first + w.first,
                     ..Default::default()
                 };
                 let p = kernel::uniform(ctx, bytemuck::cast_slice(&params.bytes()));
-                let keys = kernel::Window { first, len };
-                let first_value = payload & !TRIANGLE;
+                let keys = kernel::Window {
+                    first: s.first + w.first,
+                    len: w.len,
+                };
+                let values = kernel::Window {
+                    first: w.first,
+                    len: valid,
+                };
                 let bg = kernel::bind(
                     ctx,
                     &self.make_keys,
@@ -212,61 +243,48 @@ impl RadixSort {
                         (0, kernel::whole(&p)),
                         (3, kernel::window(&k, keys, 4)),
                         (4, kernel::window(&v, keys, 4)),
-                        (
-                            6,
-                            kernel::window(
-                                values,
-                                kernel::Window {
-                                    first: first_value,
-                                    len: valid.max(1),
-                                },
-                                real,
-                            ),
-                        ),
+                        (6, kernel::window(s.values, values, real)),
                     ],
                 );
-                (bg, grid)
-            })
-            .collect();
+                dispatches.push((bg, grid));
+            }
+        }
         kernel::submit(ctx, |pass| {
             for (bg, grid) in &dispatches {
                 kernel::dispatch(pass, &self.make_keys, bg, *grid);
             }
         });
         let (k, v) = self.sort_buffers(ctx, scan, k, v, n)?;
-        let mut keys: Vec<u32> = kernel::read_back(ctx, &k, n as usize)?;
-        let mut payloads: Vec<u32> = kernel::read_back(ctx, &v, n as usize)?;
-        // The padding has the largest key, so it sits in the run of largest keys at the end
-        // (with any real value whose f32 bits are all ones: a NaN): drop it there.
-        let tail = keys.len() - keys.iter().rev().take_while(|&&k| k == PAD_KEY).count();
-        let kept: Vec<u32> = payloads[tail..]
-            .iter()
-            .copied()
-            .filter(|&p| p != PAD)
-            .collect();
-        keys.truncate(tail + kept.len());
-        payloads.truncate(tail);
-        payloads.extend(kept);
-        let mut order: Vec<(f64, Simplex)> = payloads
-            .iter()
-            .map(|&p| {
-                if p & TRIANGLE != 0 {
-                    let t = p & !TRIANGLE;
-                    (f.triangle_squared()[t as usize], Simplex::Triangle(t))
-                } else {
-                    (f.edge_squared()[p as usize], Simplex::Edge(p))
-                }
-            })
-            .collect();
-        // Equal f32 keys may hold different f64 values: order each such run exactly.
+        let keys: Vec<u32> = kernel::read_back(ctx, &k, n as usize)?;
+        let positions: Vec<u32> = kernel::read_back(ctx, &v, n as usize)?;
+        // A position names its section and index there; the padding's positions name none.
+        let mut order = Vec::with_capacity(n as usize);
+        let mut order_keys = Vec::with_capacity(n as usize);
+        for (&key, &p) in keys.iter().zip(&positions) {
+            let Some(s) = sections
+                .iter()
+                .find(|s| p >= s.first && p - s.first < s.count)
+            else {
+                continue;
+            };
+            let i = p - s.first;
+            order.push(match s.kind {
+                Kind::Vertex => (vertices[i as usize], Simplex::Vertex(i)),
+                Kind::Edge => (f.edge_squared()[i as usize], Simplex::Edge(i)),
+                Kind::Triangle => (f.triangle_squared()[i as usize], Simplex::Triangle(i)),
+            });
+            order_keys.push(key);
+        }
+        // Equal f32 keys may hold different f64 values: order each such run exactly, as the
+        // CPU does (by value, then faces first).
         let mut start = 0;
         while start < order.len() {
             let mut end = start + 1;
-            while end < order.len() && keys[end] == keys[start] {
+            while end < order.len() && order_keys[end] == order_keys[start] {
                 end += 1;
             }
             if end - start > 1 {
-                order[start..end].sort_unstable_by_key(|&(v, s)| (v.to_bits(), s));
+                order[start..end].sort_unstable_by_key(|&(v, s)| (sort_key(v), s));
             }
             start = end;
         }
