@@ -18,7 +18,7 @@ struct Feature {
     geometry: Geometry<f64>,
     part: String,
     region: Option<i64>,
-    alpha_radius: f64,
+    alpha_radius: Option<f64>,
     mode: String,
     area: Option<f64>,
     perimeter: Option<f64>,
@@ -98,7 +98,7 @@ fn read_gpkg(bytes: &[u8]) -> Vec<Layer> {
             .query_map([], |r| {
                 Ok((
                     r.get::<_, i64>(0)?,
-                    r.get::<_, f64>(1)?,
+                    r.get::<_, Option<f64>>(1)?,
                     r.get::<_, String>(2)?,
                     r.get::<_, f64>(3)?,
                     r.get::<_, f64>(4)?,
@@ -126,7 +126,7 @@ fn read_gpkg(bytes: &[u8]) -> Vec<Layer> {
                     geometry: geozero::wkb::GpkgWkb(g.clone()).to_geo().unwrap(),
                     part: name.clone(),
                     region: None,
-                    alpha_radius: f64::NAN,
+                    alpha_radius: None,
                     mode: String::new(),
                     area: None,
                     perimeter: None,
@@ -159,7 +159,7 @@ fn read_fgb(bytes: &[u8]) -> (Vec<Feature>, (i32, Option<String>)) {
             geometry: f.to_geo().unwrap(),
             part: f.property("part").unwrap(),
             region: f.property("region").ok(),
-            alpha_radius: f.property("alpha_radius").unwrap(),
+            alpha_radius: f.property("alpha_radius").ok(),
             mode: f.property("mode").unwrap(),
             area: f.property("area").ok(),
             perimeter: f.property("perimeter").ok(),
@@ -170,8 +170,9 @@ fn read_fgb(bytes: &[u8]) -> (Vec<Feature>, (i32, Option<String>)) {
 }
 
 /// The region features say what the shape says: one per region, its exact polygon, its
-/// measures adding up to the shape's.
-fn check_regions(what: &str, shape: &Shape, points: &[[f64; 2]], features: &[&Feature]) {
+/// measures adding up to the shape's, the α's radius (none for a weighted family).
+fn check_regions(what: &str, doc: &ShapeDocument<'_>, features: &[&Feature]) {
+    let (shape, points) = (doc.shape, doc.points);
     assert_eq!(
         features.len(),
         shape.polygons.len(),
@@ -190,7 +191,7 @@ fn check_regions(what: &str, shape: &Shape, points: &[[f64; 2]], features: &[&Fe
             Geometry::Polygon(expected_polygon(shape, points, region)),
             "{what}: region {region}"
         );
-        assert_eq!(f.alpha_radius, shape.alpha.as_radius(), "{what}");
+        assert_eq!(f.alpha_radius, doc.alpha_radius(), "{what}");
         assert_eq!(f.mode, shape.mode.name(), "{what}");
         assert_eq!(f.holes, Some(shape.polygons[region].holes.len() as i64));
         assert!(f.perimeter.unwrap() > 0.0, "{what}");
@@ -266,12 +267,13 @@ fn every_golden_shape_reads_back_from_geopackage_and_flatgeobuf() {
             assert_eq!(names, ["regions"]);
         }
         let regions: Vec<&Feature> = layers[0].features.iter().collect();
-        check_regions(&format!("{} (gpkg)", case.name), &shape, &points, &regions);
+        assert_eq!(doc.alpha_radius(), Some(shape.alpha.as_radius()));
+        check_regions(&format!("{} (gpkg)", case.name), &doc, &regions);
 
         let (features, (code, wkt)) = read_fgb(&bytes(&doc, OutputFormat::Fgb));
         assert_eq!((code, wkt), (0, None), "{}", case.name);
         let regions: Vec<&Feature> = features.iter().filter(|f| f.part == "region").collect();
-        check_regions(&format!("{} (fgb)", case.name), &shape, &points, &regions);
+        check_regions(&format!("{} (fgb)", case.name), &doc, &regions);
         let mut others: Vec<&Feature> = features.iter().filter(|f| f.part != "region").collect();
         others.sort_by(|a, b| a.part.cmp(&b.part));
         let mut expected_parts = Vec::new();
@@ -346,4 +348,37 @@ fn the_crs_and_the_empty_shape() {
     let (features, _) = read_fgb(&bytes(&doc, OutputFormat::Fgb));
     assert_eq!(features.len(), 1);
     assert_eq!(features[0].part, "singular_vertices");
+}
+
+/// Weighted shapes: every weighted golden case reads back region by region, its α a squared
+/// amount with no radius (a null `alpha_radius`); the SVG's and the descriptions' words say A.
+#[test]
+fn weighted_shapes_read_back_with_no_radius() {
+    let mut families = std::collections::HashMap::new();
+    let cases = support::weighted_shape_cases();
+    assert!(cases.len() >= 90);
+    for (name, a, mode, g) in &cases {
+        let file = g["data_file"].as_str().unwrap().to_string();
+        let (points, family) = families.entry(file).or_insert_with(|| {
+            let (points, weights) = support::golden_data(g);
+            let family = AlphaShape::weighted(&points, &weights).unwrap();
+            (points, family)
+        });
+        let shape = family.at(Alpha::squared(*a).unwrap(), *mode);
+        let doc = ShapeDocument::cpu(&shape, points, family);
+        assert_eq!(doc.alpha_radius(), None);
+        let layers = read_gpkg(&bytes(&doc, OutputFormat::Gpkg));
+        let regions: Vec<&Feature> = layers[0].features.iter().collect();
+        check_regions(&format!("{name} (gpkg)"), &doc, &regions);
+        let (features, _) = read_fgb(&bytes(&doc, OutputFormat::Fgb));
+        let regions: Vec<&Feature> = features.iter().filter(|f| f.part == "region").collect();
+        check_regions(&format!("{name} (fgb)"), &doc, &regions);
+        let svg = String::from_utf8(bytes(&doc, OutputFormat::Svg)).unwrap();
+        let title = format!("<title>alpha-shape, A = {a} (weighted) ({})", mode.name());
+        assert!(
+            svg.contains(&title),
+            "{name}: {}",
+            &svg[..300.min(svg.len())]
+        );
+    }
 }

@@ -204,6 +204,36 @@ impl<'a> ShapeDocument<'a> {
         }
     }
 
+    /// The α as a radius, where it is one: `None` for a weighted family, whose α is the
+    /// amount A added to every weight (a disc's squared radius is w + A), no radius.
+    ///
+    /// ```
+    /// use alphashade_core::io::ShapeDocument;
+    /// use alphashade_core::{Alpha, AlphaShape, Mode};
+    /// let points = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]];
+    /// let plain = AlphaShape::new(&points).unwrap();
+    /// let shape = plain.at(Alpha::radius(2.0).unwrap(), Mode::General);
+    /// assert_eq!(ShapeDocument::cpu(&shape, &points, &plain).alpha_radius(), Some(2.0));
+    /// let weighted = AlphaShape::weighted(&points, &[0.1, 0.2, 0.3]).unwrap();
+    /// let shape = weighted.at(Alpha::squared(-0.05).unwrap(), Mode::General);
+    /// let doc = ShapeDocument::cpu(&shape, &points, &weighted);
+    /// assert_eq!(doc.alpha_radius(), None);
+    /// assert_eq!(doc.alpha_words(), "A = -0.05 (weighted)");
+    /// ```
+    pub fn alpha_radius(&self) -> Option<f64> {
+        self.hidden_vertices
+            .is_none()
+            .then(|| self.shape.alpha.as_radius())
+    }
+
+    /// The α in words for a caption or a description: `radius R`, or `A = x (weighted)`.
+    pub fn alpha_words(&self) -> String {
+        match self.alpha_radius() {
+            Some(r) => format!("radius {r}"),
+            None => format!("A = {} (weighted)", self.shape.alpha.as_squared()),
+        }
+    }
+
     /// The document with the points' CRS.
     pub fn with_crs(self, crs: Option<&'a Crs>) -> Self {
         ShapeDocument { crs, ..self }

@@ -34,8 +34,8 @@ pub(super) fn write_fgb<W: Write + ?Sized>(
         },
     };
     let description = format!(
-        "the α-shape at radius {}, {} mode",
-        s.alpha.as_radius(),
+        "the α-shape at {}, {} mode",
+        doc.alpha_words(),
         s.mode.name()
     );
     let general = s.mode == Mode::General;
@@ -65,7 +65,8 @@ pub(super) fn write_fgb<W: Write + ?Sized>(
     const COLUMNS: [(&str, ColumnType, bool); 8] = [
         ("part", ColumnType::String, false),
         ("region", ColumnType::Long, true),
-        ("alpha_radius", ColumnType::Double, false),
+        // Null for a weighted family (its α is no radius).
+        ("alpha_radius", ColumnType::Double, true),
         ("alpha_squared", ColumnType::Double, false),
         ("mode", ColumnType::String, false),
         ("area", ColumnType::Double, true),
@@ -128,7 +129,9 @@ fn properties(
     if let Some((index, _)) = region {
         feature.property(1, "region", &ColumnValue::Long(index as i64))?;
     }
-    feature.property(2, "alpha_radius", &ColumnValue::Double(s.alpha.as_radius()))?;
+    if let Some(radius) = doc.alpha_radius() {
+        feature.property(2, "alpha_radius", &ColumnValue::Double(radius))?;
+    }
     feature.property(
         3,
         "alpha_squared",

@@ -26,7 +26,7 @@ pub(super) fn write_geojson<W: Write + ?Sized>(
     let mut properties = geojson::JsonObject::new();
     properties.insert("part".into(), "polygons".into());
     // Weighted discs have radii of their own: no one radius.
-    let radius = doc.hidden_vertices.is_none().then(|| s.alpha.as_radius());
+    let radius = doc.alpha_radius();
     properties.insert("alpha_radius".into(), radius.into());
     properties.insert("alpha_squared".into(), s.alpha.as_squared().into());
     properties.insert("mode".into(), s.mode.name().into());

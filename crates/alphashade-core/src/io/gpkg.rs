@@ -87,15 +87,15 @@ fn build(doc: &ShapeDocument<'_>) -> rusqlite::Result<Vec<u8>> {
     let srs_id = spatial_ref_sys(&tx, doc.crs)?;
     let s = doc.shape;
     let alpha = format!(
-        "the α-shape at radius {}, {} mode",
-        s.alpha.as_radius(),
+        "the α-shape at {}, {} mode",
+        doc.alpha_words(),
         s.mode.name()
     );
     let layer = Layer::create(
         &tx,
         "regions",
         "POLYGON",
-        "region INTEGER NOT NULL, alpha_radius DOUBLE NOT NULL, alpha_squared DOUBLE NOT NULL, \
+        "region INTEGER NOT NULL, alpha_radius DOUBLE, alpha_squared DOUBLE NOT NULL, \
          mode TEXT NOT NULL, area DOUBLE NOT NULL, perimeter DOUBLE NOT NULL, holes INTEGER NOT NULL",
         &format!("regions of {alpha}"),
         srs_id,
@@ -119,7 +119,7 @@ fn build(doc: &ShapeDocument<'_>) -> rusqlite::Result<Vec<u8>> {
         insert.execute(params![
             geometry(srs_id, envelope, &wkb),
             index as i64,
-            s.alpha.as_radius(),
+            doc.alpha_radius(),
             s.alpha.as_squared(),
             s.mode.name(),
             region.area,

@@ -48,7 +48,7 @@ impl Serialize for Polygon {
 pub fn write_json<W: Write + ?Sized>(doc: &ShapeDocument<'_>, out: &mut W) -> std::io::Result<()> {
     let s = doc.shape;
     let alpha = AlphaJson {
-        radius: doc.hidden_vertices.is_none().then(|| s.alpha.as_radius()),
+        radius: doc.alpha_radius(),
         squared: s.alpha.as_squared(),
     };
     let mut json = JsonObject::new(out)?;

@@ -51,8 +51,8 @@ pub fn write_shape<W: Write + ?Sized>(
     };
     let comment = || {
         format!(
-            "alphashade: alpha radius {}, {} mode",
-            doc.shape.alpha.as_radius(),
+            "alphashade: alpha {}, {} mode",
+            doc.alpha_words(),
             doc.shape.mode.name()
         )
     };

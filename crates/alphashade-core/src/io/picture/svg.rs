@@ -20,8 +20,8 @@ pub(crate) fn write_svg<W: Write + ?Sized>(
     )?;
     writeln!(
         out,
-        "<title>alpha-shape, radius {} ({}), area {}, {} region{}, {} hole{}, betti {:?}</title>",
-        s.alpha.as_radius(),
+        "<title>alpha-shape, {} ({}), area {}, {} region{}, {} hole{}, betti {:?}</title>",
+        doc.alpha_words(),
         s.mode.name(),
         s.area,
         s.regions,
