@@ -270,12 +270,20 @@ fn weighted_shapes_are_the_goldens_one_alpha_and_many() {
         let family = AlphaShape::weighted(&points, &weights).unwrap();
         let alphas: Vec<Alpha> = set.iter().map(|c| Alpha::squared(c.1).unwrap()).collect();
         let batch = family.batch(&alphas);
+        let curve = family.betti_curve_squared();
         for (name, a, mode, g) in set.iter().copied() {
             let alpha = Alpha::squared(*a).unwrap();
             let shape = family.at(alpha, *mode);
             let d = support::shape_diffs(&shape, family.triangulation(), &points, g);
             assert!(d.is_empty(), "{name}: {}", d.join("; "));
             assert_eq!(batch.at(alpha, *mode), shape, "{name}: batch");
+            if *mode == alphashade::Mode::General {
+                // The Betti curve in A: its row at the last value up to A (none: empty).
+                let row = curve.iter().rev().find(|row| row.0 <= *a);
+                let betti = row.map_or([0, 0], |row| [row.1, row.2]);
+                let want: Vec<usize> = serde_json::from_value(g["betti"].clone()).unwrap();
+                assert_eq!(betti[..], want[..], "{name}: Betti curve");
+            }
         }
     }
     let sentinels = cases

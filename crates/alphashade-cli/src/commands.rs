@@ -8,7 +8,7 @@ use alphashade::internals::topology;
 use alphashade::io::json::JsonObject;
 use alphashade::io::output::write_file_atomically;
 use alphashade::io::read::{read_file, InputFormat, PointFile, ReadOptions, WeightColumn};
-use alphashade::io::table::write_betti_curve;
+use alphashade::io::table::{write_betti_curve, write_betti_curve_squared};
 use alphashade::io::{Crs, OutputFormat};
 use alphashade::{Alpha, AlphaShape, Mode};
 use clap::{ArgGroup, Args, ValueEnum};
@@ -202,13 +202,6 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
         )));
     }
     let input = args.input.read()?;
-    if args.betti_curve && input.weights.is_some() {
-        return Err(Failure::User(
-            "--betti-curve: its rows are radii; for weighted points the persistence pairs \
-             (in A units) give the Betti numbers at every A"
-                .into(),
-        ));
-    }
     let engine = Engine::new(args.backend, false)?;
     let family = engine.build(&input.points, input.weights.as_deref())?;
     let weighted = input.weights.is_some();
@@ -216,6 +209,13 @@ pub fn spectrum(args: SpectrumArgs) -> Result<(), Failure> {
     family.sort()?;
     let (t, f) = (family.triangulation(), family.filtration());
     if args.betti_curve {
+        // Weighted: in A units (`A,b0,b1`), as the spectrum's values.
+        if weighted {
+            let curve = family.family().betti_curve_squared();
+            return emit(&args.output, &args.input.input, |w| {
+                write_betti_curve_squared(&curve, w)
+            });
+        }
         let curve = family.family().betti_curve();
         return emit(&args.output, &args.input.input, |w| {
             write_betti_curve(&curve, w)

@@ -172,6 +172,48 @@ fn spectrum_with_weights_is_every_golden() {
     assert!(cases >= 4);
 }
 
+/// `spectrum --weights --betti-curve`: `A,b0,b1` rows whose Betti numbers at each golden
+/// GENERAL case's A are the golden's.
+#[test]
+fn betti_curve_with_weights_is_in_a() {
+    let mut by_set: BTreeMap<String, Vec<(String, f64, Mode, Value)>> = BTreeMap::new();
+    for case in support::weighted_shape_cases() {
+        let file = case.3["data_file"].as_str().unwrap().to_string();
+        by_set.entry(file).or_default().push(case);
+    }
+    let mut checked = 0;
+    for (file, cases) in &by_set {
+        let data = support::root().join("data").join(file);
+        let o = bin()
+            .args(["spectrum", "--weights", "--betti-curve"])
+            .arg(&data)
+            .output()
+            .unwrap();
+        let text = String::from_utf8(ok(&o).to_vec()).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(lines.next(), Some("A,b0,b1"), "{file}");
+        let rows: Vec<(f64, usize, usize)> = lines
+            .map(|l| {
+                let f: Vec<&str> = l.split(',').collect();
+                (
+                    f[0].parse().unwrap(),
+                    f[1].parse().unwrap(),
+                    f[2].parse().unwrap(),
+                )
+            })
+            .collect();
+        assert!(rows.windows(2).all(|w| w[0].0 < w[1].0), "{file}");
+        for (name, a, _, g) in cases.iter().filter(|c| c.2 == Mode::General) {
+            let row = rows.iter().rev().find(|r| r.0 <= *a);
+            let betti = row.map_or([0, 0], |r| [r.1, r.2]);
+            let want: Vec<usize> = serde_json::from_value(g["betti"].clone()).unwrap();
+            assert_eq!(betti[..], want[..], "{name}");
+            checked += 1;
+        }
+    }
+    assert!(checked >= 40, "{checked}");
+}
+
 /// `disks --weights --alpha-squared A`: the union of discs of squared radii w + A; two
 /// discs in closed form, and `--radii` (w = r²) the same as the weights it squares.
 #[test]
@@ -266,11 +308,6 @@ fn weights_that_are_refused() {
         three,
         &["shape", "--weights", "--auto", "outline"],
         "--auto outline",
-    );
-    refused(
-        three,
-        &["spectrum", "--weights", "--betti-curve"],
-        "--betti-curve",
     );
     refused(
         "0 0\n1 0\n0 1\n",

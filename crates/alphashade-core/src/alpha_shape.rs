@@ -528,6 +528,23 @@ impl AlphaShape {
         topology::betti_curve(&self.triangulation, &self.filtration)
     }
 
+    /// The Betti numbers of the GENERAL filtration in squared values: `(A, b0, b1)` rows,
+    /// one per distinct value of the filtration (a weighted family's negative ones
+    /// included), each after every value up to A.
+    ///
+    /// ```
+    /// use alphashade_core::AlphaShape;
+    /// let points = alphashade_core::generate::annulus(500, 0.5, 1.0, 3);
+    /// let weights: Vec<f64> = (0..500).map(|i| (i % 4) as f64 * 1e-3).collect();
+    /// let curve = AlphaShape::weighted(&points, &weights).unwrap().betti_curve_squared();
+    /// assert_eq!(curve[0].0, -3e-3); // the heaviest points enter first
+    /// assert!(curve.windows(2).all(|w| w[0].0 < w[1].0));
+    /// assert_eq!(curve.last().map(|row| (row.1, row.2)), Some((1, 0)));
+    /// ```
+    pub fn betti_curve_squared(&self) -> Vec<(f64, usize, usize)> {
+        topology::betti_curve_squared(&self.triangulation, &self.filtration)
+    }
+
     /// The automatic α values: every point covered, and one region.
     ///
     /// ```

@@ -139,6 +139,37 @@ pub(crate) fn betti_from_regions(
 /// assert!(curve.iter().any(|c| c.2 == 1)); // the hole before the triangle fills it
 /// ```
 pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)> {
+    let reach = |radius: f64| Alpha::radius(radius).map_or(f64::INFINITY, |a| a.as_squared());
+    // The first group is radius 0: the values up to 0 (weighted families), maybe none.
+    betti_sweep(t, f, 0.0, reach, covering_radius)
+}
+
+/// The Betti curve of the GENERAL α-complex in squared values: `(A, b0, b1)` after every
+/// value up to A, at each distinct value of the filtration (a weighted family's negative
+/// ones included) — the curve in the unit of [`Filtration::spectrum_squared`].
+///
+/// ```
+/// use alphashade_core::{internals::topology, AlphaShape};
+/// // Points entering at −w: 0.3, 0.2, 0.1 apart; the first row is the first vertex alone.
+/// let family = AlphaShape::weighted(&[[0.0, 0.0], [1.0, 0.0], [0.25, 0.75]], &[0.3, 0.2, 0.1]).unwrap();
+/// let curve = topology::betti_curve_squared(family.triangulation(), family.filtration());
+/// assert_eq!(curve[..3], [(-0.3, 1, 0), (-0.2, 2, 0), (-0.1, 3, 0)]);
+/// assert_eq!(curve.last().map(|c| (c.1, c.2)), Some((1, 0)));
+/// ```
+pub fn betti_curve_squared(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)> {
+    let first = f.order().first().map_or(0.0, |o| o.0);
+    betti_sweep(t, f, first, |a| a, |a| a)
+}
+
+/// One union-find sweep of the order in groups: each row holds the complex after every
+/// value up to `reach(group)`; the next group is `group_of` the next value.
+fn betti_sweep(
+    t: &Triangulation,
+    f: &Filtration,
+    first_group: f64,
+    reach: impl Fn(f64) -> f64,
+    group_of: impl Fn(f64) -> f64,
+) -> Vec<(f64, usize, usize)> {
     let order = f.order();
     let mut sets = DisjointSets::new(t.unique_points());
     // Unweighted vertices are all in from the start; weighted ones enter in the order.
@@ -150,11 +181,9 @@ pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)
     let (mut v, mut b0, mut edges, mut triangles) = (v0, v0, 0usize, 0usize);
     let mut out = Vec::new();
     let mut i = 0;
-    // The first group is radius 0: the values up to 0 (weighted families), maybe none.
-    let mut group = 0.0;
+    let mut group = first_group;
     loop {
-        // The values up to the group's radius's own α² share its covering radius.
-        let reach = Alpha::radius(group).map_or(f64::INFINITY, |a| a.as_squared());
+        let reach = reach(group);
         while i < order.len() && order[i].0 <= reach {
             match order[i].1 {
                 Simplex::Vertex(_) => {
@@ -175,7 +204,7 @@ pub fn betti_curve(t: &Triangulation, f: &Filtration) -> Vec<(f64, usize, usize)
         let b1 = (b0 + edges) - (v + triangles);
         out.push((group, b0, b1));
         match order.get(i) {
-            Some(&(value, _)) => group = covering_radius(value),
+            Some(&(value, _)) => group = group_of(value),
             None => break,
         }
     }

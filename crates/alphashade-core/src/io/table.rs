@@ -18,7 +18,32 @@ pub fn write_betti_curve<W: Write + ?Sized>(
     curve: &[(f64, usize, usize)],
     out: &mut W,
 ) -> std::io::Result<()> {
-    out.write_all(b"radius,b0,b1\n")?;
+    write_curve(b"radius,b0,b1\n", curve, out)
+}
+
+/// The Betti curve in squared values (a weighted family's
+/// [`AlphaShape::betti_curve_squared`](crate::AlphaShape::betti_curve_squared)) as CSV: an
+/// `A,b0,b1` header, then one row a step.
+///
+/// ```
+/// let curve = [(-0.25, 1, 0), (0.0, 2, 0), (0.5, 1, 0)];
+/// let mut text = Vec::new();
+/// alphashade_core::io::table::write_betti_curve_squared(&curve, &mut text).unwrap();
+/// assert_eq!(text, b"A,b0,b1\n-0.25,1,0\n0.0,2,0\n0.5,1,0\n");
+/// ```
+pub fn write_betti_curve_squared<W: Write + ?Sized>(
+    curve: &[(f64, usize, usize)],
+    out: &mut W,
+) -> std::io::Result<()> {
+    write_curve(b"A,b0,b1\n", curve, out)
+}
+
+fn write_curve<W: Write + ?Sized>(
+    header: &[u8],
+    curve: &[(f64, usize, usize)],
+    out: &mut W,
+) -> std::io::Result<()> {
+    out.write_all(header)?;
     write_in_blocks(out, curve, b"", |rows| {
         let mut text = Vec::with_capacity(rows.len() * 32);
         let (mut radius, mut count) = (zmij::Buffer::new(), itoa::Buffer::new());
