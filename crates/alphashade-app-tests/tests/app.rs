@@ -1,9 +1,12 @@
 //! The whole app, headless, on the wgpu renderer (lavapipe in CI): egui_kittest drives it
 //! through its accessibility tree, as a person would, and reads back what it drew.
 
+#[path = "../../../tests/support/mod.rs"]
+mod support;
+
 use std::time::{Duration, Instant};
 
-use alphashade::Mode;
+use alphashade::{Alpha, Mode};
 use alphashade_app::app::{AlphaShapeApp, Gpu};
 use alphashade_app::dataset::{Example, Source};
 use alphashade_app::script::Script;
@@ -29,7 +32,7 @@ fn harness_on(source: Source, radius: Option<f64>, wgpu: bool) -> Harness<'stati
         AlphaShapeApp::new(
             &cc.egui_ctx,
             source,
-            radius,
+            radius.map(|r| Alpha::radius(r).unwrap()),
             Mode::Regularized,
             adapter,
             gpu,
@@ -89,7 +92,7 @@ fn the_slider_moves_alpha_and_the_measures_follow() {
     h.get_by_role_and_label(egui::accesskit::Role::Slider, "α radius")
         .set_value_accesskit(0.05);
     run_until(&mut h, "the shape at 0.05", |a| {
-        (a.radius() - 0.05).abs() < 1e-12 && a.current_shape().is_some()
+        (a.slider_value() - 0.05).abs() < 1e-12 && a.current_shape().is_some()
     });
     let larger = h.state().current_shape().unwrap();
     assert!(larger.area > small_area, "{} ≤ {small_area}", larger.area);
@@ -99,10 +102,10 @@ fn the_slider_moves_alpha_and_the_measures_follow() {
     h.get_by_label(&shown); // the panel shows the new area
 
     // The next critical radius is the next spectrum value.
-    let r = h.state().radius();
+    let r = h.state().slider_value();
     h.get_by_label("next critical >").click();
     run_until(&mut h, "a step to the next critical radius", |a| {
-        a.radius() > r
+        a.slider_value() > r
     });
     let spectrum = h
         .state()
@@ -111,7 +114,7 @@ fn the_slider_moves_alpha_and_the_measures_follow() {
         .spectrum(Mode::Regularized)
         .to_vec();
     let next = spectrum.iter().copied().find(|&v| v > r).unwrap();
-    assert_eq!(h.state().radius(), next);
+    assert_eq!(h.state().slider_value(), next);
 }
 
 /// What the GPU drew covers as many pixels as the CPU shape's area, seen through the view.
@@ -180,7 +183,7 @@ fn a_bad_file_shows_its_error_and_keeps_the_data() {
 #[test]
 fn the_gpu_classes_follow_the_slider_up_and_down() {
     use alphashade::gpu::compact::{compact_cpu, Compact};
-    use alphashade::{Alpha, Class};
+    use alphashade::Class;
     let mut h = harness(Source::Example(Example::LetterA), Some(0.01));
     run_until(&mut h, "the letter A", |a| a.current_shape().is_some());
     assert!(h.state().draws_on_gpu());
@@ -188,12 +191,12 @@ fn the_gpu_classes_follow_the_slider_up_and_down() {
         h.get_by_role_and_label(egui::accesskit::Role::Slider, "α radius")
             .set_value_accesskit(radius);
         run_until(&mut h, &format!("the shape at {radius}"), |a| {
-            (a.radius() - radius).abs() < 1e-12 && a.current_shape().is_some()
+            (a.slider_value() - radius).abs() < 1e-12 && a.current_shape().is_some()
         });
         h.render().expect("the frame renders");
         let app = h.state();
         let data = app.data().unwrap();
-        let alpha = Alpha::radius(app.radius()).unwrap();
+        let alpha = Alpha::radius(app.slider_value()).unwrap();
         assert_eq!(
             *app.current_shape().unwrap(),
             data.family.at(alpha, Mode::Regularized),
@@ -239,4 +242,111 @@ fn the_gpu_classes_follow_the_slider_up_and_down() {
             );
         }
     }
+}
+
+/// Weighted data: the slider is A (negative values included), the shape at a golden A is the
+/// golden's, the discs are drawn (and leave the canvas when switched off) and the panel's
+/// union of discs is the library's.
+#[test]
+fn weighted_data_slides_in_a_and_draws_the_discs() {
+    let (name, a, mode, g) = support::weighted_shape_cases()
+        .into_iter()
+        .find(|c| c.0.starts_with("mixed_radii_1500") && c.2 == Mode::Regularized)
+        .expect("a mixed-radii golden");
+    let (points, _) = support::golden_data(&g);
+    let file = support::root()
+        .join("data")
+        .join(g["data_file"].as_str().unwrap());
+    let column = alphashade::io::read::WeightColumn::default();
+    let mut h = harness(Source::Weighted(file, column), None);
+    run_until(&mut h, "the weighted set", |a| a.current_shape().is_some());
+    assert!(h.state().data().unwrap().is_weighted());
+    assert!(
+        h.state().shows_discs(),
+        "the discs are on for weighted data"
+    );
+    let slider = "α: A (added to every weight)";
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, slider)
+        .set_value_accesskit(a);
+    run_until(&mut h, &name, |app| {
+        app.slider_value() == a && app.current_shape().is_some()
+    });
+    let app = h.state();
+    let data = app.data().unwrap();
+    let shape = app.current_shape().unwrap();
+    assert_eq!(shape.mode, mode);
+    let d = support::shape_diffs(shape, data.family.triangulation(), &points, &g);
+    assert!(d.is_empty(), "{name} in the app: {}", d.join("; "));
+    let union = data.family.union_of_disks(Alpha::squared(a).unwrap());
+    assert_eq!(app.current_discs(), Some(&union));
+    h.get_by_label(&format!("{:.6}", union.area));
+
+    // The discs' teal outlines on the canvas, then none with the toggle off.
+    let teal = |h: &mut Harness<'static, AlphaShapeApp>| {
+        let image = h.render().expect("the frame renders");
+        image
+            .pixels()
+            .filter(|p| {
+                let [r, g, b, _] = p.0;
+                r < 90 && g > 130 && g < 175 && b > 115 && b < 160
+            })
+            .count()
+    };
+    let with = teal(&mut h);
+    h.get_by_label("discs").click();
+    h.run_steps(3);
+    assert!(!h.state().shows_discs());
+    let without = teal(&mut h);
+    assert!(
+        with > 500 && without < with / 10,
+        "teal pixels: {with} with the discs, {without} without"
+    );
+
+    // Below every weight's value: no vertex, nothing drawn, A negative on the slider.
+    let lowest = data_lowest(&h);
+    h.get_by_role_and_label(egui::accesskit::Role::Slider, slider)
+        .set_value_accesskit(lowest);
+    run_until(&mut h, "A below every value", |app| {
+        app.slider_value() == lowest && app.current_shape().is_some()
+    });
+    let shape = h.state().current_shape().unwrap();
+    assert!(shape.triangles.is_empty() && shape.singular_vertices.is_empty());
+}
+
+/// Just below the first critical value of the loaded data (negative for this set).
+fn data_lowest(h: &Harness<'static, AlphaShapeApp>) -> f64 {
+    let first = h.state().data().unwrap().spectrum(Mode::General)[0];
+    assert!(
+        first < 0.0,
+        "the set's first value {first} is a negative −w"
+    );
+    first * 1.5
+}
+
+/// The built-in weighted example and a weighted text file opened from the panel (the third
+/// column read as weights).
+#[test]
+fn weighted_files_open_from_the_panel() {
+    let mut h = harness(Source::Example(Example::Antennas), None);
+    run_until(&mut h, "the antennas", |a| a.current_discs().is_some());
+    assert!(h.state().data().unwrap().is_weighted());
+    let dir = std::env::temp_dir().join(format!("alphashade-kittest-w-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("discs.csv");
+    std::fs::write(&file, "x,y,w\n0,0,1\n3,0,0.25\n0,3,4\n1,1,-0.5\n").unwrap();
+    let field = h.get_by_role(egui::accesskit::Role::TextInput);
+    field.focus();
+    field.type_text(file.to_str().unwrap());
+    h.run_steps(2);
+    h.get_by_role(egui::accesskit::Role::ComboBox).click();
+    h.run_steps(2);
+    h.get_by_label("weights").click();
+    h.run_steps(2);
+    h.get_by_label("Open").click();
+    run_until(&mut h, "the CSV", |a| {
+        a.data().is_some_and(|d| d.points.len() == 4) && a.current_shape().is_some()
+    });
+    let data = h.state().data().unwrap();
+    assert_eq!(data.weights.as_deref(), Some(&[1.0, 0.25, 4.0, -0.5][..]));
+    let _ = std::fs::remove_dir_all(&dir);
 }

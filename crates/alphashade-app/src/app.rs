@@ -1,6 +1,7 @@
 //! The window: a canvas with the shape, a side panel with α, the mode, the measures, the
 //! Betti curves and the persistence diagram, and the commands (open, examples, automatic α,
-//! export).
+//! export). With the discs on, the canvas shows the discs whose union the α-complex is the
+//! nerve of (radius r, or √(w + A) for weighted points) and the panel their union's measures.
 //!
 //! With eframe's wgpu device the canvas is drawn straight from the GPU buffers (see
 //! [`crate::gpu_canvas`]): moving the slider records one classification pass and a draw.
@@ -13,11 +14,12 @@ use std::sync::Arc;
 
 use alphashade::gpu::GpuContext;
 use alphashade::io::output::write_file_atomically;
+use alphashade::io::read::WeightColumn;
 use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
-use alphashade::{Alpha, Mode, Shape};
+use alphashade::{Alpha, DiskUnion, Mode, Shape};
 use eframe::egui::{self, Color32, Sense, Stroke};
 
-use crate::dataset::{step, Dataset, Example, Source};
+use crate::dataset::{step, Dataset, Example, PlotScale, Source};
 use crate::gpu_canvas::{Frame, Layers, Renderer, Scene};
 use crate::script::{Script, Step};
 use crate::view::View;
@@ -55,16 +57,24 @@ pub struct AlphaShapeApp {
     loading: Option<(Source, Receiver<Result<Dataset, String>>)>,
     /// The last error (a bad file): shown until the next action; the data stays as it was.
     message: Option<String>,
-    radius: f64,
+    /// α as the slider holds it: a radius, or A for weighted data (see [`Dataset::alpha`]).
+    value: f64,
+    /// The α asked for on the command line, until the first data set arrives.
+    initial: Option<Alpha>,
     mode: Mode,
     snap: bool,
     show_points: bool,
     show_triangulation: bool,
     show_boundary: bool,
+    /// `None` until data arrives: then on for weighted data, off otherwise.
+    show_discs: Option<bool>,
+    /// What the third column of a file opened from the panel holds.
+    third_column: ThirdColumn,
     view: Option<View>,
-    /// The latest shape the CPU finished (for the measures and the painter), and the one it
-    /// is working on: the CPU shape never holds up a frame.
+    /// The latest shape the CPU finished (for the measures and the painter), with the union
+    /// of its discs, and the one it is working on: the CPU shape never holds up a frame.
     shape: Option<Shape>,
+    discs: Option<DiskUnion>,
     shape_job: Option<ShapeJob>,
     open_path: String,
     adapter: String,
@@ -76,11 +86,11 @@ pub struct AlphaShapeApp {
 }
 
 impl AlphaShapeApp {
-    /// Starts loading `source` at `radius` (if given) in `mode`.
+    /// Starts loading `source` at `alpha` (if given) in `mode`.
     pub fn new(
         ctx: &egui::Context,
         source: Source,
-        radius: Option<f64>,
+        alpha: Option<Alpha>,
         mode: Mode,
         adapter: String,
         gpu: Option<Gpu>,
@@ -90,14 +100,18 @@ impl AlphaShapeApp {
             data: None,
             loading: None,
             message: None,
-            radius: radius.unwrap_or(f64::NAN),
+            value: f64::NAN,
+            initial: alpha,
             mode,
             snap: false,
             show_points: true,
             show_triangulation: false,
             show_boundary: true,
+            show_discs: None,
+            third_column: ThirdColumn::None,
             view: None,
             shape: None,
+            discs: None,
             shape_job: None,
             open_path: String::new(),
             adapter,
@@ -123,13 +137,10 @@ impl AlphaShapeApp {
         self.loading = None;
         match result {
             Ok(data) => {
-                if !self.radius.is_finite() || self.data.is_some() {
-                    self.radius = data
-                        .optimal
-                        .one_region
-                        .map(|a| a.as_radius())
-                        .unwrap_or_else(|| data.radius_range().1);
-                }
+                // The α asked for on the command line, else the first one-region α.
+                let alpha = self.initial.take().or(data.optimal.one_region);
+                self.value = alpha.map_or_else(|| data.slider_range().1, |a| data.value(a));
+                self.show_discs = Some(data.is_weighted());
                 let scene = match (&self.gpu, &data.gpu) {
                     (Some(gpu), Some(shape)) => Some(Scene::new(&gpu.ctx, Arc::clone(shape))),
                     _ => None,
@@ -144,6 +155,7 @@ impl AlphaShapeApp {
                 self.data = Some(Arc::new(data));
                 self.view = None;
                 self.shape = None;
+                self.discs = None;
                 self.shape_job = None;
             }
             Err(e) => self.message = Some(e),
@@ -160,9 +172,24 @@ impl AlphaShapeApp {
         self.shape.as_ref().filter(|_| self.shape_is_current())
     }
 
-    /// The α radius on screen.
-    pub fn radius(&self) -> f64 {
-        self.radius
+    /// α as the slider holds it: a radius, or A for weighted data.
+    pub fn slider_value(&self) -> f64 {
+        self.value
+    }
+
+    /// The α on screen (`None` before data arrives).
+    pub fn alpha(&self) -> Option<Alpha> {
+        self.data.as_ref()?.alpha(self.value)
+    }
+
+    /// The union of the discs at the current α, once computed, if the discs are shown.
+    pub fn current_discs(&self) -> Option<&DiskUnion> {
+        self.discs.as_ref().filter(|_| self.shape_is_current())
+    }
+
+    /// Whether the discs are drawn.
+    pub fn shows_discs(&self) -> bool {
+        self.show_discs == Some(true)
     }
 
     /// The canvas' pan and zoom (after its first frame).
@@ -179,13 +206,14 @@ impl AlphaShapeApp {
     /// next one on a worker thread when the current one is out of date (one at a time; the
     /// newest α wins).
     fn update_shape(&mut self, ctx: &egui::Context) {
-        let (Some(data), Ok(alpha)) = (&self.data, Alpha::radius(self.radius)) else {
+        let (Some(data), Some(alpha)) = (&self.data, self.alpha()) else {
             return;
         };
         if let Some(job) = &self.shape_job {
             match job.result.try_recv() {
-                Ok(shape) => {
+                Ok((shape, discs)) => {
                     self.shape = Some(shape);
+                    self.discs = discs;
                     self.shape_job = None;
                 }
                 Err(TryRecvError::Empty) => return,
@@ -202,24 +230,29 @@ impl AlphaShapeApp {
             // closes, it drops no GPU resource from its thread while the process exits (a
             // crash in the Vulkan driver's teardown seen in CI).
             let (family, mode, wake) = (Arc::clone(&data.family), self.mode, ctx.clone());
+            let discs = self.shows_discs();
             std::thread::spawn(move || {
-                let _ = send.send(family.at(alpha, mode));
+                let union = discs.then(|| family.union_of_disks(alpha));
+                let _ = send.send((family.at(alpha, mode), union));
                 wake.request_repaint();
             });
             self.shape_job = Some(ShapeJob { result });
         }
     }
 
-    /// Whether `shape` is the shape at the current α and mode.
+    /// Whether `shape` is the shape at the current α and mode (and, with the discs on,
+    /// comes with their union).
     fn shape_is_current(&self) -> bool {
-        let alpha = Alpha::radius(self.radius).ok();
-        self.shape
-            .as_ref()
-            .is_some_and(|s| Some(s.alpha) == alpha && s.mode == self.mode)
+        let alpha = self.alpha();
+        self.shape.as_ref().is_some_and(|s| {
+            Some(s.alpha) == alpha
+                && s.mode == self.mode
+                && (!self.shows_discs() || self.discs.is_some())
+        })
     }
 
     fn export(&mut self, format: OutputFormat) {
-        let (Some(data), Ok(alpha)) = (self.data.clone(), Alpha::radius(self.radius)) else {
+        let (Some(data), Some(alpha)) = (self.data.clone(), self.alpha()) else {
             return;
         };
         // Exactly the α on screen, even while the panel's shape is catching up.
@@ -228,15 +261,16 @@ impl AlphaShapeApp {
             _ => data.family.at(alpha, self.mode),
         };
         let path = PathBuf::from(format!(
-            "{}_r{}.{}",
+            "{}_{}{}.{}",
             data.source.name(),
-            self.radius,
+            if data.is_weighted() { "A" } else { "r" },
+            self.value,
             format.extension()
         ));
         let doc =
             ShapeDocument::cpu(&shape, &data.points, &data.family).with_crs(data.crs.as_ref());
         let inputs: Vec<PathBuf> = match &data.source {
-            Source::File(p) => vec![p.clone()],
+            Source::File(p) | Source::Weighted(p, _) => vec![p.clone()],
             Source::Example(_) => Vec::new(),
         };
         let written = write_file_atomically(&path, &inputs, |w| write_shape(&doc, format, w))
@@ -266,9 +300,17 @@ impl AlphaShapeApp {
             ui.text_edit_singleline(&mut self.open_path);
             if ui.button("Open").clicked() && !self.open_path.trim().is_empty() {
                 let path = PathBuf::from(self.open_path.trim());
-                self.load(ui.ctx(), Source::File(path));
+                let source = self.third_column.source(path);
+                self.load(ui.ctx(), source);
             }
         });
+        egui::ComboBox::from_label("third column (text files)")
+            .selected_text(self.third_column.label())
+            .show_ui(ui, |ui| {
+                for choice in ThirdColumn::ALL {
+                    ui.selectable_value(&mut self.third_column, choice, choice.label());
+                }
+            });
         if let Some((source, _)) = &self.loading {
             ui.horizontal(|ui| {
                 ui.spinner();
@@ -282,13 +324,15 @@ impl AlphaShapeApp {
             return;
         };
         ui.separator();
-        let (lo, hi) = data.radius_range();
+        let (lo, hi) = data.slider_range();
         let spectrum = data.spectrum(self.mode);
-        let mut radius = self.radius;
+        let weighted = data.is_weighted();
+        let mut radius = self.value;
         ui.add(
             egui::Slider::new(&mut radius, lo..=hi)
                 .logarithmic(true)
-                .text("α radius"),
+                .smallest_positive(data.smallest_positive())
+                .text(if weighted { SLIDER_A } else { SLIDER_RADIUS }),
         );
         if self.snap {
             if let Some(&nearest) = spectrum
@@ -306,7 +350,7 @@ impl AlphaShapeApp {
                 radius = step(spectrum, radius, true).unwrap_or(radius);
             }
         });
-        ui.checkbox(&mut self.snap, "snap to critical radii");
+        ui.checkbox(&mut self.snap, "snap to critical values");
         ui.horizontal(|ui| {
             ui.radio_value(&mut self.mode, Mode::Regularized, "regularized");
             ui.radio_value(&mut self.mode, Mode::General, "general");
@@ -314,30 +358,39 @@ impl AlphaShapeApp {
         ui.horizontal(|ui| {
             if let Some(a) = data.optimal.one_region {
                 if ui.button("α: one region").clicked() {
-                    radius = a.as_radius();
+                    radius = data.value(a);
                 }
             }
             if let Some(a) = data.optimal.all_points {
                 if ui.button("α: all points").clicked() {
-                    radius = a.as_radius();
+                    radius = data.value(a);
                 }
             }
         });
-        self.radius = radius;
+        self.value = radius;
+        let mut discs = self.shows_discs();
         ui.horizontal(|ui| {
             ui.checkbox(&mut self.show_points, "points");
             ui.checkbox(&mut self.show_triangulation, "triangulation");
             ui.checkbox(&mut self.show_boundary, "boundary");
+            ui.checkbox(&mut discs, "discs");
         });
+        self.show_discs = Some(discs);
         ui.separator();
-        let r = self.radius;
-        egui::Grid::new("alpha").num_columns(2).show(ui, |ui| {
-            for (name, value) in [
+        let r = self.value;
+        let rows: Vec<(&str, f64)> = if weighted {
+            // A is CGAL's and GUDHI's α for weighted points: no radius of its own.
+            vec![("A (a disc: r² = w + A)", r)]
+        } else {
+            vec![
                 ("radius r", r),
                 ("r² (CGAL, GUDHI)", r * r),
                 ("1/r", 1.0 / r),
                 ("1/r² (BurstTriangulator)", 1.0 / (r * r)),
-            ] {
+            ]
+        };
+        egui::Grid::new("alpha").num_columns(2).show(ui, |ui| {
+            for (name, value) in rows {
                 ui.label(name);
                 ui.label(format!("{value:.6e}"));
                 ui.end_row();
@@ -361,15 +414,16 @@ impl AlphaShapeApp {
         if let Some(shape) = &self.shape {
             ui.separator();
             egui::Grid::new("stats").num_columns(2).show(ui, |ui| {
-                let rows = [
+                let at = match weighted {
+                    true => format!("A = {:.6e}", shape.alpha.as_squared()),
+                    false => format!("r = {:.6e}", shape.alpha.as_radius()),
+                };
+                let hidden = data.family.triangulation().hidden_vertices().len();
+                let mut rows = vec![
                     ("data", name),
                     (
                         "measures at",
-                        if current {
-                            format!("r = {:.6e}", shape.alpha.as_radius())
-                        } else {
-                            "(updating …)".into()
-                        },
+                        if current { at } else { "(updating …)".into() },
                     ),
                     ("points (unique)", format!("{points} ({unique})")),
                     ("area", format!("{:.6}", shape.area)),
@@ -377,9 +431,16 @@ impl AlphaShapeApp {
                     ("regions", shape.regions.to_string()),
                     ("holes", shape.holes.to_string()),
                     ("b0, b1", format!("{}, {}", shape.betti[0], shape.betti[1])),
-                    ("classification", drawing.to_string()),
-                    ("adapter", adapter),
                 ];
+                if weighted {
+                    rows.push(("hidden points", hidden.to_string()));
+                }
+                if let Some(union) = self.discs.as_ref().filter(|_| discs) {
+                    rows.push(("discs: area", format!("{:.6}", union.area)));
+                    rows.push(("discs: perimeter", format!("{:.6}", union.perimeter)));
+                }
+                rows.push(("classification", drawing.to_string()));
+                rows.push(("adapter", adapter));
                 for (k, v) in rows {
                     ui.label(k);
                     ui.label(v);
@@ -412,8 +473,8 @@ impl AlphaShapeApp {
     fn canvas(&mut self, ui: &mut egui::Ui) {
         let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
         let rect = response.rect;
-        let gpu_draws =
-            self.scene.is_some() && self.gpu.is_some() && Alpha::radius(self.radius).is_ok();
+        let alpha = self.alpha();
+        let gpu_draws = self.scene.is_some() && self.gpu.is_some() && alpha.is_some();
         // White under the painter's drawing and under the triangulation's lines; otherwise
         // the GPU composite paints the white itself (see `clear_color`).
         if !gpu_draws || self.show_triangulation {
@@ -448,9 +509,7 @@ impl AlphaShapeApp {
         }
         let view = *view;
         let pointer = response.hover_pos().map(|p| view.to_data(rect, p));
-        if let (Some(scene), Some(gpu), Ok(alpha)) =
-            (&self.scene, &self.gpu, Alpha::radius(self.radius))
-        {
+        if let (Some(scene), Some(gpu), Some(alpha)) = (&self.scene, &self.gpu, alpha) {
             let frame = Frame {
                 rect,
                 pixels_per_point: ui.ctx().pixels_per_point(),
@@ -465,10 +524,16 @@ impl AlphaShapeApp {
             };
             painter.add(scene.callback(&gpu.renderer, &frame));
             // After the callback: its composite paints every canvas pixel.
+            if self.shows_discs() {
+                draw_discs(&painter, rect, &view, data, alpha);
+            }
             if let Some(pointer) = pointer {
                 pointer_label(&painter, rect, pointer);
             }
             return;
+        }
+        if let (true, Some(alpha)) = (self.shows_discs(), alpha) {
+            draw_discs(&painter, rect, &view, data, alpha);
         }
         if let Some(pointer) = pointer {
             pointer_label(&painter, rect, pointer);
@@ -522,6 +587,92 @@ impl AlphaShapeApp {
     }
 }
 
+/// Axis marks that name the value at each mark (a radius or A, not its logarithm).
+fn axis_marks(
+    scale: PlotScale,
+) -> impl Fn(egui_plot::GridMark, &std::ops::RangeInclusive<f64>) -> String {
+    move |mark, _| format!("{:.1e}", scale.value(mark.value))
+}
+
+/// Discs drawn at most (each is tessellated every frame); past it the canvas asks to zoom in.
+pub const MAX_DISCS: usize = 20_000;
+const SLIDER_RADIUS: &str = "α radius";
+const SLIDER_A: &str = "α: A (added to every weight)";
+
+/// The discs at `alpha` around the vertices (radius r, or √(w + A) for weighted points: a
+/// hidden point's disc lies inside the others'), those that reach into the canvas.
+fn draw_discs(
+    painter: &egui::Painter,
+    rect: egui::Rect,
+    view: &View,
+    data: &Dataset,
+    alpha: Alpha,
+) {
+    let t = data.family.triangulation();
+    let weights = t.weights();
+    let (corner_a, corner_b) = (view.to_data(rect, rect.min), view.to_data(rect, rect.max));
+    let (x0, x1) = (corner_a[0].min(corner_b[0]), corner_a[0].max(corner_b[0]));
+    let (y0, y1) = (corner_a[1].min(corner_b[1]), corner_a[1].max(corner_b[1]));
+    let discs: Vec<([f64; 2], f64)> = (0..t.unique_points() as u32)
+        .filter_map(|v| {
+            let squared = weights.map_or(0.0, |w| w[v as usize]) + alpha.as_squared();
+            let p = t.vertex(v);
+            let r = squared.max(0.0).sqrt();
+            let seen = p[0] + r >= x0 && p[0] - r <= x1 && p[1] + r >= y0 && p[1] - r <= y1;
+            (squared > 0.0 && seen).then_some((p, r))
+        })
+        .collect();
+    if discs.len() > MAX_DISCS {
+        painter.text(
+            rect.right_top() + egui::vec2(-8.0, 8.0),
+            egui::Align2::RIGHT_TOP,
+            format!("{} discs in view: zoom in to draw them", discs.len()),
+            egui::FontId::proportional(13.0),
+            Color32::DARK_GRAY,
+        );
+        return;
+    }
+    let fill = Color32::from_rgba_unmultiplied(0x2a, 0x9d, 0x8f, 28);
+    let stroke = Stroke::new(1.0, Color32::from_rgb(0x2a, 0x9d, 0x8f));
+    for (p, r) in discs {
+        let radius = (r * view.scale) as f32;
+        painter.circle(view.to_screen(rect, p), radius, fill, stroke);
+    }
+}
+
+/// What the third column of a text file opened from the panel holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ThirdColumn {
+    /// Nothing read: the points are plain.
+    None,
+    /// A weight (the `w`/`weight` column, else the third).
+    Weight,
+    /// A radius r (the `r`/`radius` column, else the third): the weight is r².
+    Radius,
+}
+
+impl ThirdColumn {
+    const ALL: [ThirdColumn; 3] = [ThirdColumn::None, ThirdColumn::Weight, ThirdColumn::Radius];
+
+    fn label(self) -> &'static str {
+        match self {
+            ThirdColumn::None => "not read",
+            ThirdColumn::Weight => "weights",
+            ThirdColumn::Radius => "radii (w = r²)",
+        }
+    }
+
+    /// The source of `path` read this way.
+    fn source(self, path: PathBuf) -> Source {
+        let column = |radius| WeightColumn { name: None, radius };
+        match self {
+            ThirdColumn::None => Source::File(path),
+            ThirdColumn::Weight => Source::Weighted(path, column(false)),
+            ThirdColumn::Radius => Source::Weighted(path, column(true)),
+        }
+    }
+}
+
 /// The pointer's data coordinates in the canvas' corner.
 fn pointer_label(painter: &egui::Painter, rect: egui::Rect, [x, y]: [f64; 2]) {
     painter.text(
@@ -533,56 +684,80 @@ fn pointer_label(painter: &egui::Painter, rect: egui::Rect, [x, y]: [f64; 2]) {
     );
 }
 
-/// A CPU shape being computed off the UI thread.
+/// A CPU shape (and the union of its discs, when they are shown) being computed off the UI
+/// thread.
 struct ShapeJob {
-    result: Receiver<Shape>,
+    result: Receiver<(Shape, Option<DiskUnion>)>,
 }
 
 const B0: Color32 = Color32::from_rgb(0x4a, 0x90, 0xd9);
 const B1: Color32 = Color32::from_rgb(0xe6, 0x7e, 0x22);
 
-/// b0 and b1 as step functions of log₁₀ radius (from [`Dataset::betti_plot`]), with the
-/// current radius marked.
-fn betti_plot(ui: &mut egui::Ui, data: &Dataset, radius: f64) {
+/// b0 and b1 as step functions of log₁₀ radius, or of A for weighted data (from
+/// [`Dataset::betti_plot`]), with the current α marked.
+fn betti_plot(ui: &mut egui::Ui, data: &Dataset, value: f64) {
     let [b0, b1] = data.betti_plot.clone();
+    let weighted = data.is_weighted();
+    let at = (weighted || value > 0.0).then(|| data.plot_x(value));
     egui_plot::Plot::new("betti")
         .height(130.0)
         .legend(egui_plot::Legend::default())
-        .x_axis_label("log₁₀ radius")
+        .x_axis_label(if weighted {
+            "A (symmetric log)"
+        } else {
+            "radius (log)"
+        })
+        .x_axis_formatter(axis_marks(data.plot_scale()))
         .allow_scroll(false)
         .show(ui, |plot| {
             plot.line(egui_plot::Line::new("b0", b0).color(B0));
             plot.line(egui_plot::Line::new("b1", b1).color(B1));
-            if radius > 0.0 {
-                plot.vline(egui_plot::VLine::new("α", radius.log10()).color(Color32::RED));
+            if let Some(x) = at {
+                plot.vline(egui_plot::VLine::new("α", x).color(Color32::RED));
             }
         });
 }
 
-/// Birth against death (radii) of the most persistent finite pairs (from
-/// [`Dataset::diagram`]); the current radius as a vertical and a horizontal line (a class
+/// Birth against death (radii, or A for weighted data) of the most persistent finite pairs
+/// (from [`Dataset::diagram`]); the current α as a vertical and a horizontal line (a class
 /// alive at α lies left of the first and above the second).
-fn persistence_plot(ui: &mut egui::Ui, data: &Dataset, radius: f64) {
+fn persistence_plot(ui: &mut egui::Ui, data: &Dataset, value: f64) {
     let [h0, h1] = data.diagram.clone();
+    let weighted = data.is_weighted();
     let top = h0.iter().chain(&h1).map(|p| p[1]).fold(0.0, f64::max);
-    egui_plot::Plot::new("persistence")
+    let bottom = match weighted {
+        true => h0.iter().chain(&h1).map(|p| p[0]).fold(0.0, f64::min),
+        false => 0.0,
+    };
+    // Weighted: A through the symmetric logarithm on both axes.
+    let (value, label) = match weighted {
+        true => (data.plot_x(value), "birth A (symmetric log)"),
+        false => (value, "birth radius"),
+    };
+    let plot = egui_plot::Plot::new("persistence")
         .height(160.0)
         .data_aspect(1.0)
         .legend(egui_plot::Legend::default())
-        .x_axis_label("birth radius")
-        .allow_scroll(false)
-        .show(ui, |plot| {
-            plot.line(
-                egui_plot::Line::new("birth = death", vec![[0.0, 0.0], [top, top]])
-                    .color(Color32::GRAY),
-            );
-            plot.points(egui_plot::Points::new("H0", h0).color(B0).radius(2.0));
-            plot.points(egui_plot::Points::new("H1", h1).color(B1).radius(2.0));
-            if radius > 0.0 {
-                plot.vline(egui_plot::VLine::new("α", radius).color(Color32::RED));
-                plot.hline(egui_plot::HLine::new("α ", radius).color(Color32::RED));
-            }
-        });
+        .x_axis_label(label)
+        .allow_scroll(false);
+    let plot = match weighted {
+        true => plot
+            .x_axis_formatter(axis_marks(data.plot_scale()))
+            .y_axis_formatter(axis_marks(data.plot_scale())),
+        false => plot,
+    };
+    plot.show(ui, |plot| {
+        plot.line(
+            egui_plot::Line::new("birth = death", vec![[bottom, bottom], [top, top]])
+                .color(Color32::GRAY),
+        );
+        plot.points(egui_plot::Points::new("H0", h0).color(B0).radius(2.0));
+        plot.points(egui_plot::Points::new("H1", h1).color(B1).radius(2.0));
+        if weighted || value > 0.0 {
+            plot.vline(egui_plot::VLine::new("α", value).color(Color32::RED));
+            plot.hline(egui_plot::HLine::new("α ", value).color(Color32::RED));
+        }
+    });
 }
 
 impl eframe::App for AlphaShapeApp {
@@ -606,7 +781,8 @@ impl eframe::App for AlphaShapeApp {
                 (None, None, Some(e)) => Err(e.as_str()),
                 _ => Ok(false),
             };
-            let range = self.data.as_ref().map_or((1e-3, 1.0), |d| d.radius_range());
+            let data = self.data.clone();
+            let sweep = move |k: f64| data.as_ref().map_or(1e-3, |d| d.sweep(k));
             let label = self.data.as_ref().map_or(String::new(), |d| {
                 let path = if self.scene.is_some() { "GPU" } else { "CPU" };
                 format!(
@@ -615,8 +791,8 @@ impl eframe::App for AlphaShapeApp {
                     self.adapter
                 )
             });
-            if let Step::Radius(r) = self.script.frame(ui.ctx(), loaded, range, &label) {
-                self.radius = r;
+            if let Step::Value(v) = self.script.frame(ui.ctx(), loaded, &sweep, &label) {
+                self.value = v;
             }
         }
         // A file dropped on the window is opened.
@@ -628,9 +804,10 @@ impl eframe::App for AlphaShapeApp {
                 .find(|p| !p.as_os_str().is_empty())
         });
         if let Some(path) = dropped {
-            self.load(ui.ctx(), Source::File(path));
+            let source = self.third_column.source(path);
+            self.load(ui.ctx(), source);
         }
-        // Keyboard: ←/→ step to the previous/next critical radius.
+        // Keyboard: ←/→ step to the previous/next critical value.
         if let Some(data) = &self.data {
             let spectrum = data.spectrum(self.mode);
             let (left, right) = ui.input(|i| {
@@ -640,10 +817,10 @@ impl eframe::App for AlphaShapeApp {
                 )
             });
             if left {
-                self.radius = step(spectrum, self.radius, false).unwrap_or(self.radius);
+                self.value = step(spectrum, self.value, false).unwrap_or(self.value);
             }
             if right {
-                self.radius = step(spectrum, self.radius, true).unwrap_or(self.radius);
+                self.value = step(spectrum, self.value, true).unwrap_or(self.value);
             }
         }
         egui::Panel::left("controls")

@@ -1,10 +1,13 @@
 //! `alphashade-app`: α-shapes under an α slider.
 //!
 //! ```text
-//! alphashade-app [INPUT | --input INPUT] [--alpha R] [--mode regularized|general]
+//! alphashade-app [INPUT | --input INPUT] [--weights | --radii] [--weight-column NAME]
+//!                [--alpha R | --alpha-squared A] [--mode regularized|general]
 //!                [--screenshot PATH] [--bench-frames N]
 //! ```
-//! With no INPUT it opens a built-in example (the Examples menu has more). Open a file by
+//! With no INPUT it opens a built-in example (the Examples menu has more). `--weights`
+//! reads a weight for each point of a text file (`--radii`: a radius, w = r²), as
+//! `alphashade shape` does; the slider is then A (disc i has squared radius wᵢ + A). Open a file by
 //! path in the side panel or drop it on the window; loading runs off the UI thread and a bad
 //! file shows its error without touching the data on screen.
 //!
@@ -16,7 +19,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::Arc;
 
-use alphashade::Mode;
+use alphashade::io::read::WeightColumn;
+use alphashade::{Alpha, Mode};
 use alphashade_app::app::{AlphaShapeApp, Gpu};
 use alphashade_app::dataset::{Example, Source};
 use alphashade_app::script::Script;
@@ -24,14 +28,15 @@ use eframe::egui_wgpu::{self, wgpu};
 
 struct Args {
     source: Source,
-    alpha: Option<f64>,
+    alpha: Option<Alpha>,
     mode: Mode,
     screenshot: Option<PathBuf>,
     bench_frames: Option<usize>,
 }
 
-const USAGE: &str = "usage: alphashade-app [INPUT | --input INPUT] [--alpha R] \
-[--mode regularized|general] [--screenshot PATH] [--bench-frames N]";
+const USAGE: &str = "usage: alphashade-app [INPUT | --input INPUT] [--weights | --radii] \
+[--weight-column NAME] [--alpha R | --alpha-squared A] [--mode regularized|general] \
+[--screenshot PATH] [--bench-frames N]";
 
 fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
     let mut parsed = Args {
@@ -41,16 +46,41 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
         screenshot: None,
         bench_frames: None,
     };
+    let (mut path, mut column, mut squared): (Option<PathBuf>, Option<WeightColumn>, bool) =
+        (None, None, false);
+    let mut column_name = None;
     let mut args = args.peekable();
     while let Some(a) = args.next() {
         match a.as_str() {
-            "--alpha" => {
-                let v = args.next().ok_or("--alpha needs a radius")?;
-                let r: f64 = v
-                    .parse()
-                    .map_err(|_| format!("--alpha {v}: not a number"))?;
-                alphashade::Alpha::radius(r).map_err(|e| format!("--alpha {v}: {e}"))?;
-                parsed.alpha = Some(r);
+            "--alpha" | "--alpha-squared" => {
+                let (flag, what) = match a.as_str() {
+                    "--alpha" => ("--alpha", "a radius"),
+                    _ => ("--alpha-squared", "a number A"),
+                };
+                let v = args.next().ok_or(format!("{flag} needs {what}"))?;
+                let x: f64 = v.parse().map_err(|_| format!("{flag} {v}: not a number"))?;
+                let alpha = match flag {
+                    "--alpha" => Alpha::radius(x),
+                    _ => Alpha::squared(x),
+                };
+                if parsed.alpha.is_some() {
+                    return Err("give --alpha or --alpha-squared once".into());
+                }
+                parsed.alpha = Some(alpha.map_err(|e| format!("{flag} {v}: {e}"))?);
+                squared = flag == "--alpha-squared";
+            }
+            "--weights" | "--radii" => {
+                if column.is_some() {
+                    return Err("give --weights or --radii once".into());
+                }
+                column = Some(WeightColumn {
+                    name: None,
+                    radius: a == "--radii",
+                });
+            }
+            "--weight-column" => {
+                let v = args.next().ok_or("--weight-column needs a column name")?;
+                column_name = Some(v);
             }
             "--mode" => {
                 let v = args.next().ok_or("--mode needs regularized or general")?;
@@ -58,7 +88,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
             }
             "--input" => {
                 let v = args.next().ok_or("--input needs a file")?;
-                parsed.source = Source::File(PathBuf::from(v));
+                path = Some(PathBuf::from(v));
             }
             "--screenshot" => {
                 let v = args.next().ok_or("--screenshot needs a PNG path")?;
@@ -74,8 +104,25 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
                 parsed.bench_frames = Some(n);
             }
             flag if flag.starts_with("--") => return Err(format!("unknown option {flag}")),
-            path => parsed.source = Source::File(PathBuf::from(path)),
+            file => path = Some(PathBuf::from(file)),
         }
+    }
+    if let Some(name) = column_name {
+        let Some(c) = column.as_mut() else {
+            return Err("--weight-column names the column of --weights or --radii".into());
+        };
+        c.name = Some(name);
+    }
+    match (path, column) {
+        (Some(path), None) => parsed.source = Source::File(path),
+        (Some(path), Some(column)) => parsed.source = Source::Weighted(path, column),
+        (None, Some(_)) => return Err("--weights and --radii need an INPUT file".into()),
+        (None, None) => {}
+    }
+    // A negative A is an amount added to weights: plain points have none.
+    let weighted = matches!(parsed.source, Source::Weighted(..));
+    if squared && !weighted && parsed.alpha.is_some_and(|a| a.as_squared() < 0.0) {
+        return Err("--alpha-squared: a negative A is for weighted points (--weights)".into());
     }
     Ok(parsed)
 }
@@ -85,11 +132,16 @@ const HELP: &str =
     "alphashade-app: the α-shape of a point set under a slider, drawn from the GPU's buffers.
 
 Opens the built-in letter A, or INPUT (text/CSV, GeoJSON, PLY, LAS/LAZ). The slider steps through the
-critical radii; the picture shows the triangles, boundary and singular edges of the shape.
+critical radii; the picture shows the triangles, boundary and singular edges of the shape, and
+with the discs on, the discs whose union the shape is the nerve of.
 
 Options:
   INPUT, --input INPUT   the point file to open
-  --alpha R              start at radius R
+  --weights              read a weight for each point (text: the w/weight column, else the third)
+  --radii                read a radius r for each point instead (w = r²)
+  --weight-column NAME   the header's name of that column
+  --alpha R              start at radius R (weighted: A = R²)
+  --alpha-squared A      start at A (weighted points: disc i has squared radius wᵢ + A)
   --mode MODE            regularized (default) or general
   --screenshot PATH      draw one frame, save it as PNG and quit
   --bench-frames N       draw N frames and print their timings
@@ -198,7 +250,10 @@ mod tests {
         )
         .unwrap();
         assert_eq!(a.source, Source::File(PathBuf::from("pts.csv")));
-        assert_eq!((a.alpha, a.mode), (Some(0.5), Mode::General));
+        assert_eq!(
+            (a.alpha, a.mode),
+            (Some(Alpha::radius(0.5).unwrap()), Mode::General)
+        );
         assert!(parse_args(["--alpha", "-1"].map(String::from).into_iter()).is_err());
         assert!(parse_args(["--alpha"].map(String::from).into_iter()).is_err());
         assert!(parse_args(["--bogus"].map(String::from).into_iter()).is_err());
@@ -223,5 +278,41 @@ mod tests {
         }
         let d = parse_args(std::iter::empty()).unwrap();
         assert_eq!(d.source, Source::Example(Example::LetterA));
+        // Weighted files: the column, by name or as radii; A of any sign with weights.
+        let w = parse_args(
+            [
+                "--radii",
+                "t.csv",
+                "--weight-column",
+                "range",
+                "--alpha-squared",
+                "-0.5",
+            ]
+            .map(String::from)
+            .into_iter(),
+        )
+        .unwrap();
+        let column = WeightColumn {
+            name: Some("range".into()),
+            radius: true,
+        };
+        assert_eq!(w.source, Source::Weighted(PathBuf::from("t.csv"), column));
+        assert_eq!(w.alpha, Some(Alpha::squared(-0.5).unwrap()));
+        for (bad, why) in [
+            (&["--weights"][..], "need an INPUT file"),
+            (
+                &["a.txt", "--weight-column", "w"],
+                "names the column of --weights",
+            ),
+            (
+                &["a.txt", "--alpha-squared", "-1"],
+                "a negative A is for weighted",
+            ),
+            (&["a.txt", "--alpha", "1", "--alpha-squared", "1"], "once"),
+            (&["a.txt", "--weights", "--radii"], "once"),
+        ] {
+            let e = parse_args(bad.iter().map(|s| s.to_string())).err().unwrap();
+            assert!(e.contains(why), "{bad:?}: {e}");
+        }
     }
 }

@@ -1,6 +1,6 @@
 //! The app driven by a script: `--screenshot PATH` renders the first frame of the loaded
-//! data and writes it as a PNG; `--bench-frames N` sweeps α over N frames (logarithmically,
-//! across the whole spectrum) and prints the frame times. Both close the window when done
+//! data and writes it as a PNG; `--bench-frames N` sweeps α over N frames (across the whole
+//! spectrum: logarithmically in the radius, through the values in order for weighted data) and prints the frame times. Both close the window when done
 //! and leave their outcome for `main`'s exit code.
 
 use std::path::PathBuf;
@@ -41,8 +41,8 @@ pub struct Script {
 pub enum Step {
     /// Nothing asked, or nothing to do yet.
     Idle,
-    /// Show this radius (a bench-frames sweep).
-    Radius(f64),
+    /// Set the slider to this value (a bench-frames sweep).
+    Value(f64),
 }
 
 impl Script {
@@ -61,13 +61,13 @@ impl Script {
     }
 
     /// Called once per frame. `loaded` tells whether the data is there (or `Err` with the
-    /// load error); `range` is the slider's radius range and `label` names the data and the
-    /// drawing path for the report.
+    /// load error); `sweep` gives the slider's value a fraction of the way across the data's
+    /// values, and `label` names the data and the drawing path for the report.
     pub fn frame(
         &mut self,
         ctx: &egui::Context,
         loaded: Result<bool, &str>,
-        range: (f64, f64),
+        sweep: &dyn Fn(f64) -> f64,
         label: &str,
     ) -> Step {
         if !self.active() || self.finished() {
@@ -121,9 +121,8 @@ impl Script {
             let report = frame_report(&self.frame_times, label);
             return self.finish(ctx, Ok(report));
         }
-        let (lo, hi) = range;
         let k = self.frame_times.len() as f64 / (frames.max(2) - 1) as f64;
-        Step::Radius(lo * (hi / lo).powf(k.min(1.0)))
+        Step::Value(sweep(k.min(1.0)))
     }
 
     fn finished(&self) -> bool {
