@@ -44,6 +44,10 @@ pub struct BenchArgs {
     /// from the size and the threads, as every other command does).
     #[arg(long)]
     pub strips: Option<usize>,
+    /// Weighted points: seeded weights uniform in [−1, 3]/n (the squared spacing), the
+    /// regular triangulation and the weighted filtration; α is then A = (factor/√n)².
+    #[arg(long, conflicts_with = "strips")]
+    pub weighted: bool,
 }
 
 /// Point sets for the benchmark; α is `--alpha-factor` times the case's typical spacing.
@@ -158,10 +162,18 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
             let points =
                 read_points_file_with(&path, Some(InputFormat::Text), &Default::default())?;
             let read = ms(t);
+            // Weights from a second seeded stream, drawn before the clock starts.
+            let weights: Option<Vec<f64>> = args.weighted.then(|| {
+                alphashade::generate::uniform(points.len(), args.seed.wrapping_add(1))
+                    .iter()
+                    .map(|u| (4.0 * u[0] - 1.0) / n as f64)
+                    .collect()
+            });
             let t = Instant::now();
-            let tri = match args.strips {
-                Some(k) => Triangulation::with_strips(&points, k)?,
-                None => Triangulation::new(&points)?,
+            let tri = match (args.strips, &weights) {
+                (_, Some(w)) => Triangulation::weighted(&points, w)?,
+                (Some(k), None) => Triangulation::with_strips(&points, k)?,
+                (None, None) => Triangulation::new(&points)?,
             };
             let triang = ms(t);
             let t = Instant::now();

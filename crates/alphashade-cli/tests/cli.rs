@@ -539,6 +539,26 @@ fn bench_prints_the_stage_table() {
         assert!(text.contains(col), "{col}");
     }
     assert!(text.lines().any(|l| l.trim_start().starts_with("3000 ")));
+    // Weighted points: the regular triangulation and the weighted filtration, as JSON too.
+    let o = run(&[
+        "bench",
+        "--points",
+        "2000",
+        "--queries",
+        "1",
+        "--weighted",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let row: serde_json::Value = text
+        .lines()
+        .find_map(|l| serde_json::from_str(l).ok())
+        .expect("a JSON row");
+    assert_eq!(row["points"], 2000);
+    assert!(row["triangles"].as_u64().unwrap() > 0);
+    let refused = run(&["bench", "--points", "2000", "--weighted", "--strips", "2"]);
+    assert_eq!(refused.status.code(), Some(2));
 }
 
 /// With bindings too small for every array (200 000 bytes: the 20 000 points' coordinates

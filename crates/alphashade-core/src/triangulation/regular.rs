@@ -227,6 +227,63 @@ impl Mesh {
         ids
     }
 
+    /// Points `t`'s outer neighbour `u` (if any) at `to` instead of `from`.
+    fn repoint(&mut self, u: u32, from: u32, to: u32) {
+        if u != NONE && from != to {
+            let k = self.nbr[u as usize].iter().position(|&x| x == from);
+            self.nbr[u as usize][k.expect("neighbours point at each other")] = to;
+        }
+    }
+
+    /// Splits triangle `t` at `v` strictly inside it (1-3): [`replace`](Self::replace)'s
+    /// result, without its searches (the common step of every insertion).
+    fn split(&mut self, t: u32, v: u32) -> [u32; 3] {
+        let [a, b, c] = self.tri[t as usize];
+        let [na, nb, nc] = self.nbr[t as usize];
+        let (t0, t1, t2) = (t, self.new_slot(), self.new_slot());
+        self.tri[t0 as usize] = [v, b, c];
+        self.tri[t1 as usize] = [v, c, a];
+        self.tri[t2 as usize] = [v, a, b];
+        self.nbr[t0 as usize] = [na, t1, t2];
+        self.nbr[t1 as usize] = [nb, t2, t0];
+        self.nbr[t2 as usize] = [nc, t0, t1];
+        self.repoint(nb, t, t1);
+        self.repoint(nc, t, t2);
+        for (x, f) in [(v, t0), (b, t0), (c, t1), (a, t2)] {
+            self.face_of[x as usize] = f;
+        }
+        [t0, t1, t2]
+    }
+
+    /// Flips the edge `{x, y}` between `f = v x y` and `n = z y x` (2-2): `f` becomes
+    /// `v x z` and `n` becomes `v z y` — [`replace`](Self::replace)'s result, without its
+    /// searches (the common step of every flip).
+    fn flip(&mut self, f: u32, n: u32, v: u32) -> [u32; 2] {
+        let cf = self.tri[f as usize];
+        let i = cf.iter().position(|&c| c == v).expect("v is a corner of f");
+        let (x, y) = (cf[(i + 1) % 3], cf[(i + 2) % 3]);
+        let j = self.opposite(n, x, y).expect("neighbours share the edge");
+        let z = self.tri[n as usize][j];
+        let (f_yv, f_vx) = (
+            self.nbr[f as usize][(i + 1) % 3],
+            self.nbr[f as usize][(i + 2) % 3],
+        );
+        let (n_xz, n_zy) = (
+            self.nbr[n as usize][(j + 1) % 3],
+            self.nbr[n as usize][(j + 2) % 3],
+        );
+        self.tri[f as usize] = [v, x, z];
+        self.tri[n as usize] = [v, z, y];
+        self.nbr[f as usize] = [n_xz, n, f_vx];
+        self.nbr[n as usize] = [n_zy, f_yv, f];
+        self.repoint(n_xz, n, f);
+        self.repoint(f_yv, f, n);
+        for (c, t) in [(v, f), (x, f), (z, n), (y, n)] {
+            self.face_of[c as usize] = t;
+        }
+        [f, n]
+    }
+
     /// The triangles around interior vertex `v`, counter-clockwise, or `None` on the hull
     /// (and past 64 triangles: only degrees 3 and 4 are asked for).
     fn star(&self, v: u32) -> Option<Vec<u32>> {
@@ -305,10 +362,7 @@ impl Mesh {
     /// Inserts vertex `v` (not hidden) where it falls; returns the triangles around it.
     fn insert(&mut self, v: u32, at: Location) -> Vec<u32> {
         match at {
-            Location::Face(t) => {
-                let [a, b, c] = self.tri[t as usize];
-                self.replace(&[t], &[[v, b, c], [v, c, a], [v, a, b]])
-            }
+            Location::Face(t) => self.split(t, v).to_vec(),
             Location::Edge(t, k) => {
                 let ct = self.tri[t as usize];
                 let (c, a, b) = (ct[k], ct[(k + 1) % 3], ct[(k + 2) % 3]);
@@ -356,7 +410,7 @@ impl Mesh {
             let at_y = orient(pv, py, pz);
             if at_x > 0.0 && at_y < 0.0 {
                 // Convex: 2-2.
-                stack.extend(self.replace(&[f, n], &[[v, x, z], [v, z, y]]));
+                stack.extend(self.flip(f, n, v));
             } else if at_x < 0.0 && self.star(x).is_some_and(|s| s.len() == 3) {
                 stack.extend(self.remove(x));
             } else if at_y > 0.0 && self.star(y).is_some_and(|s| s.len() == 3) {
@@ -437,7 +491,7 @@ impl Mesh {
                     self.site(z).p,
                 );
                 if orient(pv, px, pz) > 0.0 && orient(pv, py, pz) < 0.0 {
-                    stack.extend(self.replace(&[t, n], &[[v, x, z], [v, z, y]]));
+                    stack.extend(self.flip(t, n, v));
                     break;
                 }
             }
