@@ -76,6 +76,10 @@ pub enum Error {
     /// A usage error of an output or option (unknown format, overwriting an input, …).
     #[error("{0}")]
     Usage(String),
+    /// A tiling that cannot give the exact shape: a tile size that is no size, a halo too
+    /// thin for an α, pieces that do not fit together.
+    #[error("tiles: {0}")]
+    Tiles(String),
     /// The triangulation refused the points (should not happen after validation).
     #[error("triangulation failed: {0}")]
     Triangulation(String),

@@ -55,6 +55,7 @@ mod radius_steps;
 mod region_forest;
 mod shape;
 mod squared_radius;
+pub mod tiles;
 mod topology;
 mod triangulation;
 mod union_find;

@@ -255,7 +255,7 @@ pub fn polygons_by_region(
     // beforehand, side by side, where its loads overlap), not a chain of dependent loads
     // through the triangles and the vertices — at 1M points those missed the cache at
     // every step.
-    use std::sync::atomic::{AtomicU32, AtomicU64, Ordering::Relaxed};
+    use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
     let count = boundary.len();
     // Each boundary half-edge's ends (its triangles are near in memory: the boundary comes
     // in edge order).
@@ -300,6 +300,36 @@ pub fn polygons_by_region(
         }
     });
     drop(leaving);
+    let reps = t.vertex_input();
+    rings_into_polygons(
+        &ends,
+        &successor,
+        |i| region[HalfEdges::triangle(boundary[i]) as usize],
+        regions,
+        |v| t.vertex(v),
+        |v| reps[v as usize],
+    )
+}
+
+/// The polygons of traced boundary rings: boundary edge `i` runs `ends[i]` (vertex ids) with
+/// its region on the left, is followed by edge `successor[i]` on its ring and belongs to region
+/// `region_of(i)` (of `regions`); `point` gives a vertex's coordinates and `input` its input
+/// index. Rings start at their smallest input index, each region's exterior is the ring
+/// leaving its lexicographically smallest vertex most clockwise, polygons come sorted — the
+/// canonical form, whatever the order of the edges (one machine's and the tiles' merge).
+pub(crate) fn rings_into_polygons(
+    ends: &[[u32; 2]],
+    successor: &[u32],
+    region_of: impl Fn(usize) -> u32 + Sync,
+    regions: usize,
+    point: impl Fn(u32) -> [f64; 2] + Sync,
+    input: impl Fn(u32) -> u32 + Sync,
+) -> (Vec<Polygon>, Vec<u32>) {
+    use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
+    let count = ends.len();
+    const CHUNK: usize = 1 << 14;
+    let chunks = count.div_ceil(CHUNK);
+    let chunk_range = |k: usize| k * CHUNK..((k + 1) * CHUNK).min(count);
 
     // Rings traced side by side from chunks of the boundary, each straight into its input
     // indices with the corner that decides the exterior. A chunk skips the boundary
@@ -317,14 +347,13 @@ pub fn polygons_by_region(
         let word = &visited[i / 64];
         word.store(word.load(Relaxed) | 1 << (i % 64), Relaxed);
     };
-    let reps = t.vertex_input();
     let lex_less = |a: u32, b: u32| {
-        let (p, q) = (t.vertex(a), t.vertex(b));
+        let (p, q) = (point(a), point(b));
         (p[0], p[1]) < (q[0], q[1])
     };
     // Whether `candidate` leaves `origin` clockwise of `head` (exact).
     let clockwise_of = |origin: u32, candidate: u32, head: u32| {
-        orientation(t.vertex(origin), t.vertex(candidate), t.vertex(head)) > 0.0
+        orientation(point(origin), point(candidate), point(head)) > 0.0
     };
     let trace_chunk = |k: usize| -> Vec<Ring> {
         let mut rings = Vec::new();
@@ -339,7 +368,7 @@ pub fn polygons_by_region(
             loop {
                 mark(i);
                 let [v, head] = ends[i];
-                tails.push(reps[v as usize]);
+                tails.push(input(v));
                 key = key.min(i as u32);
                 if lex_less(v, corner[0]) {
                     corner = [v, head];
@@ -364,7 +393,7 @@ pub fn polygons_by_region(
             indices.extend_from_slice(&tails[..start]);
             rings.push(Ring {
                 key,
-                region: region[HalfEdges::triangle(boundary[i0]) as usize],
+                region: region_of(i0),
                 corner,
                 indices,
             });
@@ -388,7 +417,7 @@ pub fn polygons_by_region(
             let holes = Vec::new();
             return (Polygon { exterior, holes }, region as u32);
         }
-        let outer = exterior_ring(t, &rings);
+        let outer = exterior_ring(&point, &rings);
         let mut holes: Vec<Vec<u32>> = rings.into_iter().map(|r| r.indices).collect();
         let exterior = holes.swap_remove(outer);
         sort_by_ring(&mut holes, |h| h);
@@ -444,9 +473,9 @@ fn sort_by_ring<T: Ord>(items: &mut Vec<T>, ring: impl Fn(&T) -> &Vec<u32>) {
 
 /// Which of a region's rings is its exterior: the one leaving the region's lexicographically
 /// smallest vertex in the most clockwise direction (several rings leave it at a pinch).
-fn exterior_ring(t: &Triangulation, rings: &[Ring]) -> usize {
+fn exterior_ring(point: &impl Fn(u32) -> [f64; 2], rings: &[Ring]) -> usize {
     let lex = |v: u32| {
-        let p = t.vertex(v);
+        let p = point(v);
         (p[0], p[1])
     };
     let mut lowest = rings[0].corner[0];
@@ -455,7 +484,7 @@ fn exterior_ring(t: &Triangulation, rings: &[Ring]) -> usize {
             lowest = ring.corner[0];
         }
     }
-    let origin = t.vertex(lowest);
+    let origin = point(lowest);
     let mut best: Option<(usize, u32)> = None;
     for (i, ring) in rings.iter().enumerate() {
         let [tail, head] = ring.corner;
@@ -465,7 +494,7 @@ fn exterior_ring(t: &Triangulation, rings: &[Ring]) -> usize {
         best = match best {
             // All directions from the lowest vertex lie in a half-plane, where "clockwise
             // of" is a strict order decided by an exact orientation.
-            Some((_, b)) if orientation(origin, t.vertex(head), t.vertex(b)) <= 0.0 => best,
+            Some((_, b)) if orientation(origin, point(head), point(b)) <= 0.0 => best,
             _ => Some((i, head)),
         };
     }
