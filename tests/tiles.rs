@@ -165,7 +165,18 @@ fn several_alpha_share_the_tiles() {
         }
     }
     for (alpha, pieces) in alphas.iter().zip(by_alpha) {
-        let tiled = merge(pieces).unwrap();
+        let merged = merge(pieces).unwrap();
+        // Every ring vertex has its coordinates.
+        for p in &merged.shape.polygons {
+            for ring in std::iter::once(&p.exterior).chain(&p.holes) {
+                let xy = merged.ring_coordinates(ring);
+                assert!(xy
+                    .iter()
+                    .zip(ring)
+                    .all(|(xy, &i)| *xy == points[i as usize]));
+            }
+        }
+        let tiled = merged.shape;
         let whole = family.at(*alpha, Mode::General);
         assert_same(&format!("r={}", alpha.as_radius()), &tiled, &whole);
     }

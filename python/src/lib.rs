@@ -8,13 +8,17 @@ use std::sync::Mutex;
 
 use alphashade::gpu::{Backend, ContextOptions, GpuAlphaShape, GpuContext, GpuError, WithFallback};
 use alphashade::io::{write_shape, OutputFormat, ShapeDocument};
+use alphashade::tiles::{BoundaryEdge, Cell, TileGrid, TilePieces};
 use alphashade::{
     Alpha, AlphaShape, AreaFilter, Classification, Classifier, Cpu, Mesh, MeshOptions, Mode, Shape,
     Triangulation,
 };
-use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{
+    PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
+};
 use pyo3::exceptions::{PyRuntimeError, PyRuntimeWarning, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 fn value_error(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(e.to_string())
@@ -584,10 +588,276 @@ impl NativeShape {
     }
 }
 
+/// An (N, 2) float64 array's rows.
+fn coordinates(points: &PyReadonlyArray2<'_, f64>) -> PyResult<Vec<[f64; 2]>> {
+    if points.shape()[1] != 2 {
+        return Err(value_error(format!(
+            "points must be an (N, 2) array, not {:?}",
+            points.shape()
+        )));
+    }
+    Ok(match points.as_slice() {
+        Ok(flat) => flat.as_chunks::<2>().0.to_vec(),
+        Err(_) => points
+            .as_array()
+            .rows()
+            .into_iter()
+            .map(|r| [r[0], r[1]])
+            .collect(),
+    })
+}
+
+/// The grid every worker rebuilds from the same three numbers (so all of them cut alike).
+fn tile_grid(bounds: ([f64; 2], [f64; 2]), tile_size: f64) -> PyResult<TileGrid> {
+    TileGrid::new(bounds.0, bounds.1, tile_size).map_err(value_error)
+}
+
+/// The halo width that makes a tile exact at `radius` on the grid of `bounds` and `tile_size`.
+#[pyfunction]
+fn tile_margin(bounds: ([f64; 2], [f64; 2]), tile_size: f64, radius: f64) -> PyResult<f64> {
+    let alpha = Alpha::radius(radius).map_err(value_error)?;
+    if alpha.is_infinite() {
+        return Err(value_error(
+            "an infinite radius's halo is every point: compute it on one machine",
+        ));
+    }
+    Ok(tile_grid(bounds, tile_size)?.margin(radius))
+}
+
+/// The tiles that hold each point (its cell's and every halo of `margin` it falls in): a
+/// (K, 3) int64 array of (row of `points`, column, row of the grid).
+#[pyfunction]
+fn tile_assignment<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    bounds: ([f64; 2], [f64; 2]),
+    tile_size: f64,
+    margin: f64,
+) -> PyResult<Bound<'py, PyArray2<i64>>> {
+    let points = coordinates(&points)?;
+    let grid = tile_grid(bounds, tile_size)?;
+    let rows = py.detach(|| {
+        let mut rows: Vec<[i64; 3]> = Vec::new();
+        for (cell, ids) in grid.split(&points, margin) {
+            for i in ids {
+                rows.push([i64::from(i), i64::from(cell.column), i64::from(cell.row)]);
+            }
+        }
+        rows
+    });
+    matrix(py, &rows)
+}
+
+/// The tile kernel: the pieces cell `cell` owns at each radius, from its tile's points
+/// (with their global indices `ids`), as dicts of NumPy arrays.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn tile_pieces<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    ids: PyReadonlyArray1<'py, u32>,
+    bounds: ([f64; 2], [f64; 2]),
+    tile_size: f64,
+    cell: (u32, u32),
+    margin: f64,
+    radii: Vec<f64>,
+    mode: &str,
+) -> PyResult<Vec<Bound<'py, PyDict>>> {
+    let points = coordinates(&points)?;
+    let ids: Vec<u32> = ids.as_array().to_vec();
+    let grid = tile_grid(bounds, tile_size)?;
+    let mode = self::mode(mode)?;
+    let alphas = radii
+        .iter()
+        .map(|&r| alpha("radius", r))
+        .collect::<PyResult<Vec<_>>>()?;
+    let cell = Cell {
+        column: cell.0,
+        row: cell.1,
+    };
+    let pieces = py
+        .detach(|| {
+            alphashade::tiles::tile_pieces(&points, &ids, &grid, cell, margin, &alphas, mode)
+        })
+        .map_err(value_error)?;
+    pieces.iter().map(|p| pieces_dict(py, p)).collect()
+}
+
+fn pieces_dict<'py>(py: Python<'py>, p: &TilePieces) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("cell", (p.cell.column, p.cell.row))?;
+    d.set_item("radius", p.alpha.as_radius())?;
+    d.set_item("mode", p.mode.name())?;
+    d.set_item("triangles", matrix(py, &p.triangles)?)?;
+    let ends: Vec<[u32; 2]> = p.regular_edges.iter().map(|b| b.ends).collect();
+    let xy: Vec<[f64; 4]> = p
+        .regular_edges
+        .iter()
+        .map(|b| {
+            [
+                b.points[0][0],
+                b.points[0][1],
+                b.points[1][0],
+                b.points[1][1],
+            ]
+        })
+        .collect();
+    let components: Vec<u32> = p.regular_edges.iter().map(|b| b.component).collect();
+    d.set_item("regular_ends", matrix(py, &ends)?)?;
+    d.set_item("regular_points", matrix(py, &xy)?)?;
+    d.set_item("regular_components", PyArray1::from_vec(py, components))?;
+    d.set_item("singular_edges", matrix(py, &p.singular_edges)?)?;
+    d.set_item(
+        "singular_vertices",
+        PyArray1::from_slice(py, &p.singular_vertices),
+    )?;
+    let crossing_edges: Vec<[u32; 2]> = p.crossings.iter().map(|c| c.0).collect();
+    let crossing_components: Vec<u32> = p.crossings.iter().map(|c| c.1).collect();
+    d.set_item("crossing_edges", matrix(py, &crossing_edges)?)?;
+    d.set_item(
+        "crossing_components",
+        PyArray1::from_vec(py, crossing_components),
+    )?;
+    d.set_item("components", p.components)?;
+    d.set_item("counts", PyArray1::from_slice(py, &p.counts))?;
+    d.set_item("area", p.area)?;
+    d.set_item("perimeter", p.perimeter)?;
+    Ok(d)
+}
+
+/// A pieces dict back (from any worker: checked, never trusted).
+fn pieces_of(d: &Bound<'_, PyDict>) -> PyResult<TilePieces> {
+    fn get<'py>(d: &Bound<'py, PyDict>, key: &str) -> PyResult<Bound<'py, PyAny>> {
+        d.get_item(key)?
+            .ok_or_else(|| value_error(format!("tile pieces without {key:?}")))
+    }
+    fn rows<'py, T: numpy::Element + Copy + 'static, const K: usize>(
+        d: &Bound<'py, PyDict>,
+        key: &str,
+    ) -> PyResult<Vec<[T; K]>> {
+        let any = get(d, key)?;
+        let a = any.cast::<PyArray2<T>>()?.readonly();
+        if a.shape()[1] != K && a.shape()[0] != 0 {
+            return Err(value_error(format!("tile pieces' {key:?} is not (N, {K})")));
+        }
+        Ok(a.as_array()
+            .rows()
+            .into_iter()
+            .map(|r| std::array::from_fn(|k| r[k]))
+            .collect())
+    }
+    fn vector<'py, T: numpy::Element + Copy + 'static>(
+        d: &Bound<'py, PyDict>,
+        key: &str,
+    ) -> PyResult<Vec<T>> {
+        let any = get(d, key)?;
+        let a = any.cast::<PyArray1<T>>()?.readonly();
+        Ok(a.as_array().to_vec())
+    }
+    let (column, row): (u32, u32) = get(d, "cell")?.extract()?;
+    let radius: f64 = get(d, "radius")?.extract()?;
+    let mode_name: String = get(d, "mode")?.extract()?;
+    let ends: Vec<[u32; 2]> = rows(d, "regular_ends")?;
+    let xy: Vec<[f64; 4]> = rows(d, "regular_points")?;
+    let components: Vec<u32> = vector(d, "regular_components")?;
+    let crossing_edges: Vec<[u32; 2]> = rows(d, "crossing_edges")?;
+    let crossing_components: Vec<u32> = vector(d, "crossing_components")?;
+    let counts: Vec<u64> = vector(d, "counts")?;
+    if xy.len() != ends.len()
+        || components.len() != ends.len()
+        || crossing_components.len() != crossing_edges.len()
+        || counts.len() != 3
+    {
+        return Err(value_error("tile pieces whose arrays do not match"));
+    }
+    Ok(TilePieces {
+        cell: Cell { column, row },
+        alpha: alpha("radius", radius)?,
+        mode: mode(&mode_name)?,
+        triangles: rows(d, "triangles")?,
+        regular_edges: ends
+            .iter()
+            .zip(&xy)
+            .zip(&components)
+            .map(|((&ends, p), &component)| BoundaryEdge {
+                ends,
+                points: [[p[0], p[1]], [p[2], p[3]]],
+                component,
+            })
+            .collect(),
+        singular_edges: rows(d, "singular_edges")?,
+        singular_vertices: vector(d, "singular_vertices")?,
+        crossings: crossing_edges
+            .into_iter()
+            .zip(crossing_components)
+            .collect(),
+        components: get(d, "components")?.extract()?,
+        counts: [counts[0], counts[1], counts[2]],
+        area: get(d, "area")?.extract()?,
+        perimeter: get(d, "perimeter")?.extract()?,
+    })
+}
+
+/// A ring as Python gets it: its global indices and their coordinates.
+type Ring<'py> = (Bound<'py, PyArray1<u32>>, Bound<'py, PyArray2<f64>>);
+
+/// Merges every tile's pieces at one radius: a dict with the polygons (rings of global
+/// indices and their coordinates), the regions, holes, Betti numbers, area, perimeter and
+/// the sorted lists.
+#[pyfunction]
+fn merge_tiles<'py>(
+    py: Python<'py>,
+    pieces: Vec<Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let pieces = pieces.iter().map(pieces_of).collect::<PyResult<Vec<_>>>()?;
+    let merged = py
+        .detach(|| alphashade::tiles::merge(pieces))
+        .map_err(value_error)?;
+    let s = &merged.shape;
+    let d = PyDict::new(py);
+    let ring = |r: &[u32]| -> PyResult<Ring<'py>> {
+        Ok((
+            PyArray1::from_slice(py, r),
+            matrix(py, &merged.ring_coordinates(r))?,
+        ))
+    };
+    let polygons = s
+        .polygons
+        .iter()
+        .map(|p| {
+            Ok((
+                ring(&p.exterior)?,
+                p.holes
+                    .iter()
+                    .map(|h| ring(h))
+                    .collect::<PyResult<Vec<_>>>()?,
+            ))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    d.set_item("polygons", polygons)?;
+    d.set_item("radius", s.alpha.as_radius())?;
+    d.set_item("mode", s.mode.name())?;
+    d.set_item("regions", s.regions)?;
+    d.set_item("holes", s.holes)?;
+    d.set_item("betti", (s.betti[0], s.betti[1]))?;
+    d.set_item("area", s.area)?;
+    d.set_item("perimeter", s.perimeter)?;
+    d.set_item("triangles", matrix(py, &indices(&s.triangles))?)?;
+    d.set_item("regular_edges", matrix(py, &indices(&s.regular_edges))?)?;
+    d.set_item("singular_edges", matrix(py, &indices(&s.singular_edges))?)?;
+    let vertices: Vec<i64> = s.singular_vertices.iter().map(|&v| i64::from(v)).collect();
+    d.set_item("singular_vertices", PyArray1::from_vec(py, vertices))?;
+    Ok(d)
+}
+
 #[pymodule]
 fn _alphashade(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Family>()?;
     m.add_class::<NativeShape>()?;
+    m.add_function(wrap_pyfunction!(tile_margin, m)?)?;
+    m.add_function(wrap_pyfunction!(tile_assignment, m)?)?;
+    m.add_function(wrap_pyfunction!(tile_pieces, m)?)?;
+    m.add_function(wrap_pyfunction!(merge_tiles, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

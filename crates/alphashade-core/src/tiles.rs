@@ -242,7 +242,7 @@ fn circumcentre(mut corners: [(u32, [f64; 2]); 3]) -> [f64; 2] {
 ///     let tile: Vec<[f64; 2]> = ids.iter().map(|&i| points[i as usize]).collect();
 ///     pieces.extend(tile_pieces(&tile, &ids, &grid, cell, margin, &[alpha], Mode::Regularized).unwrap());
 /// }
-/// let tiled = merge(pieces).unwrap();
+/// let tiled = merge(pieces).unwrap().shape;
 /// let whole = AlphaShape::new(&points).unwrap().at(alpha, Mode::Regularized);
 /// assert_eq!(tiled.polygons, whole.polygons);
 /// assert_eq!((tiled.regions, tiled.holes, tiled.betti), (whole.regions, whole.holes, whole.betti));
@@ -386,11 +386,28 @@ pub fn tile_pieces(
     Ok(out)
 }
 
+/// A merged shape and the coordinates of its rings' vertices: what a polygon writer needs,
+/// without the points that lie inside the shape.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Merged {
+    /// The shape.
+    pub shape: Shape,
+    /// Each ring vertex's coordinates, by its global index.
+    pub ring_points: HashMap<u32, [f64; 2]>,
+}
+
+impl Merged {
+    /// A ring's coordinates (global indices of [`Merged::shape`]'s polygons).
+    pub fn ring_coordinates(&self, ring: &[u32]) -> Vec<[f64; 2]> {
+        ring.iter().map(|v| self.ring_points[v]).collect()
+    }
+}
+
 /// Joins the pieces of every tile at one α into its shape: the polygons, regions, holes and
 /// Betti numbers one machine computes, the lists sorted (triangles, edges and vertices by
 /// their indices), area and perimeter summed tile by tile. Pieces at different α or modes,
 /// or an interior edge not seen from both sides (a halo too thin), are an error.
-pub fn merge(pieces: Vec<TilePieces>) -> Result<Shape> {
+pub fn merge(pieces: Vec<TilePieces>) -> Result<Merged> {
     let Some(first) = pieces.first() else {
         return Err(Error::Tiles("no tile to merge".into()));
     };
@@ -449,8 +466,8 @@ pub fn merge(pieces: Vec<TilePieces>) -> Result<Shape> {
         })
         .collect();
     let regions = region_of_root.len();
+    let successor = successors(&ends, &region, &|v| coordinates[&v]);
     let point = |v: u32| coordinates[&v];
-    let successor = successors(&ends, &region, &point);
     let (polygons, _) =
         rings_into_polygons(&ends, &successor, |i| region[i], regions, point, |v| v);
     let betti = betti(&pieces, &ends, &region, regions);
@@ -487,7 +504,10 @@ pub fn merge(pieces: Vec<TilePieces>) -> Result<Shape> {
     shape.regular_edges.sort_unstable();
     shape.singular_edges.sort_unstable();
     shape.singular_vertices.sort_unstable();
-    Ok(shape)
+    Ok(Merged {
+        shape,
+        ring_points: coordinates,
+    })
 }
 
 /// Each boundary edge's successor on its ring: at a vertex with one leaving edge, that one;
@@ -626,5 +646,5 @@ pub fn tiled_shape(points: &[[f64; 2]], alpha: Alpha, mode: Mode, tile_size: f64
             mode,
         )?);
     }
-    merge(pieces)
+    Ok(merge(pieces)?.shape)
 }
