@@ -177,7 +177,8 @@ def _coordinates(points: Any) -> tuple[np.ndarray, Any, Optional[str]]:
                 raise TypeError(f"points must be numbers: {e}") from None
         else:
             raise TypeError(f"points must be real numbers, not {array.dtype} values")
-    xy = np.ascontiguousarray(xy, dtype=np.float64)
+    # C-contiguous and aligned, as the engine reads arrays.
+    xy = np.require(xy, dtype=np.float64, requirements=("C", "A"))
     if xy.size == 0:
         raise ValueError("no points")
     if xy.ndim != 2 or xy.shape[1] != 2:

@@ -29,6 +29,12 @@ from . import _alphashade as _native
 Bounds = tuple[tuple[float, float], tuple[float, float]]
 
 
+def _native_array(values: Any, dtype: Any) -> np.ndarray:
+    """C-contiguous and aligned, as the engine reads arrays (an array another process sent may
+    be neither)."""
+    return np.require(values, dtype=dtype, requirements=("C", "A"))
+
+
 def grid_bounds(points: Any) -> Bounds:
     """The bounding box of an (N, 2) array, as the grid takes it."""
     xy = np.asarray(points, dtype=np.float64)
@@ -49,7 +55,7 @@ def margin(bounds: Bounds, tile_size: float, radius: float) -> float:
 def assignment(points: Any, bounds: Bounds, tile_size: float, halo: float) -> np.ndarray:
     """Which tiles hold each point: a (K, 3) int64 array of (row of `points`, column, row of
     the grid) — a point in its own cell's tile and in every halo of width `halo` it reaches."""
-    xy = np.ascontiguousarray(points, dtype=np.float64)
+    xy = _native_array(points, np.float64)
     return _native.tile_assignment(xy, bounds, float(tile_size), float(halo))
 
 
@@ -65,13 +71,13 @@ def pieces(
 ) -> list[dict]:
     """The tile kernel: what cell `cell` owns at each radius, from its tile's points (its own
     and its halo's) with their global indices `ids` — one dict of NumPy arrays a radius."""
-    xy = np.ascontiguousarray(points, dtype=np.float64)
+    xy = _native_array(points, np.float64)
     index = np.asarray(ids)
     if index.size and (index.min() < 0 or index.max() > np.iinfo(np.uint32).max):
         raise ValueError("global indices must lie in 0 … 2³² − 1")
     return _native.tile_pieces(
         xy,
-        np.ascontiguousarray(index, dtype=np.uint32),
+        _native_array(index, np.uint32),
         bounds,
         float(tile_size),
         (int(cell[0]), int(cell[1])),
@@ -140,7 +146,13 @@ class TiledShape:
 def merge(tile_pieces: Iterable[dict]) -> TiledShape:
     """Joins every tile's pieces at one radius into the shape one machine computes (an
     interior edge seen from one side only — a missing tile — is a ValueError)."""
-    return TiledShape(_native.merge_tiles(list(tile_pieces)))
+    aligned = [
+        {k: _native_array(v, v.dtype) if isinstance(v, np.ndarray) else v for k, v in p.items()}
+        if isinstance(p, dict)
+        else p
+        for p in tile_pieces
+    ]
+    return TiledShape(_native.merge_tiles(aligned))
 
 
 def tiled_alpha_shape(
@@ -152,7 +164,7 @@ def tiled_alpha_shape(
 ) -> Union[TiledShape, list[TiledShape]]:
     """The α-shape of `points` at `radius` (or at each of several radii, sharing the tiles)
     computed tile by tile in this process and merged."""
-    xy = np.ascontiguousarray(points, dtype=np.float64)
+    xy = _native_array(points, np.float64)
     bounds = grid_bounds(xy)
     radii = [float(radius)] if np.ndim(radius) == 0 else [float(r) for r in radius]
     if not radii:

@@ -175,17 +175,8 @@ impl Family {
             )));
         }
         let backend: Backend = backend.parse().map_err(value_error)?;
-        // A C-contiguous array is read in place; the family keeps one copy, to name
-        // coordinates by input index later.
-        let points: Vec<[f64; 2]> = match points.as_slice() {
-            Ok(flat) => flat.as_chunks::<2>().0.to_vec(),
-            Err(_) => points
-                .as_array()
-                .rows()
-                .into_iter()
-                .map(|r| [r[0], r[1]])
-                .collect(),
-        };
+        // The family keeps one copy, to name coordinates by input index later.
+        let points = coordinates(&points)?;
         py.detach(move || {
             let triangulation = Triangulation::new(&points).map_err(value_error)?;
             let gpu = if backend.wants_gpu(points.len()) {
@@ -353,12 +344,7 @@ impl Family {
                 xy.shape()
             )));
         }
-        let queries: Vec<[f64; 2]> = xy
-            .as_array()
-            .rows()
-            .into_iter()
-            .map(|r| [r[0], r[1]])
-            .collect();
+        let queries = coordinates(&xy)?;
         if queries.iter().flatten().any(|v| !v.is_finite()) {
             return Err(value_error("xy has a NaN or infinite coordinate"));
         }
@@ -596,6 +582,10 @@ fn coordinates(points: &PyReadonlyArray2<'_, f64>) -> PyResult<Vec<[f64; 2]>> {
             points.shape()
         )));
     }
+    // (An empty array's data pointer need not be aligned: no slice is made of it.)
+    if points.shape()[0] == 0 {
+        return Ok(Vec::new());
+    }
     Ok(match points.as_slice() {
         Ok(flat) => flat.as_chunks::<2>().0.to_vec(),
         Err(_) => points
@@ -664,7 +654,11 @@ fn tile_pieces<'py>(
     mode: &str,
 ) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let points = coordinates(&points)?;
-    let ids: Vec<u32> = ids.as_array().to_vec();
+    let ids: Vec<u32> = if ids.len() == 0 {
+        Vec::new()
+    } else {
+        ids.as_array().to_vec()
+    };
     let grid = tile_grid(bounds, tile_size)?;
     let mode = self::mode(mode)?;
     let alphas = radii
@@ -737,7 +731,10 @@ fn pieces_of(d: &Bound<'_, PyDict>) -> PyResult<TilePieces> {
     ) -> PyResult<Vec<[T; K]>> {
         let any = get(d, key)?;
         let a = any.cast::<PyArray2<T>>()?.readonly();
-        if a.shape()[1] != K && a.shape()[0] != 0 {
+        if a.shape()[0] == 0 {
+            return Ok(Vec::new()); // (its data pointer need not be aligned)
+        }
+        if a.shape()[1] != K {
             return Err(value_error(format!("tile pieces' {key:?} is not (N, {K})")));
         }
         Ok(a.as_array()
@@ -752,6 +749,9 @@ fn pieces_of(d: &Bound<'_, PyDict>) -> PyResult<TilePieces> {
     ) -> PyResult<Vec<T>> {
         let any = get(d, key)?;
         let a = any.cast::<PyArray1<T>>()?.readonly();
+        if a.len() == 0 {
+            return Ok(Vec::new());
+        }
         Ok(a.as_array().to_vec())
     }
     let (column, row): (u32, u32) = get(d, "cell")?.extract()?;

@@ -90,3 +90,24 @@ def test_what_the_tiles_refuse() -> None:
         tiles.merge(kept)
     with pytest.raises(ValueError, match="tile pieces without"):
         tiles.merge([{"cell": (0, 0)}])
+
+
+def test_empty_arrays_and_pieces_sent_between_processes() -> None:
+    import pickle
+
+    with pytest.raises(ValueError):
+        alphashade.AlphaShape(np.empty((0, 2)))
+    points = load_points("uniform_1e3")
+    bounds = tiles.grid_bounds(points)
+    assert tiles.assignment(np.empty((0, 2)), bounds, 0.5, 0.1).shape == (0, 3)
+    # Pieces as another process gets them (pickled; empty arrays' data need not be aligned).
+    halo = tiles.margin(bounds, 0.25, 0.02)
+    rows = tiles.assignment(points, bounds, 0.25, halo)
+    sent = []
+    for cell in sorted({(int(c), int(r)) for c, r in rows[:, 1:]}):
+        members = rows[(rows[:, 1] == cell[0]) & (rows[:, 2] == cell[1]), 0]
+        for p in tiles.pieces(points[members], members, bounds, 0.25, cell, halo, [0.02], "general"):
+            sent.append(pickle.loads(pickle.dumps(p)))
+    shape = tiles.merge(sent)
+    whole = alphashade.AlphaShape(points, backend="cpu").shape(0.02, mode="general")
+    assert (shape.regions, shape.holes, shape.betti) == (whole.regions, whole.holes, whole.betti)
