@@ -169,7 +169,7 @@ fn several_alpha_share_the_tiles() {
         // Every ring vertex has its coordinates.
         for p in &merged.shape.polygons {
             for ring in std::iter::once(&p.exterior).chain(&p.holes) {
-                let xy = merged.ring_coordinates(ring);
+                let xy = merged.ring_coordinates(ring).unwrap();
                 assert!(xy
                     .iter()
                     .zip(ring)
@@ -222,4 +222,20 @@ fn what_is_refused() {
         "<points>:8: coordinate NaN is not a finite number"
     );
     assert!(TileGrid::over(&points, -1.0).is_err());
+    // Tiles far smaller than the radius: every point in thousands of tiles.
+    let e = tiled_shape(&points, Alpha::radius(0.05).unwrap(), Mode::General, 0.001).unwrap_err();
+    assert!(e.to_string().contains("choose tiles larger"), "{e}");
+    // A tile given twice, or naming a component it has not.
+    let margin = grid.margin(0.05);
+    let (cell, ids) = grid.split(&points, margin).remove(5);
+    let tile: Vec<[f64; 2]> = ids.iter().map(|&i| points[i as usize]).collect();
+    let one = tile_pieces(&tile, &ids, &grid, cell, margin, &[alpha], Mode::General).unwrap();
+    let e = merge(vec![one[0].clone(), one[0].clone()]).unwrap_err();
+    assert!(e.to_string().contains("given twice"), "{e}");
+    let mut wrong = one[0].clone();
+    wrong.components = 0;
+    assert!(merge(vec![wrong])
+        .unwrap_err()
+        .to_string()
+        .contains("does not have"));
 }

@@ -626,6 +626,7 @@ fn tile_assignment<'py>(
 ) -> PyResult<Bound<'py, PyArray2<i64>>> {
     let points = coordinates(&points)?;
     let grid = tile_grid(bounds, tile_size)?;
+    grid.check_copies(margin).map_err(value_error)?;
     let rows = py.detach(|| {
         let mut rows: Vec<[i64; 3]> = Vec::new();
         for (cell, ids) in grid.split(&points, margin) {
@@ -816,10 +817,10 @@ fn merge_tiles<'py>(
     let s = &merged.shape;
     let d = PyDict::new(py);
     let ring = |r: &[u32]| -> PyResult<Ring<'py>> {
-        Ok((
-            PyArray1::from_slice(py, r),
-            matrix(py, &merged.ring_coordinates(r))?,
-        ))
+        let xy = merged
+            .ring_coordinates(r)
+            .ok_or_else(|| value_error("a ring vertex without coordinates"))?;
+        Ok((PyArray1::from_slice(py, r), matrix(py, &xy)?))
     };
     let polygons = s
         .polygons

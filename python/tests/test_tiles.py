@@ -74,6 +74,8 @@ def test_what_the_tiles_refuse() -> None:
         tiles.margin(bounds, 0.0, 0.1)
     with pytest.raises(ValueError, match="infinite"):
         tiles.margin(bounds, 0.5, float("inf"))
+    with pytest.raises(ValueError, match="choose tiles larger"):
+        tiles.assignment(points, bounds, 1e-4, tiles.margin(bounds, 1e-4, 0.05))
     thin = tiles.margin(bounds, 0.5, 0.01)
     rows = tiles.assignment(points, bounds, 0.5, thin)
     members = rows[(rows[:, 1] == 0) & (rows[:, 2] == 0), 0]

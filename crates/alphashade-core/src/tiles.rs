@@ -55,6 +55,9 @@ pub struct TileGrid {
 /// Cells a grid may have at most (a tile's pieces are addressed by a `u32`).
 pub const MAX_CELLS: u64 = 1 << 32;
 
+/// Tiles one point may be copied into at most (see [`TileGrid::check_copies`]).
+pub const MAX_COPIES: f64 = 4096.0;
+
 impl TileGrid {
     /// Cells of side `size` over the box from `min` to `max`.
     pub fn new(min: [f64; 2], max: [f64; 2], size: f64) -> Result<Self> {
@@ -129,6 +132,28 @@ impl TileGrid {
     /// the ownership points (docs/TILES.md).
     pub fn margin(&self, radius: f64) -> f64 {
         3.0 * radius * (1.0 + 1e-9) + 1e-9 * (self.magnitude + self.size)
+    }
+
+    /// About how many tiles hold each point with a halo of `margin` (its cell's and the
+    /// halos it falls in): 1 for no halo, large when the cells are small beside the halo.
+    pub fn copies(&self, margin: f64) -> f64 {
+        let side = ((self.size + 2.0 * margin) / self.size).ceil();
+        let (columns, rows) = (f64::from(self.columns), f64::from(self.rows));
+        side.min(columns) * side.min(rows)
+    }
+
+    /// Refuses a halo of `margin` that would copy every point into more than
+    /// [`MAX_COPIES`] tiles (cells far smaller than the radius).
+    pub fn check_copies(&self, margin: f64) -> Result<()> {
+        let copies = self.copies(margin);
+        if copies > MAX_COPIES {
+            return Err(Error::Tiles(format!(
+                "tiles of size {} with a halo of {margin} would hold each point {copies:.0} \
+                 times (at most {MAX_COPIES}): choose tiles larger than the radius",
+                self.size
+            )));
+        }
+        Ok(())
     }
 
     /// Whether `p` lies in cell `cell` grown by `margin` on every side (closed).
@@ -211,18 +236,58 @@ pub struct TilePieces {
 }
 
 /// The circumcentre of a triangle, from its corners in the order of their global indices (so
-/// that every tile computes the same bits).
+/// that every tile computes the same bits), within a few units in the last place: in f64
+/// where the triangle is well conditioned, else from the exact offsets and determinant (a
+/// sliver's f64 centre can be far off, and its owner's halo would not hold its disc).
 fn circumcentre(mut corners: [(u32, [f64; 2]); 3]) -> [f64; 2] {
     corners.sort_by_key(|c| c.0);
     let [a, b, c] = corners.map(|c| c.1);
     let (bx, by) = (b[0] - a[0], b[1] - a[1]);
     let (cx, cy) = (c[0] - a[0], c[1] - a[1]);
     let d = 2.0 * (bx * cy - by * cx);
-    let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
-    [
-        a[0] + (cy * b2 - by * c2) / d,
-        a[1] + (bx * c2 - cx * b2) / d,
-    ]
+    let scale = 2.0 * ((bx * cy).abs() + (by * cx).abs());
+    if d.abs() >= scale * (1.0 / (1u64 << 20) as f64) && d.is_finite() && d != 0.0 {
+        let (b2, c2) = (bx * bx + by * by, cx * cx + cy * cy);
+        let centre = [
+            a[0] + (cy * b2 - by * c2) / d,
+            a[1] + (bx * c2 - cx * b2) / d,
+        ];
+        if centre.iter().all(|v| v.is_finite()) {
+            return centre;
+        }
+    }
+    exact_circumcentre(a, b, c)
+}
+
+/// [`circumcentre`] from exact dyadic offsets: each coordinate's offset from `a` rounded once.
+fn exact_circumcentre(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 2] {
+    use crate::exact::{round_up, Dyadic};
+    let exact = |x: f64| Dyadic::from_f64(x).unwrap_or_else(Dyadic::zero);
+    let (ax, ay) = (exact(a[0]), exact(a[1]));
+    let (bx, by) = (exact(b[0]).sub(&ax), exact(b[1]).sub(&ay));
+    let (cx, cy) = (exact(c[0]).sub(&ax), exact(c[1]).sub(&ay));
+    let d = bx.mul(&cy).sub(&by.mul(&cx)).times_power_of_two(1);
+    let b2 = bx.mul(&bx).add(&by.mul(&by));
+    let c2 = cx.mul(&cx).add(&cy.mul(&cy));
+    let ux = cy.mul(&b2).sub(&by.mul(&c2));
+    let uy = bx.mul(&c2).sub(&cx.mul(&b2));
+    let quotient = |num: &Dyadic| -> f64 {
+        let (sign, den) = match (num.signum() * d.signum(), d.signum() < 0) {
+            (0, _) => return 0.0,
+            (s, true) => (s, Dyadic::zero().sub(&d)),
+            (s, false) => (s, d.clone()),
+        };
+        let magnitude = if num.signum() < 0 {
+            Dyadic::zero().sub(num)
+        } else {
+            num.clone()
+        };
+        f64::from(sign) * round_up(&magnitude, &den)
+    };
+    if d.signum() == 0 {
+        return [f64::NAN; 2]; // (no triangle of a triangulation is degenerate)
+    }
+    [a[0] + quotient(&ux), a[1] + quotient(&uy)]
 }
 
 /// The tile kernel: the pieces cell `cell` of `grid` owns at each α, from its tile's
@@ -397,9 +462,12 @@ pub struct Merged {
 }
 
 impl Merged {
-    /// A ring's coordinates (global indices of [`Merged::shape`]'s polygons).
-    pub fn ring_coordinates(&self, ring: &[u32]) -> Vec<[f64; 2]> {
-        ring.iter().map(|v| self.ring_points[v]).collect()
+    /// A ring's coordinates (global indices of [`Merged::shape`]'s polygons; `None` for an
+    /// index that is on no ring).
+    pub fn ring_coordinates(&self, ring: &[u32]) -> Option<Vec<[f64; 2]>> {
+        ring.iter()
+            .map(|v| self.ring_points.get(v).copied())
+            .collect()
     }
 }
 
@@ -418,12 +486,28 @@ pub fn merge(pieces: Vec<TilePieces>) -> Result<Merged> {
             p.cell
         )));
     }
+    let mut cells: Vec<Cell> = pieces.iter().map(|p| p.cell).collect();
+    cells.sort_unstable();
+    if let Some(w) = cells.windows(2).find(|w| w[0] == w[1]) {
+        return Err(Error::Tiles(format!("tile {:?} is given twice", w[0])));
+    }
     // Every tile's components, numbered one after the other, joined across the tiles.
     let mut offset = Vec::with_capacity(pieces.len());
     let mut nodes = 0u32;
     for p in &pieces {
+        let within = |c: u32| c < p.components;
+        if !p.regular_edges.iter().all(|b| within(b.component))
+            || !p.crossings.iter().all(|&(_, c)| within(c))
+        {
+            return Err(Error::Tiles(format!(
+                "tile {:?} names a component it does not have",
+                p.cell
+            )));
+        }
         offset.push(nodes);
-        nodes += p.components;
+        nodes = nodes
+            .checked_add(p.components)
+            .ok_or_else(|| Error::Tiles("more components than 2³² across the tiles".into()))?;
     }
     let mut sets = DisjointSets::new(nodes as usize);
     let mut crossings: Vec<([u32; 2], u32)> = pieces
@@ -594,6 +678,7 @@ fn betti(pieces: &[TilePieces], ends: &[[u32; 2]], region: &[u32], regions: usiz
     let [v, e, t] = pieces.iter().fold([0u64; 3], |s, p| {
         [s[0] + p.counts[0], s[1] + p.counts[1], s[2] + p.counts[2]]
     });
+    // (Consistent pieces never make it negative: b₁ ≥ 0.)
     let b1 = (b0 as u64 + e).saturating_sub(v + t) as usize;
     [b0, b1]
 }
@@ -633,6 +718,7 @@ pub fn tiled_shape(points: &[[f64; 2]], alpha: Alpha, mode: Mode, tile_size: f64
     }
     let grid = TileGrid::over(points, tile_size)?;
     let margin = grid.margin(alpha.as_radius());
+    grid.check_copies(margin)?;
     let mut pieces = Vec::new();
     for (cell, ids) in grid.split(points, margin) {
         let tile: Vec<[f64; 2]> = ids.iter().map(|&i| points[i as usize]).collect();
@@ -647,4 +733,37 @@ pub fn tiled_shape(points: &[[f64; 2]], alpha: Alpha, mode: Mode, tile_size: f64
         )?);
     }
     Ok(merge(pieces)?.shape)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The exact centre is the f64 one where both are good, and is taken for slivers, whose
+    /// f64 determinant cancels: every corner order gives the same bits.
+    #[test]
+    fn circumcentres_are_the_same_bits_in_every_tile() {
+        let right = [(0, [0.0, 0.0]), (1, [1.0, 0.0]), (2, [0.0, 1.0])];
+        assert_eq!(circumcentre(right), [0.5, 0.5]);
+        assert_eq!(
+            exact_circumcentre([0.0, 0.0], [1.0, 0.0], [0.0, 1.0]),
+            [0.5, 0.5]
+        );
+        // Nearly collinear far from the origin: the f64 determinant is mostly rounding.
+        let (a, b, c) = (
+            [1e6, 1e6],
+            [1e6 + 1.0, 1e6 + 1.0],
+            [1e6 + 2.0, 1e6 + 2.0 + 1e-9],
+        );
+        let centre = circumcentre([(0, a), (1, b), (2, c)]);
+        assert_eq!(centre, exact_circumcentre(a, b, c));
+        assert!(centre.iter().all(|v| v.is_finite()));
+        // Equidistant from the corners to within the rounding of the result.
+        let d = |p: [f64; 2]| crate::geometry::squared_distance(centre, p).sqrt();
+        assert!((d(a) - d(c)).abs() <= 1e-6 * d(a), "{} vs {}", d(a), d(c));
+        for order in [[0, 1, 2], [2, 0, 1], [1, 2, 0], [2, 1, 0]] {
+            let corners = order.map(|k| (k as u32, [a, b, c][k]));
+            assert_eq!(circumcentre(corners), centre);
+        }
+    }
 }
