@@ -77,7 +77,7 @@ pub fn write_picture(
 ) -> alphashade::Result<PathBuf> {
     let doc = ShapeDocument {
         shape,
-        points,
+        points: points.into(),
         unique_points: points.len(),
         duplicates: &[],
         backend: "cpu",

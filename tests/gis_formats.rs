@@ -172,7 +172,7 @@ fn read_fgb(bytes: &[u8]) -> (Vec<Feature>, (i32, Option<String>)) {
 /// The region features say what the shape says: one per region, its exact polygon, its
 /// measures adding up to the shape's, the α's radius (none for a weighted family).
 fn check_regions(what: &str, doc: &ShapeDocument<'_>, features: &[&Feature]) {
-    let (shape, points) = (doc.shape, doc.points);
+    let (shape, points) = (doc.shape, doc.points.all().expect("every point"));
     assert_eq!(
         features.len(),
         shape.polygons.len(),

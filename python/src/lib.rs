@@ -788,6 +788,10 @@ fn pieces_of(d: &Bound<'_, PyDict>) -> PyResult<TilePieces> {
             .collect(),
         singular_edges: rows(d, "singular_edges")?,
         singular_vertices: vector(d, "singular_vertices")?,
+        // What only a document of the merged shape reads (Python makes none from it).
+        singular_points: Vec::new(),
+        unique_points: 0,
+        duplicates: Vec::new(),
         crossings: crossing_edges
             .into_iter()
             .zip(crossing_components)

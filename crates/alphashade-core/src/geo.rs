@@ -52,11 +52,11 @@ impl ToAlphaShape for [Coord<f64>] {
 }
 
 /// A ring of input indices as a closed geo-types ring.
-pub(crate) fn ring_coords(ring: &[u32], points: &[[f64; 2]]) -> LineString<f64> {
+pub(crate) fn ring_coords(ring: &[u32], at: impl Fn(u32) -> [f64; 2]) -> LineString<f64> {
     // geo-types closes the ring (repeats the first coordinate), as OGC wants.
     ring.iter()
         .map(|&i| {
-            let p = points[i as usize];
+            let p = at(i);
             geo_types::coord! { x: p[0], y: p[1] }
         })
         .collect()
@@ -75,14 +75,19 @@ pub(crate) fn ring_coords(ring: &[u32], points: &[[f64; 2]]) -> LineString<f64> 
 /// assert_eq!(ring.first(), ring.last()); // closed, as OGC wants
 /// ```
 pub fn to_multi_polygon(shape: &Shape, points: &[[f64; 2]]) -> MultiPolygon<f64> {
+    multi_polygon(shape, |i| points[i as usize])
+}
+
+/// [`to_multi_polygon`] with the coordinates of input point `i` from `at(i)`.
+pub(crate) fn multi_polygon(shape: &Shape, at: impl Fn(u32) -> [f64; 2]) -> MultiPolygon<f64> {
     MultiPolygon(
         shape
             .polygons
             .iter()
             .map(|p| {
                 Polygon::new(
-                    ring_coords(&p.exterior, points),
-                    p.holes.iter().map(|h| ring_coords(h, points)).collect(),
+                    ring_coords(&p.exterior, &at),
+                    p.holes.iter().map(|h| ring_coords(h, &at)).collect(),
                 )
             })
             .collect(),

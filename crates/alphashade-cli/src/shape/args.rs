@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 use alphashade::io::read::InputFormat;
 use alphashade::io::OutputFormat;
+use alphashade::tiles::file::TileSize;
 use alphashade::AreaFilter;
 use alphashade::{Alpha, MeshOptions, Mode};
 use clap::{ArgGroup, Args};
@@ -112,6 +113,68 @@ pub struct ShapeArgs {
     /// Keep only the region of largest area (regularized mode).
     #[arg(long)]
     pub largest_region: bool,
+    /// Compute tile by tile, out of core, for files larger than memory: `auto` (about 10⁶
+    /// points a tile, at least 8 radii) or the tiles' side. The file is read twice, each point
+    /// spilled to the tiles that need it; the same polygons, regions, holes and Betti numbers
+    /// as without (text/CSV and LAS/LAZ are streamed; json, geojson, wkt, gpkg and fgb
+    /// outputs; no weights, --auto, GPU or area and mesh options).
+    #[arg(long, value_name = "auto|SIZE", value_parser = parse_tiles)]
+    pub tiles: Option<TileSize>,
+    /// Where --tiles spills the tiles (default: the system's temporary directory): a
+    /// directory of the run's own is made there and removed at the end.
+    #[arg(long, value_name = "DIR", requires = "tiles")]
+    pub spill_dir: Option<PathBuf>,
+}
+
+/// `--tiles auto|SIZE`.
+fn parse_tiles(s: &str) -> Result<TileSize, String> {
+    if s == "auto" {
+        return Ok(TileSize::Auto);
+    }
+    match parse_number(s) {
+        Ok(side) if side > 0.0 && side.is_finite() => Ok(TileSize::Side(side)),
+        _ => Err(format!(
+            "'{s}': expected auto or a tile side (a positive number)"
+        )),
+    }
+}
+
+/// What `--tiles` cannot do, refused before anything is read.
+pub fn check_tiled(args: &ShapeArgs, format: OutputFormat) -> Result<(), Failure> {
+    let refused = |what: &str| Err(Failure::User(format!("--tiles with {what}")));
+    if args.columns.weights || args.columns.radii {
+        return refused("weights: tiles are of unweighted points");
+    }
+    if args.auto.is_some() {
+        return refused("--auto: the α comes from the whole spectrum; give --alpha R");
+    }
+    if args.backend == Backend::Gpu {
+        return refused("--backend gpu: the tiles are computed on the CPU");
+    }
+    if args.inputs.iter().any(|i| i.as_os_str() == "-") {
+        return refused("standard input: a tiled file is read twice; give a file");
+    }
+    if matches!(
+        format,
+        OutputFormat::Svg | OutputFormat::Png | OutputFormat::Obj | OutputFormat::Ply
+    ) {
+        return refused(&format!(
+            "{}: it needs every point or triangle in memory; write json, geojson, wkt, gpkg or fgb",
+            format.name()
+        ));
+    }
+    let options = [
+        (args.fill_holes_below.is_some(), "--fill-holes-below"),
+        (args.drop_regions_below.is_some(), "--drop-regions-below"),
+        (args.no_holes, "--no-holes"),
+        (args.protect_points, "--protect-points"),
+        (args.prevent_windmills, "--prevent-windmills"),
+        (args.largest_region, "--largest-region"),
+    ];
+    if let Some((_, flag)) = options.iter().find(|(given, _)| *given) {
+        return refused(&format!("{flag}: it acts on the whole shape's triangles"));
+    }
+    Ok(())
 }
 
 /// The α values asked for: fixed, or computed per input.

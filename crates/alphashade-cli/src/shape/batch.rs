@@ -8,7 +8,8 @@ use std::time::{Duration, Instant};
 
 use alphashade::io::output::{stage_file, StagedFile};
 use alphashade::io::read::{read_file, ReadOptions};
-use alphashade::io::{write_shape, Crs, OutputFormat, ShapeDocument};
+use alphashade::io::{write_shape, Crs, DocumentPoints, OutputFormat, ShapeDocument};
+use alphashade::tiles::file::{shapes_of_file, FileTiling, TileSize};
 use alphashade::AreaFilter;
 use alphashade::{Alpha, Batch as Prepared, MeshOptions};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -129,6 +130,9 @@ pub fn progress_bar(total: u64, quiet: bool) -> ProgressBar {
 
 impl Batch<'_> {
     pub fn run_input(&self, input: &Path) -> Vec<Run> {
+        if let Some(size) = self.args.tiles {
+            return self.run_tiled(input, size);
+        }
         let name = input.display().to_string();
         let failed = |failure: Failure, read_ms: Option<f64>| {
             vec![Run {
@@ -286,16 +290,10 @@ impl Batch<'_> {
         };
         run.shape_ms = Some(ms(start.elapsed()));
         run.triangles = Some(shape.triangles.len());
-        run.area = Some(shape.area);
-        run.perimeter = Some(shape.perimeter);
-        run.regions = Some(shape.regions);
-        run.holes = Some(shape.holes);
-        run.b0 = Some(shape.betti[0]);
-        run.b1 = Some(shape.betti[1]);
         let adapter = family.adapter();
         let doc = ShapeDocument {
             shape: &shape,
-            points,
+            points: points.into(),
             unique_points: family.triangulation().unique_points()
                 + family.triangulation().hidden_vertices().len(),
             duplicates: family.triangulation().duplicate_groups(),
@@ -309,7 +307,110 @@ impl Batch<'_> {
                 .is_weighted()
                 .then(|| family.triangulation().hidden_vertices()),
         };
-        let write = |w: &mut dyn Write| write_shape(&doc, self.format, w);
+        self.write(&doc, input, (alpha, index), run)
+    }
+
+    /// The shape of `input` at `alphas`, tile by tile (`--tiles`), each α written as without.
+    fn run_tiled(&self, input: &Path, size: TileSize) -> Vec<Run> {
+        let name = input.display().to_string();
+        let base = || Run {
+            input: name.clone(),
+            mode: self.args.mode.name(),
+            backend: Some("cpu"),
+            ..Default::default()
+        };
+        let mut run = base();
+        let AlphaChoice::Fixed(alphas) = &self.choice else {
+            run.failure = Some(Failure::User("--tiles needs the α given".into()));
+            return vec![run];
+        };
+        let tiling = FileTiling {
+            format: self.args.input_format,
+            options: &self.read_options,
+            size,
+            spill_dir: self.args.spill_dir.as_deref(),
+            keep_triangles: self.format == OutputFormat::Json,
+        };
+        let start = Instant::now();
+        let progress = &mut |message: String| self.progress.set_message(message);
+        let tiled = shapes_of_file(input, alphas, self.args.mode, &tiling, progress);
+        let build_ms = ms(start.elapsed());
+        let tiled = match tiled {
+            Ok(t) => t,
+            Err(e) => {
+                self.progress.inc(alphas.len() as u64);
+                let failure = Failure::from(e);
+                run.error = Some(failure.message().to_string());
+                run.failure = Some(failure);
+                return vec![run];
+            }
+        };
+        if !self.args.quiet {
+            self.progress.suspend(|| {
+                eprintln!(
+                    "alphashade: {name}: {} points in {} × {} tiles of side {}",
+                    tiled.input_points,
+                    tiled.grid.columns(),
+                    tiled.grid.rows(),
+                    number(tiled.grid.size())
+                )
+            });
+        }
+        let runs = alphas
+            .iter()
+            .zip(&tiled.shapes)
+            .enumerate()
+            .map(|(index, (&alpha, merged))| {
+                let mut run = Run {
+                    alpha: Some(self.given_text(alpha, index)),
+                    radius: Some(alpha.as_radius()),
+                    squared: Some(alpha.as_squared()),
+                    build_ms: Some(build_ms),
+                    ..base()
+                };
+                let shape = &merged.shape;
+                run.triangles = Some(shape.triangles.len());
+                let doc = ShapeDocument {
+                    shape,
+                    points: DocumentPoints::Used {
+                        input_points: tiled.input_points,
+                        by_index: &merged.points,
+                    },
+                    unique_points: merged.unique_points as usize,
+                    duplicates: &merged.duplicates,
+                    backend: "cpu",
+                    adapter: None,
+                    mesh: None,
+                    crs: tiled.crs.as_ref(),
+                    per_region: self.args.explode,
+                    hidden_vertices: None,
+                };
+                if let Err(failure) = self.write(&doc, input, (alpha, index), &mut run) {
+                    run.error = Some(failure.message().to_string());
+                    run.failure = Some(failure);
+                }
+                self.progress.inc(1);
+                run
+            });
+        runs.collect()
+    }
+
+    /// Writes a shape's document where the run's outputs go.
+    fn write(
+        &self,
+        doc: &ShapeDocument<'_>,
+        input: &Path,
+        (alpha, index): (Alpha, usize),
+        run: &mut Run,
+    ) -> Result<(), Failure> {
+        let shape = doc.shape;
+        run.area = Some(shape.area);
+        run.perimeter = Some(shape.perimeter);
+        run.regions = Some(shape.regions);
+        run.holes = Some(shape.holes);
+        run.b0 = Some(shape.betti[0]);
+        run.b1 = Some(shape.betti[1]);
+        let write = |w: &mut dyn Write| write_shape(doc, self.format, w);
         let start = Instant::now();
         let path = match &self.destination {
             Destination::Single(output) => output.clone().filter(|p| p.as_os_str() != "-"),

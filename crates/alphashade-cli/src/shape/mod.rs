@@ -15,7 +15,7 @@ use std::sync::Mutex;
 use alphashade::io::OutputFormat;
 
 pub use args::ShapeArgs;
-use args::{expand_inputs, shape_options, AlphaChoice};
+use args::{check_tiled, expand_inputs, shape_options, AlphaChoice};
 use batch::{progress_bar, Batch, Destination, Finisher};
 use naming::{number, Paths, Role, Template};
 use summary::{write_summary, Run};
@@ -182,6 +182,9 @@ pub fn shape(args: ShapeArgs) -> Result<(), Failure> {
     let inputs = expand_inputs(&args.inputs)?;
     let units = inputs.len() * choice.count();
     let (destination, format, paths) = plan(&args, &choice, &given, &inputs)?;
+    if args.tiles.is_some() {
+        check_tiled(&args, format)?;
+    }
     if let Destination::Directory(dir, _) = &destination {
         std::fs::create_dir_all(dir)
             .map_err(|e| Failure::User(format!("{}: {e}", dir.display())))?;

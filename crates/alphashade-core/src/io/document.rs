@@ -1,6 +1,7 @@
 //! [`ShapeDocument`]: a shape with what a file about it says besides (the input points,
 //! duplicates, the backend), and the [`OutputFormat`]s it is written in.
 
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use super::crs::Crs;
@@ -132,6 +133,85 @@ impl std::str::FromStr for OutputFormat {
     }
 }
 
+/// The input points a document reads: all of them, or (a shape merged from tiles, whose
+/// points were never in memory together) the coordinates of those its features use.
+///
+/// ```
+/// use alphashade_core::io::DocumentPoints;
+/// use std::collections::HashMap;
+/// let all = [[0.0, 0.0], [1.0, 0.0]];
+/// let points = DocumentPoints::from(&all);
+/// assert_eq!((points.len(), points.at(1)), (2, [1.0, 0.0]));
+/// let used = HashMap::from([(7, [2.0, 3.0])]);
+/// let points = DocumentPoints::Used { input_points: 10, by_index: &used };
+/// assert_eq!((points.len(), points.at(7), points.all()), (10, [2.0, 3.0], None));
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub enum DocumentPoints<'a> {
+    /// Every input point, by input index.
+    All(&'a [[f64; 2]]),
+    /// How many input points there are, and the coordinates of those the shape's polygons
+    /// and singular simplices use (by input index).
+    Used {
+        /// How many input points there are.
+        input_points: usize,
+        /// The coordinates of the points the shape's features use, by input index.
+        by_index: &'a HashMap<u32, [f64; 2]>,
+    },
+}
+
+impl<'a> DocumentPoints<'a> {
+    /// How many input points there are.
+    pub fn len(&self) -> usize {
+        match self {
+            DocumentPoints::All(points) => points.len(),
+            DocumentPoints::Used { input_points, .. } => *input_points,
+        }
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Input point `index`'s coordinates (NaN for one a [`DocumentPoints::Used`] lacks:
+    /// [`ShapeDocument::check_points`] rules that out before a document is written).
+    pub fn at(&self, index: u32) -> [f64; 2] {
+        match self {
+            DocumentPoints::All(points) => points[index as usize],
+            DocumentPoints::Used { by_index, .. } => {
+                by_index.get(&index).copied().unwrap_or([f64::NAN; 2])
+            }
+        }
+    }
+
+    /// Every input point, where the document has them (the pictures draw them all).
+    pub fn all(&self) -> Option<&'a [[f64; 2]]> {
+        match self {
+            DocumentPoints::All(points) => Some(points),
+            DocumentPoints::Used { .. } => None,
+        }
+    }
+}
+
+impl<'a> From<&'a [[f64; 2]]> for DocumentPoints<'a> {
+    fn from(points: &'a [[f64; 2]]) -> Self {
+        DocumentPoints::All(points)
+    }
+}
+
+impl<'a> From<&'a Vec<[f64; 2]>> for DocumentPoints<'a> {
+    fn from(points: &'a Vec<[f64; 2]>) -> Self {
+        DocumentPoints::All(points)
+    }
+}
+
+impl<'a, const N: usize> From<&'a [[f64; 2]; N]> for DocumentPoints<'a> {
+    fn from(points: &'a [[f64; 2]; N]) -> Self {
+        DocumentPoints::All(points)
+    }
+}
+
 /// A shape with what a document about it needs besides: the input coordinates (by input
 /// index), the point counts and duplicate groups, and which backend computed it.
 ///
@@ -139,7 +219,7 @@ impl std::str::FromStr for OutputFormat {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
+/// let doc = ShapeDocument { shape: &shape, points: (&points).into(), unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
 /// let mut wkt = Vec::new();
 /// alphashade_core::io::write_shape(&doc, alphashade_core::io::OutputFormat::Wkt, &mut wkt).unwrap();
 /// assert!(String::from_utf8(wkt).unwrap().starts_with("MULTIPOLYGON"));
@@ -149,7 +229,7 @@ pub struct ShapeDocument<'a> {
     /// The shape.
     pub shape: &'a Shape,
     /// Input coordinates, by input index.
-    pub points: &'a [[f64; 2]],
+    pub points: DocumentPoints<'a>,
     /// Number of unique points (distinct positions: a weighted family's hidden points
     /// included).
     pub unique_points: usize,
@@ -192,7 +272,7 @@ impl<'a> ShapeDocument<'a> {
         let t = family.triangulation();
         ShapeDocument {
             shape,
-            points,
+            points: points.into(),
             unique_points: t.unique_points() + t.hidden_vertices().len(),
             duplicates: t.duplicate_groups(),
             backend: "cpu",
@@ -231,6 +311,37 @@ impl<'a> ShapeDocument<'a> {
         match self.alpha_radius() {
             Some(r) => format!("radius {r}"),
             None => format!("A = {} (weighted)", self.shape.alpha.as_squared()),
+        }
+    }
+
+    /// Whether the document has the coordinates `format` writes: a picture draws every point
+    /// (a document of only the [`DocumentPoints::Used`] has none), a polygon or singular
+    /// simplex needs its vertices'. An error says which.
+    pub fn check_points(&self, format: OutputFormat) -> std::io::Result<()> {
+        let DocumentPoints::Used { by_index, .. } = self.points else {
+            return Ok(());
+        };
+        if matches!(format, OutputFormat::Svg | OutputFormat::Png) {
+            return Err(std::io::Error::other(format!(
+                "{} draws every input point: this document holds only the shape's (a tiled \
+                 shape): write json, geojson, wkt, gpkg or fgb",
+                format.name()
+            )));
+        }
+        let s = self.shape;
+        let rings = s
+            .polygons
+            .iter()
+            .flat_map(|p| std::iter::once(&p.exterior).chain(&p.holes))
+            .flatten();
+        let used = rings
+            .chain(s.singular_edges.iter().flatten())
+            .chain(&s.singular_vertices);
+        match used.copied().find(|i| !by_index.contains_key(i)) {
+            None => Ok(()),
+            Some(i) => Err(std::io::Error::other(format!(
+                "the document lacks the coordinates of input point {i}, a vertex of the shape"
+            ))),
         }
     }
 

@@ -2,8 +2,8 @@
 //! in GENERAL mode the singular edges and vertices. What the GeoJSON (`--explode`),
 //! GeoPackage and FlatGeobuf writers share.
 
-use super::document::ShapeDocument;
-use crate::geo::{ring_coords, to_multi_polygon};
+use super::document::{DocumentPoints, ShapeDocument};
+use crate::geo::{multi_polygon, ring_coords};
 use crate::measure::CompensatedSum;
 use crate::shape::Shape;
 
@@ -22,9 +22,9 @@ pub(super) fn regions(doc: &ShapeDocument<'_>) -> Vec<Region> {
         let (mut twice_area, mut length) = (CompensatedSum::default(), CompensatedSum::default());
         // Relative to the ring's first vertex: far from the origin, the products of absolute
         // coordinates would cancel the area away.
-        let o = doc.points[ring[0] as usize];
+        let o = doc.points.at(ring[0]);
         let local = |i: u32| {
-            let p = doc.points[i as usize];
+            let p = doc.points.at(i);
             [p[0] - o[0], p[1] - o[1]]
         };
         for (k, &i) in ring.iter().enumerate() {
@@ -34,7 +34,7 @@ pub(super) fn regions(doc: &ShapeDocument<'_>) -> Vec<Region> {
         }
         (0.5 * twice_area.value().abs(), length.value())
     };
-    to_multi_polygon(doc.shape, doc.points)
+    multi_polygon(doc.shape, |i| doc.points.at(i))
         .0
         .into_iter()
         .zip(&doc.shape.polygons)
@@ -58,13 +58,13 @@ pub(super) fn regions(doc: &ShapeDocument<'_>) -> Vec<Region> {
 /// Each singular edge as a two-point line.
 pub(super) fn singular_edges(
     shape: &Shape,
-    points: &[[f64; 2]],
+    points: DocumentPoints<'_>,
 ) -> Vec<geo_types::LineString<f64>> {
     shape
         .singular_edges
         .iter()
         .map(|e| {
-            let mut line = ring_coords(e, points);
+            let mut line = ring_coords(e, |i| points.at(i));
             line.0.truncate(2); // ring_coords closes the "ring"
             line
         })
@@ -72,10 +72,16 @@ pub(super) fn singular_edges(
 }
 
 /// Each singular vertex as a point.
-pub(super) fn singular_vertices(shape: &Shape, points: &[[f64; 2]]) -> Vec<geo_types::Point<f64>> {
+pub(super) fn singular_vertices(
+    shape: &Shape,
+    points: DocumentPoints<'_>,
+) -> Vec<geo_types::Point<f64>> {
     shape
         .singular_vertices
         .iter()
-        .map(|&i| geo_types::Point::new(points[i as usize][0], points[i as usize][1]))
+        .map(|&i| {
+            let [x, y] = points.at(i);
+            geo_types::Point::new(x, y)
+        })
         .collect()
 }

@@ -3,18 +3,18 @@
 
 use std::io::Write;
 
-use super::document::ShapeDocument;
+use super::document::{DocumentPoints, ShapeDocument};
 use crate::classification::Mode;
 use crate::shape::Shape;
 
 use super::features;
-use crate::geo::to_multi_polygon;
+use crate::geo::multi_polygon;
 
-fn singular_lines(shape: &Shape, points: &[[f64; 2]]) -> geo_types::MultiLineString<f64> {
+fn singular_lines(shape: &Shape, points: DocumentPoints<'_>) -> geo_types::MultiLineString<f64> {
     geo_types::MultiLineString(features::singular_edges(shape, points))
 }
 
-fn singular_points(shape: &Shape, points: &[[f64; 2]]) -> geo_types::MultiPoint<f64> {
+fn singular_points(shape: &Shape, points: DocumentPoints<'_>) -> geo_types::MultiPoint<f64> {
     geo_types::MultiPoint(features::singular_vertices(shape, points))
 }
 
@@ -49,7 +49,7 @@ pub(super) fn write_geojson<W: Write + ?Sized>(
             .collect()
     } else {
         vec![feature(
-            geojson::Value::from(&to_multi_polygon(s, doc.points)),
+            geojson::Value::from(&multi_polygon(s, |i| doc.points.at(i))),
             properties,
         )]
     };
@@ -112,7 +112,7 @@ pub(super) fn write_wkt<W: Write + ?Sized>(
 ) -> std::io::Result<()> {
     use wkt::ToWkt;
     let s = doc.shape;
-    let mp = to_multi_polygon(s, doc.points);
+    let mp = multi_polygon(s, |i| doc.points.at(i));
     let text = if s.mode == Mode::General
         && (!s.singular_edges.is_empty() || !s.singular_vertices.is_empty())
     {

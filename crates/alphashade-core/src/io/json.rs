@@ -39,7 +39,7 @@ impl Serialize for Polygon {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
+/// let doc = ShapeDocument { shape: &shape, points: (&points).into(), unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
 /// let mut json = Vec::new();
 /// alphashade_core::io::json::write_json(&doc, &mut json).unwrap();
 /// let json = String::from_utf8(json).unwrap();

@@ -23,7 +23,7 @@ pub mod table;
 use std::io::Write;
 
 pub use crs::Crs;
-pub use document::{OutputFormat, ShapeDocument};
+pub use document::{DocumentPoints, OutputFormat, ShapeDocument};
 pub use read::{read_points_file, read_points_file_with};
 
 /// Writes `doc` in `format` (OBJ and PLY: the document's mesh).
@@ -56,6 +56,7 @@ pub fn write_shape<W: Write + ?Sized>(
             doc.shape.mode.name()
         )
     };
+    doc.check_points(format)?;
     match format {
         OutputFormat::Json => json::write_json(doc, out),
         OutputFormat::GeoJson => geojson::write_geojson(doc, out),

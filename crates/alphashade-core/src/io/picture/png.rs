@@ -15,7 +15,7 @@ use crate::io::document::ShapeDocument;
 /// # use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// # let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// # let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// # let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
+/// # let doc = ShapeDocument { shape: &shape, points: (&points).into(), unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
 /// // The unit square spans PNG_SIZE pixels, plus a margin of 20 on each side.
 /// assert_eq!(PNG_SIZE, 1000.0);
 /// assert_eq!(render(&doc).unwrap().width(), 1040);
@@ -35,7 +35,7 @@ fn paint(rgba: [u8; 4]) -> Paint<'static> {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
+/// let doc = ShapeDocument { shape: &shape, points: (&points).into(), unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
 /// let pixmap = alphashade_core::io::picture::png::render(&doc).unwrap();
 /// assert_eq!((pixmap.width(), pixmap.height()), (1040, 1040));
 /// assert_eq!(pixmap.pixel(5, 5).unwrap().red(), 255); // the white margin
@@ -43,7 +43,11 @@ fn paint(rgba: [u8; 4]) -> Paint<'static> {
 /// ```
 pub fn render(doc: &ShapeDocument<'_>) -> std::io::Result<Pixmap> {
     let s = doc.shape;
-    let pts = doc.points;
+    let pts = doc.points.all().ok_or_else(|| {
+        std::io::Error::other(
+            "a picture draws every input point: the document has only the shape's",
+        )
+    })?;
     let view = View::fit(pts, PNG_SIZE, 20.0);
     let mut pixmap = Pixmap::new(view.width.ceil() as u32, view.height.ceil() as u32)
         .ok_or_else(|| std::io::Error::other("picture size out of range"))?;
@@ -118,7 +122,7 @@ pub fn render(doc: &ShapeDocument<'_>) -> std::io::Result<Pixmap> {
 /// use alphashade_core::{io::ShapeDocument, Alpha, AlphaShape, Mode};
 /// let points = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 /// let shape = AlphaShape::new(&points).unwrap().at(Alpha::radius(1.0).unwrap(), Mode::Regularized);
-/// let doc = ShapeDocument { shape: &shape, points: &points, unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
+/// let doc = ShapeDocument { shape: &shape, points: (&points).into(), unique_points: 4, duplicates: &[], backend: "cpu", adapter: None, mesh: None, crs: None, per_region: false, hidden_vertices: None };
 /// let mut bytes = Vec::new();
 /// alphashade_core::io::picture::png::write_png(&doc, &mut bytes).unwrap();
 /// assert!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"));

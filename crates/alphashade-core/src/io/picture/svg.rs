@@ -10,7 +10,11 @@ pub(crate) fn write_svg<W: Write + ?Sized>(
     out: &mut W,
 ) -> std::io::Result<()> {
     let s = doc.shape;
-    let pts = doc.points;
+    let pts = doc.points.all().ok_or_else(|| {
+        std::io::Error::other(
+            "a picture draws every input point: the document has only the shape's",
+        )
+    })?;
     let view = View::fit(pts, 1000.0, 20.0);
     let tx = |p: [f64; 2]| view.map(p);
     let (w, h, dot) = (view.width, view.height, view.dot);

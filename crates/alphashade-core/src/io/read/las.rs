@@ -13,10 +13,35 @@ use crate::io::crs::Crs;
 const CHUNK_BYTES: u64 = 64 << 20;
 
 pub(super) fn read_las<R: Read + Seek + Send + Sync + 'static>(
-    mut reader: R,
+    reader: R,
     source_name: &str,
     options: &ReadOptions,
 ) -> Result<PointFile> {
+    let mut points = Vec::new();
+    let crs = stream_las(reader, source_name, options, &mut |block, record| {
+        points.try_reserve(block.len()).map_err(|_| Error::Parse {
+            source_name: source_name.into(),
+            line: record,
+            message: format!("not enough memory for more than {} points", points.len()),
+        })?;
+        points.extend_from_slice(block);
+        Ok(())
+    })?;
+    Ok(PointFile {
+        points,
+        crs,
+        weights: None,
+    })
+}
+
+/// Reads a LAS/LAZ file chunk by chunk, handing `sink` the points each chunk keeps (and the
+/// record it ends on); returns the CRS.
+pub(super) fn stream_las<R: Read + Seek + Send + Sync + 'static>(
+    mut reader: R,
+    source_name: &str,
+    options: &ReadOptions,
+    sink: &mut super::BlockSink<'_>,
+) -> Result<Option<Crs>> {
     let bad = |e: las::Error| unreadable(source_name, e);
     match oversized_chunk_table(&mut reader) {
         Ok(None) => {}
@@ -26,7 +51,7 @@ pub(super) fn read_las<R: Read + Seek + Send + Sync + 'static>(
     // The LAZ decoder trusts its compressed stream (corrupt data can trip its arithmetic):
     // a panic in it is this file's error, not the process's end.
     let decoded = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        decode(reader, source_name, options)
+        decode(reader, source_name, options, sink)
     }));
     decoded.unwrap_or_else(|_| {
         Err(unreadable(
@@ -49,7 +74,8 @@ fn decode<R: Read + Seek + Send + Sync + 'static>(
     reader: R,
     source_name: &str,
     options: &ReadOptions,
-) -> Result<PointFile> {
+    sink: &mut super::BlockSink<'_>,
+) -> Result<Option<Crs>> {
     let bad = |e: las::Error| unreadable(source_name, e);
     let mut las = las::Reader::new(reader).map_err(bad)?;
     let header = las.header().clone();
@@ -68,6 +94,7 @@ fn decode<R: Read + Seek + Send + Sync + 'static>(
     let every = options.every.map_or(1, |n| n.get());
     let keep_class = |c: u8| options.classes.as_ref().is_none_or(|cs| cs.contains(&c));
     let mut points = Vec::new();
+    let mut any = false;
     let mut chunk = las::PointDataBuilder::new().for_header(&header).build();
     let chunk_points = (CHUNK_BYTES / header.point_format().len().max(1) as u64).max(1);
     // `kept`: the points the classes keep (thinning counts them); `record`: the file's.
@@ -77,13 +104,7 @@ fn decode<R: Read + Seek + Send + Sync + 'static>(
         if read == 0 {
             break;
         }
-        points
-            .try_reserve(read as usize)
-            .map_err(|_| Error::Parse {
-                source_name: source_name.into(),
-                line: record + 1,
-                message: format!("not enough memory for more than {} points", points.len()),
-            })?;
+        points.clear();
         for ((x, y), class) in chunk.x().zip(chunk.y()).zip(chunk.classification()) {
             record += 1;
             if keep_class(class) {
@@ -93,19 +114,17 @@ fn decode<R: Read + Seek + Send + Sync + 'static>(
                 kept += 1;
             }
         }
+        any |= !points.is_empty();
+        sink(&points, record)?;
     }
-    if let (true, Some(classes)) = (points.is_empty() && record > 0, &options.classes) {
+    if let (false, true, Some(classes)) = (any, record > 0, &options.classes) {
         return Err(Error::Parse {
             source_name: source_name.into(),
             line: 1,
             message: format!("none of its {record} points has a class among --class {classes:?}"),
         });
     }
-    Ok(PointFile {
-        points,
-        crs,
-        weights: None,
-    })
+    Ok(crs)
 }
 
 /// Why a file's header cannot be what it claims, checked before the `las` and `laz` readers

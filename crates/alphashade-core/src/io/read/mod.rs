@@ -19,6 +19,13 @@ use crate::error::{Error, Result};
 use crate::io::crs::Crs;
 use crate::triangulation::check_coordinate;
 
+/// What a streaming reader hands each block of points to, with the record it ends on.
+type BlockSink<'a> = dyn FnMut(&[[f64; 2]], usize) -> Result<()> + 'a;
+
+/// What the text reader hands each block to: its points, their weights (empty unless read)
+/// and the line it ends on.
+type TextBlockSink<'a> = dyn FnMut(&[[f64; 2]], &[f64], usize) -> Result<()> + 'a;
+
 /// The longest line a text or PLY header may have, in bytes.
 pub const MAX_LINE_BYTES: usize = 1 << 16;
 
@@ -299,6 +306,97 @@ pub fn read_file(
     }
     let reader = std::io::BufReader::with_capacity(1 << 20, file);
     read_with(reader, &name, format, options)
+}
+
+/// Reads the points of a file block by block without holding them all: `sink` is handed
+/// each block in input order (kept by the classes, thinned as [`ReadOptions`] say), and the
+/// file's CRS (or the stated one) is returned. Delimited text and LAS/LAZ stream; GeoJSON
+/// and PLY are read whole and handed over as one block. Weights are refused (they need the
+/// points they belong to), and so is standard input; no points at all is an error, as for
+/// [`read_file`].
+///
+/// ```
+/// use alphashade_core::io::read::{read_blocks, ReadOptions};
+/// let path = std::env::temp_dir().join(format!("alphashade-doc-blocks-{}.csv", std::process::id()));
+/// std::fs::write(&path, "x,y\n0,0\n1,0\n0.5,1\n").unwrap();
+/// let (mut count, mut sum) = (0, 0.0);
+/// read_blocks(&path, None, &ReadOptions::default(), &mut |block| {
+///     count += block.len();
+///     sum += block.iter().map(|p| p[0]).sum::<f64>();
+///     Ok(())
+/// })
+/// .unwrap();
+/// assert_eq!((count, sum), (3, 1.5));
+/// std::fs::remove_file(&path).unwrap();
+/// ```
+pub fn read_blocks(
+    path: &Path,
+    format: Option<InputFormat>,
+    options: &ReadOptions,
+    sink: &mut dyn FnMut(&[[f64; 2]]) -> Result<()>,
+) -> Result<Option<Crs>> {
+    let name = path.display().to_string();
+    if path.as_os_str() == "-" {
+        return Err(Error::Usage(
+            "standard input cannot be read block by block twice: give a file".into(),
+        ));
+    }
+    if options.weights.is_some() {
+        return Err(Error::Usage(format!(
+            "{name}: weights are not read block by block"
+        )));
+    }
+    let format = format.unwrap_or_else(|| InputFormat::from_path(path));
+    if options.classes.is_some() && format != InputFormat::Las {
+        return Err(Error::Usage(format!(
+            "{name}: classes (--class) are LAS/LAZ point classifications: this input is {}",
+            format.name()
+        )));
+    }
+    if path.is_dir() {
+        return Err(Error::Usage(format!(
+            "{name}: is a directory, not a point file"
+        )));
+    }
+    let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+    let reader = std::io::BufReader::with_capacity(1 << 20, file);
+    let mut any = false;
+    let crs = match format {
+        InputFormat::Text => {
+            // Thinning counts the points of the whole file, across blocks.
+            let (every, mut seen) = (options.every.map_or(1, |n| n.get()), 0usize);
+            let mut kept = Vec::new();
+            text::stream_text(reader, &name, options, &mut |block, _, _| {
+                kept.clear();
+                let first = (every - seen % every) % every;
+                kept.extend(block.iter().skip(first).step_by(every));
+                seen += block.len();
+                any |= !kept.is_empty();
+                match kept.is_empty() {
+                    true => Ok(()),
+                    false => sink(&kept),
+                }
+            })?;
+            None
+        }
+        #[cfg(feature = "las")]
+        InputFormat::Las => las::stream_las(reader, &name, options, &mut |block, _| {
+            any |= !block.is_empty();
+            match block.is_empty() {
+                true => Ok(()),
+                false => sink(block),
+            }
+        })?,
+        _ => {
+            let file = read_with(reader, &name, format, options)?;
+            sink(&file.points)?;
+            return Ok(file.crs);
+        }
+    };
+    if !any {
+        return Err(Error::NoPoints { source_name: name });
+    }
+    Ok(options.crs.clone().or(crs))
 }
 
 /// The format of a stream without a name, from its first bytes: JSON (GeoJSON) opens with

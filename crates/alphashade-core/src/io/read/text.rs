@@ -556,16 +556,52 @@ fn last_line_end(bytes: &[u8], from: usize) -> Option<usize> {
 }
 
 pub(super) fn read_text<R: BufRead>(
-    mut reader: R,
+    reader: R,
     source_name: &str,
     options: &ReadOptions,
 ) -> Result<PointFile> {
+    let mut points: Vec<[f64; 2]> = Vec::new();
+    let mut weights: Vec<f64> = Vec::new();
+    stream_text(
+        reader,
+        source_name,
+        options,
+        &mut |block, block_weights, line| {
+            points.try_reserve(block.len()).map_err(|_| {
+                parse_error(
+                    source_name,
+                    line,
+                    format!("not enough memory for more than {} points", points.len()),
+                )
+            })?;
+            points.extend_from_slice(block);
+            weights
+                .try_reserve(block_weights.len())
+                .map_err(|_| parse_error(source_name, line, "not enough memory for the weights"))?;
+            weights.extend_from_slice(block_weights);
+            Ok(())
+        },
+    )?;
+    Ok(PointFile {
+        points,
+        crs: None,
+        weights: options.weights.is_some().then_some(weights),
+    })
+}
+
+/// Reads delimited text block by block, handing `sink` each block's points in order, their
+/// weights (empty unless the options read them) and the line the block ends on.
+pub(super) fn stream_text<R: BufRead>(
+    mut reader: R,
+    source_name: &str,
+    options: &ReadOptions,
+    sink: &mut super::TextBlockSink<'_>,
+) -> Result<()> {
     // 1 MiB blocks, four a core at a time: a file of a few megabytes (1e5 points) is
     // already parsed on every core.
     const BLOCK: usize = 1 << 20;
     let in_flight = 4 * crate::parallel::threads();
-    let mut points: Vec<[f64; 2]> = Vec::new();
-    let mut weights: Vec<f64> = Vec::new();
+    let mut total = 0usize;
     let mut lines_before = 0usize;
     let mut layout: Option<Layout> = None;
     let mut carry: Vec<u8> = Vec::new(); // a line cut by the end of a block
@@ -650,29 +686,15 @@ pub(super) fn read_text<R: BufRead>(
                     },
                 });
             }
-            if points.len() + parsed.points.len() > MAX_POINTS {
+            total += parsed.points.len();
+            if total > MAX_POINTS {
                 return Err(parse_error(
                     source_name,
                     at(parsed.lines),
                     format!("more than {MAX_POINTS} points: more than one triangulation holds"),
                 ));
             }
-            points.try_reserve(parsed.points.len()).map_err(|_| {
-                parse_error(
-                    source_name,
-                    at(parsed.lines),
-                    format!("not enough memory for more than {} points", points.len()),
-                )
-            })?;
-            points.extend_from_slice(&parsed.points);
-            weights.try_reserve(parsed.weights.len()).map_err(|_| {
-                parse_error(
-                    source_name,
-                    at(parsed.lines),
-                    "not enough memory for the weights",
-                )
-            })?;
-            weights.extend_from_slice(&parsed.weights);
+            sink(&parsed.points, &parsed.weights, at(parsed.lines))?;
             lines_before += parsed.lines;
         }
     }
@@ -686,11 +708,7 @@ pub(super) fn read_text<R: BufRead>(
             ),
         ));
     }
-    Ok(PointFile {
-        points,
-        crs: None,
-        weights: options.weights.is_some().then_some(weights),
-    })
+    Ok(())
 }
 
 /// The layout from the first line of `block` that is not blank or a comment (the block's

@@ -6,7 +6,10 @@
 //! [`TileGrid`] cuts the plane into cells; [`tile_pieces`] is the tile kernel (pure: points
 //! with their global indices in, owned pieces out); [`merge`] joins the pieces of every tile
 //! into the [`Shape`] one machine computes, with the same polygons. [`tiled_shape`] runs the
-//! three in memory.
+//! three in memory; [`file::shapes_of_file`] runs them on a file larger than memory.
+
+#[cfg(feature = "io")]
+pub mod file;
 
 use std::collections::HashMap;
 
@@ -165,26 +168,39 @@ impl TileGrid {
         (0..2).all(|k| p[k] >= lo[k] - margin && p[k] <= lo[k] + self.size + margin)
     }
 
+    /// The cells whose tile (the cell grown by `margin`) holds `p`.
+    ///
+    /// ```
+    /// use alphashade_core::tiles::{Cell, TileGrid};
+    /// let grid = TileGrid::new([0.0, 0.0], [10.0, 10.0], 5.0).unwrap();
+    /// assert_eq!(grid.tiles_of([1.0, 1.0], 0.5).count(), 1);
+    /// let at_the_centre: Vec<Cell> = grid.tiles_of([5.0, 5.0], 0.5).collect();
+    /// assert_eq!(at_the_centre.len(), 4);
+    /// ```
+    pub fn tiles_of(&self, p: [f64; 2], margin: f64) -> impl Iterator<Item = Cell> + '_ {
+        // Cells within reach of the point's own (never more than the grid).
+        let cells = f64::from(self.columns.max(self.rows));
+        let reach = (margin / self.size).ceil().min(cells) as i64 + 1;
+        let home = self.cell_of(p);
+        let (c0, r0) = (i64::from(home.column), i64::from(home.row));
+        let columns = (c0 - reach).max(0)..=(c0 + reach).min(i64::from(self.columns) - 1);
+        ((r0 - reach).max(0)..=(r0 + reach).min(i64::from(self.rows) - 1))
+            .flat_map(move |row| {
+                columns.clone().map(move |column| Cell {
+                    column: column as u32,
+                    row: row as u32,
+                })
+            })
+            .filter(move |&cell| self.in_tile(cell, margin, p))
+    }
+
     /// The input indices of each cell's tile (its points and its halo of `margin`), in the
     /// order of [`TileGrid::cells`]; cells with no point in reach are left out.
     pub fn split(&self, points: &[[f64; 2]], margin: f64) -> Vec<(Cell, Vec<u32>)> {
-        // Cells within reach of a point's own (never more than the grid).
-        let cells = f64::from(self.columns.max(self.rows));
-        let reach = (margin / self.size).ceil().min(cells) as i64 + 1;
         let mut tiles: HashMap<Cell, Vec<u32>> = HashMap::new();
         for (i, &p) in points.iter().enumerate() {
-            let home = self.cell_of(p);
-            let (c0, r0) = (i64::from(home.column), i64::from(home.row));
-            for row in (r0 - reach).max(0)..=(r0 + reach).min(i64::from(self.rows) - 1) {
-                for column in (c0 - reach).max(0)..=(c0 + reach).min(i64::from(self.columns) - 1) {
-                    let cell = Cell {
-                        column: column as u32,
-                        row: row as u32,
-                    };
-                    if self.in_tile(cell, margin, p) {
-                        tiles.entry(cell).or_default().push(i as u32);
-                    }
-                }
+            for cell in self.tiles_of(p, margin) {
+                tiles.entry(cell).or_default().push(i as u32);
             }
         }
         let mut out: Vec<(Cell, Vec<u32>)> = tiles.into_iter().collect();
@@ -222,6 +238,8 @@ pub struct TilePieces {
     pub singular_edges: Vec<[u32; 2]>,
     /// Owned singular vertices (GENERAL mode).
     pub singular_vertices: Vec<u32>,
+    /// The coordinates of the owned singular edges' ends and singular vertices.
+    pub singular_points: Vec<(u32, [f64; 2])>,
     /// Interior edges from an owned interior triangle to one another tile owns: the edge
     /// (`[smaller, larger]`) and the owned triangle's component.
     pub crossings: Vec<([u32; 2], u32)>,
@@ -229,6 +247,11 @@ pub struct TilePieces {
     pub components: u32,
     /// Owned vertices, edges and triangles of the complex (for the Euler characteristic).
     pub counts: [u64; 3],
+    /// Owned distinct positions (whatever the α).
+    pub unique_points: u64,
+    /// Groups of identical owned points, global indices ascending, groups by their first
+    /// (whatever the α: a group's points share a position, so one tile owns them all).
+    pub duplicates: Vec<Vec<u32>>,
     /// Σ of the owned triangles' areas.
     pub area: f64,
     /// Σ of the owned regular edges' lengths.
@@ -346,9 +369,12 @@ pub fn tile_pieces(
         regular_edges: Vec::new(),
         singular_edges: Vec::new(),
         singular_vertices: Vec::new(),
+        singular_points: Vec::new(),
         crossings: Vec::new(),
         components: 0,
         counts: [0; 3],
+        unique_points: 0,
+        duplicates: Vec::new(),
         area: 0.0,
         perimeter: 0.0,
     };
@@ -368,6 +394,17 @@ pub fn tile_pieces(
         .iter()
         .map(|tri| grid.cell_of(circumcentre(tri.map(|v| (global(v), t.vertex(v))))))
         .collect();
+    let owned_position = |v: u32| grid.cell_of(t.vertex(v)) == cell;
+    let unique_points = (0..t.unique_points() as u32)
+        .filter(|&v| owned_position(v))
+        .count() as u64;
+    // Local order is global order: a group stays ascending, and groups by their first.
+    let duplicates: Vec<Vec<u32>> = t
+        .duplicate_groups()
+        .iter()
+        .filter(|g| grid.cell_of(local[g[0] as usize]) == cell)
+        .map(|g| g.iter().map(|&i| ids[i as usize]).collect())
+        .collect();
     let midpoint_owner = |e: usize| {
         let [a, b] = t.edges()[e].map(|v| t.vertex(v));
         grid.cell_of([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0])
@@ -377,7 +414,11 @@ pub fn tile_pieces(
         let c = family.classify(alpha, mode);
         let interior = |tri: u32| tri != NONE && c.triangles[tri as usize] == Class::Interior;
         let owned = |tri: u32| interior(tri) && triangle_owner[tri as usize] == cell;
-        let mut pieces = empty(alpha);
+        let mut pieces = TilePieces {
+            unique_points,
+            duplicates: duplicates.clone(),
+            ..empty(alpha)
+        };
         // Components of the owned interior triangles.
         let mut sets = DisjointSets::new(t.triangles().len());
         for (e, &[l, r]) in t.edge_triangles().iter().enumerate() {
@@ -389,6 +430,9 @@ pub fn tile_pieces(
                 Class::Singular if midpoint_owner(e) == cell => {
                     let [a, b] = t.edges()[e].map(global);
                     pieces.singular_edges.push([a.min(b), a.max(b)]);
+                    for v in t.edges()[e] {
+                        pieces.singular_points.push((global(v), t.vertex(v)));
+                    }
                     pieces.counts[1] += 1;
                 }
                 _ => {}
@@ -436,12 +480,13 @@ pub fn tile_pieces(
         }
         pieces.counts[2] = pieces.triangles.len() as u64;
         for v in 0..t.unique_points() as u32 {
-            if grid.cell_of(t.vertex(v)) != cell || c.vertices[v as usize] == Class::Exterior {
+            if !owned_position(v) || c.vertices[v as usize] == Class::Exterior {
                 continue;
             }
             pieces.counts[0] += 1;
             if c.vertices[v as usize] == Class::Singular {
                 pieces.singular_vertices.push(global(v));
+                pieces.singular_points.push((global(v), t.vertex(v)));
             }
         }
         pieces.area = area.value();
@@ -451,23 +496,27 @@ pub fn tile_pieces(
     Ok(out)
 }
 
-/// A merged shape and the coordinates of its rings' vertices: what a polygon writer needs,
-/// without the points that lie inside the shape.
+/// A merged shape and what a document about it needs besides: the coordinates of its
+/// rings' and singular simplices' vertices (what a polygon writer needs, without the points
+/// inside the shape), the distinct positions and the groups of duplicates.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Merged {
     /// The shape.
     pub shape: Shape,
-    /// Each ring vertex's coordinates, by its global index.
-    pub ring_points: HashMap<u32, [f64; 2]>,
+    /// Each ring vertex's and singular simplex vertex's coordinates, by its global index.
+    pub points: HashMap<u32, [f64; 2]>,
+    /// Distinct positions among the points.
+    pub unique_points: u64,
+    /// Groups of identical points (global indices ascending, groups by their first), as
+    /// [`Triangulation::duplicate_groups`](crate::Triangulation::duplicate_groups).
+    pub duplicates: Vec<Vec<u32>>,
 }
 
 impl Merged {
     /// A ring's coordinates (global indices of [`Merged::shape`]'s polygons; `None` for an
     /// index that is on no ring).
     pub fn ring_coordinates(&self, ring: &[u32]) -> Option<Vec<[f64; 2]>> {
-        ring.iter()
-            .map(|v| self.ring_points.get(v).copied())
-            .collect()
+        ring.iter().map(|v| self.points.get(v).copied()).collect()
     }
 }
 
@@ -588,9 +637,19 @@ pub fn merge(pieces: Vec<TilePieces>) -> Result<Merged> {
     shape.regular_edges.sort_unstable();
     shape.singular_edges.sort_unstable();
     shape.singular_vertices.sort_unstable();
+    for p in &pieces {
+        coordinates.extend(p.singular_points.iter().copied());
+    }
+    let mut duplicates: Vec<Vec<u32>> = pieces
+        .iter()
+        .flat_map(|p| p.duplicates.iter().cloned())
+        .collect();
+    duplicates.sort_unstable();
     Ok(Merged {
         shape,
-        ring_points: coordinates,
+        points: coordinates,
+        unique_points: pieces.iter().map(|p| p.unique_points).sum(),
+        duplicates,
     })
 }
 
