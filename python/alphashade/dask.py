@@ -23,24 +23,65 @@ from typing import Any, Optional, Sequence, Union
 import numpy as np
 import pandas as pd
 
-from . import tiles
+from . import _alphashade, _mode, tiles
 
 #: Points a tile (its cell and its halo) may hold at most by default: what one worker
 #: triangulates at once, about 3.3 GB a 10⁷ points.
 MAX_TILE_POINTS = 10_000_000
 
 
+#: The suffixes of the files the workers read.
+_PARQUET, _TEXT, _LIDAR = (".parquet", ".pq"), (".csv", ".txt", ".xyz", ".tsv"), (".las", ".laz")
+
+
+def _first_line(path: str) -> str:
+    """The first line of a text file that is not blank or a `#` comment."""
+    with open(path, encoding="utf-8-sig") as f:
+        for line in f:
+            if line.strip() and not line.lstrip().startswith("#"):
+                return line.strip()
+    return ""
+
+
+def _is_number(field: str) -> bool:
+    try:
+        float(field)
+        return True
+    except ValueError:
+        return False
+
+
+def _read_text(path: str, x: str, y: str) -> pd.DataFrame:
+    """Delimited text: the delimiter from the first line (`;`, else a tab, else `,`, else
+    white space); a header names the columns, and a first line of numbers alone (an `.xyz`
+    file, usually) means no header: x and y are the first two columns."""
+    line = _first_line(path)
+    sep = next((s for s in (";", "\t", ",") if s in line), r"\s+")
+    fields = line.split(sep) if sep != r"\s+" else line.split()
+    if fields and all(_is_number(f.strip()) for f in fields):
+        if len(fields) < 2:
+            raise ValueError(f"its first line {line!r} has fewer than two numbers")
+        if (x, y) != ("x", "y"):
+            raise ValueError(f"it has no header to find the columns {x!r} and {y!r} in: x and y are its first two columns")
+        frame = pd.read_csv(path, sep=sep, header=None, usecols=[0, 1], comment="#", skip_blank_lines=True)
+        return frame.set_axis([x, y], axis=1)
+    return pd.read_csv(path, sep=sep, usecols=[x, y], comment="#")
+
+
 def _read_file(path: str, x: str, y: str) -> pd.DataFrame:
-    """One input file's x and y columns (Parquet, or delimited text), read on a worker; any
-    failure names the file."""
+    """One input file's x and y columns (Parquet, delimited text, LAS/LAZ by alphashade's own
+    reader), read on a worker; any failure names the file."""
     try:
         suffix = os.path.splitext(path)[1].lower()
-        if suffix in (".parquet", ".pq"):
+        if suffix in _PARQUET:
             frame = pd.read_parquet(path, columns=[x, y])
-        elif suffix in (".csv", ".txt", ".xyz", ".tsv"):
-            frame = pd.read_csv(path, sep=None, engine="python", usecols=[x, y])
+        elif suffix in _TEXT:
+            frame = _read_text(path, x, y)
+        elif suffix in _LIDAR:
+            xy, _crs = _alphashade.read_points(path)
+            frame = pd.DataFrame(xy, columns=[x, y])
         else:
-            raise ValueError(f"not a Parquet or delimited text file (by its extension {suffix!r})")
+            raise ValueError(f"not a Parquet, delimited text or LAS/LAZ file (by its extension {suffix!r})")
         xy = frame[[x, y]].astype(np.float64)
     except Exception as e:  # noqa: BLE001 — every reader's error, with the file named
         raise ValueError(f"{path}: {e}") from None
@@ -87,6 +128,12 @@ def _explode(part: pd.DataFrame, first_id: int, bounds: tiles.Bounds, tile_size:
     )
 
 
+def _tile_sizes(exploded: pd.DataFrame) -> dict[tuple[int, int], int]:
+    """How many rows of an exploded partition go to each tile."""
+    counts = exploded.groupby(["column", "row"]).size()
+    return {(int(c), int(r)): int(n) for (c, r), n in counts.items()}
+
+
 def _kernel(
     part: pd.DataFrame,
     bounds: tiles.Bounds,
@@ -95,9 +142,11 @@ def _kernel(
     radii: Sequence[float],
     mode: str,
     max_tile_points: int,
-) -> list[list[dict]]:
+) -> list[tuple[tuple[int, int], int, list[dict]]]:
     """The tile kernel on every tile of a shuffled partition (each tile whole in it): for
-    each tile, its pieces at every radius."""
+    each tile, its cell, its point count and its pieces at every radius — without the
+    triangle lists, which stay here (the merge needs the boundary, the crossings and the
+    counts; the client then holds no more than those)."""
     out = []
     for (column, row), tile in part.groupby(["column", "row"], sort=True):
         if len(tile) > max_tile_points:
@@ -107,7 +156,11 @@ def _kernel(
             )
         xy = tile[["x", "y"]].to_numpy(dtype=np.float64)
         ids = tile["id"].to_numpy()
-        out.append(tiles.pieces(xy, ids, bounds, tile_size, (int(column), int(row)), halo, radii, mode))
+        cell = (int(column), int(row))
+        pieces = tiles.pieces(xy, ids, bounds, tile_size, cell, halo, radii, mode)
+        for p in pieces:
+            p["triangles"] = np.empty((0, 3), dtype=np.uint32)
+        out.append((cell, len(tile), pieces))
     return out
 
 
@@ -137,7 +190,8 @@ def alpha_shape(
     the radius); with `out=`, written as GeoParquet (all radii in one file) and None returned.
 
     `points` is a dask DataFrame with `x` and `y` columns, or a list of file paths (Parquet,
-    CSV or other delimited text) read on the workers. `tile_size` defaults to one chosen from
+    CSV or other delimited text — a header names the columns, a file of numbers alone has x
+    and y first —, LAS/LAZ) read on the workers. `tile_size` defaults to one chosen from
     the data (about a million points a tile); a tile whose points and halo exceed
     `max_tile_points` is refused. `client` defaults to the current Dask client.
     """
@@ -149,6 +203,7 @@ def alpha_shape(
         raise ValueError("no radius given")
     if any(not np.isfinite(r) or r < 0 for r in radii):
         raise ValueError(f"radii must be finite and non-negative, got {radii}")
+    mode = _mode(mode)
     frame = _frame(points, x, y)
     if client is None:
         from dask.distributed import get_client
@@ -180,20 +235,37 @@ def alpha_shape(
     )
     import dask.dataframe as dd
 
-    exploded = dd.from_delayed(
-        [dask.delayed(_explode)(p, int(f), bounds, tile_size, halo) for p, f in zip(parts, firsts)],
-        meta=meta,
-        verify_meta=False,
-    )
+    pieces_of_parts = [dask.delayed(_explode)(p, int(f), bounds, tile_size, halo) for p, f in zip(parts, firsts)]
+    exploded = dd.from_delayed(pieces_of_parts, meta=meta, verify_meta=False)
     # Every tile's rows in one partition.
     exploded["tile"] = exploded["column"] * (1 << 32) + exploded["row"]
-    shuffled = exploded.shuffle(on="tile", npartitions=max(1, exploded.npartitions))
+    # Partitions of about two million rows (the points with their halo copies), at most one a
+    # tile.
+    (x0, y0), (x1, y1) = bounds
+    cells = int(np.ceil(max(x1 - x0, tile_size) / tile_size) * np.ceil(max(y1 - y0, tile_size) / tile_size))
+    copies = min(((tile_size + 2 * halo) / tile_size) ** 2, cells)
+    npartitions = int(np.clip(np.ceil(total * copies / 2e6), exploded.npartitions, max(cells, 1)))
+    shuffled = exploded.shuffle(on="tile", npartitions=npartitions)
     kernels = [
         dask.delayed(_kernel)(p, bounds, tile_size, halo, radii, mode, max_tile_points)
         for p in shuffled.drop(columns="tile").to_delayed()
     ]
-    results = client.compute(kernels, sync=True)
-    per_tile = [pieces for part in results for pieces in part]
+    # Each tile's rows counted beside the shuffle (one graph: the partitions are exploded
+    # once), so that a tile lost or repeated on the way is an error, not a missing region.
+    sizes = [dask.delayed(_tile_sizes)(p) for p in pieces_of_parts]
+    computed = client.compute([*kernels, *sizes], sync=True)
+    results, part_sizes = computed[: len(kernels)], computed[len(kernels) :]
+    seen = {cell: count for part in results for cell, count, _ in part}
+    expected: dict[tuple[int, int], int] = {}
+    for part in part_sizes:
+        for cell, n in part.items():
+            expected[cell] = expected.get(cell, 0) + n
+    if seen != expected or sum(len(part) for part in results) != len(seen):
+        raise RuntimeError(
+            f"the tiles that came back ({len(seen)}) are not the {len(expected)} the points "
+            "were cut into: a task's result was lost or repeated"
+        )
+    per_tile = [pieces for part in results for _, _, pieces in part]
     frames = []
     for k, r in enumerate(radii):
         shape = tiles.merge([tile[k] for tile in per_tile])

@@ -855,6 +855,32 @@ fn merge_tiles<'py>(
     Ok(d)
 }
 
+/// The points of a file by alphashade's own readers (delimited text, GeoJSON, PLY, LAS/LAZ;
+/// the format from the extension unless named), with the CRS's name where the file gives one
+/// (a LAS header's, a GeoJSON `crs`); LAS/LAZ thinned to `classes` when given.
+#[pyfunction]
+#[pyo3(signature = (path, format=None, classes=None))]
+fn read_points<'py>(
+    py: Python<'py>,
+    path: std::path::PathBuf,
+    format: Option<String>,
+    classes: Option<Vec<u8>>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Option<String>)> {
+    use alphashade::io::read::{read_file, InputFormat, ReadOptions};
+    let format = format
+        .map(|f| f.parse::<InputFormat>())
+        .transpose()
+        .map_err(value_error)?;
+    let options = ReadOptions {
+        classes,
+        ..Default::default()
+    };
+    let file = py
+        .detach(|| read_file(&path, format, &options))
+        .map_err(value_error)?;
+    Ok((matrix(py, &file.points)?, file.crs.map(|c| c.name())))
+}
+
 #[pymodule]
 fn _alphashade(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Family>()?;
@@ -863,6 +889,7 @@ fn _alphashade(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(tile_assignment, m)?)?;
     m.add_function(wrap_pyfunction!(tile_pieces, m)?)?;
     m.add_function(wrap_pyfunction!(merge_tiles, m)?)?;
+    m.add_function(wrap_pyfunction!(read_points, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

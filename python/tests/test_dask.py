@@ -136,3 +136,50 @@ def test_a_tile_over_the_budget_is_refused(client) -> None:
         alphashade.dask.alpha_shape(frame(points), 0.02, tile_size=0.5, client=client, max_tile_points=100)
     with pytest.raises(ValueError, match="column 'lon'"):
         alphashade.dask.alpha_shape(frame(points), 0.02, client=client, x="lon")
+
+
+def test_lidar_and_headerless_text_are_read_on_the_workers(client, tmp_path) -> None:
+    from conftest import DATA
+
+    # LAS and LAZ by alphashade's own reader: the one-machine polygons of the same points.
+    lidar = DATA / "lidar"
+    points, crs = alphashade._alphashade.read_points(str(lidar / "letter_a_utm.laz"))
+    assert crs is not None and len(points) == 3000
+    for name in ("letter_a_utm.laz", "letter_a_utm.las"):
+        result = alphashade.dask.alpha_shape([str(lidar / name)], 30.0, tile_size=250.0, client=client)
+        assert_rows_are(result, points, 30.0, "regularized", name)
+    # An .xyz file without a header (x, y, z in white space) and a CSV with one.
+    points = load_points("uniform_1e4")
+    xyz = tmp_path / "scan.xyz"
+    np.savetxt(xyz, np.column_stack([points, np.arange(len(points))]), fmt="%.17g")
+    csv = tmp_path / "scan.csv"
+    pd.DataFrame({"id": np.arange(len(points)), "x": points[:, 0], "y": points[:, 1]}).to_csv(csv, index=False)
+    for path in (xyz, csv):
+        result = alphashade.dask.alpha_shape([str(path)], 0.02, tile_size=0.3, client=client)
+        assert_rows_are(result, points, 0.02, "regularized", path.name)
+    with pytest.raises(ValueError, match="no header"):
+        alphashade.dask.alpha_shape([str(xyz)], 0.02, client=client, x="lon", y="lat")
+
+
+def test_mode_is_checked_before_anything_runs() -> None:
+    # No client exists here: the mode is refused before one is looked for.
+    with pytest.raises(ValueError, match="mode"):
+        alphashade.dask.alpha_shape(frame(load_points("uniform_1e3")), 0.02, mode="regularised")
+
+
+def test_the_kernel_keeps_the_triangles_on_the_worker() -> None:
+    points = load_points("uniform_1e3")
+    bounds = ((0.0, 0.0), (1.0, 1.0))
+    halo = alphashade.tiles.margin(bounds, 0.5, 0.05)
+    rows = alphashade.tiles.assignment(points, bounds, 0.5, halo)
+    part = pd.DataFrame(
+        {"column": rows[:, 1], "row": rows[:, 2], "id": rows[:, 0], "x": points[rows[:, 0], 0], "y": points[rows[:, 0], 1]}
+    )
+    out = alphashade.dask._kernel(part, bounds, 0.5, halo, [0.05], "regularized", 10_000)
+    assert sorted(cell for cell, _, _ in out) == [(0, 0), (0, 1), (1, 0), (1, 1)]
+    assert sum(count for _, count, _ in out) == len(part)
+    for _, _, pieces in out:
+        assert pieces[0]["triangles"].shape == (0, 3)
+        assert pieces[0]["counts"][2] > 0  # the triangles still counted, for Euler
+    merged = alphashade.tiles.merge([pieces[0] for _, _, pieces in out])
+    assert_rows_are(merged.to_geodataframe(), points, 0.05, "regularized", "merged without triangles")
