@@ -111,7 +111,8 @@ def _frame(points: Any, x: str, y: str) -> Any:
 
 def _explode(part: pd.DataFrame, first_id: int, bounds: tiles.Bounds, tile_size: float, halo: float) -> pd.DataFrame:
     """A partition's points, once for every tile that holds one (its cell's, and each halo it
-    falls in), with their global indices."""
+    falls in), with their global indices: 28 bytes a row (the tile as column · 2³² + row, the
+    index, x and y), what the shuffle moves."""
     xy = np.require(part[["x", "y"]].to_numpy(dtype=np.float64), requirements=("C", "A"))
     if not np.isfinite(xy).all():
         row = int(np.flatnonzero(~np.isfinite(xy).all(axis=1))[0])
@@ -119,19 +120,27 @@ def _explode(part: pd.DataFrame, first_id: int, bounds: tiles.Bounds, tile_size:
     rows = tiles.assignment(xy, bounds, tile_size, halo)
     return pd.DataFrame(
         {
-            "column": rows[:, 1].astype(np.int64),
-            "row": rows[:, 2].astype(np.int64),
-            "id": (first_id + rows[:, 0]).astype(np.int64),
+            "tile": rows[:, 1].astype(np.int64) * _TILE + rows[:, 2],
+            "id": (first_id + rows[:, 0]).astype(np.uint32),
             "x": xy[rows[:, 0], 0],
             "y": xy[rows[:, 0], 1],
         }
     )
 
 
+#: A tile's key in the shuffle: column · _TILE + row.
+_TILE = 1 << 32
+
+
+def _cell(key: int) -> tuple[int, int]:
+    """The (column, row) of a tile's key."""
+    return int(key) // _TILE, int(key) % _TILE
+
+
 def _tile_sizes(exploded: pd.DataFrame) -> dict[tuple[int, int], int]:
     """How many rows of an exploded partition go to each tile."""
-    counts = exploded.groupby(["column", "row"]).size()
-    return {(int(c), int(r)): int(n) for (c, r), n in counts.items()}
+    counts = exploded.groupby("tile").size()
+    return {_cell(t): int(n) for t, n in counts.items()}
 
 
 def _kernel(
@@ -148,15 +157,15 @@ def _kernel(
     triangle lists, which stay here (the merge needs the boundary, the crossings and the
     counts; the client then holds no more than those)."""
     out = []
-    for (column, row), tile in part.groupby(["column", "row"], sort=True):
+    for key, tile in part.groupby("tile", sort=True):
+        cell = _cell(key)
         if len(tile) > max_tile_points:
             raise ValueError(
-                f"tile {(column, row)} holds {len(tile)} points with its halo, more than the "
+                f"tile {cell} holds {len(tile)} points with its halo, more than the "
                 f"budget of {max_tile_points}: choose a smaller tile size (or a larger budget)"
             )
         xy = tile[["x", "y"]].to_numpy(dtype=np.float64)
         ids = tile["id"].to_numpy()
-        cell = (int(column), int(row))
         pieces = tiles.pieces(xy, ids, bounds, tile_size, cell, halo, radii, mode)
         for p in pieces:
             p["triangles"] = np.empty((0, 3), dtype=np.uint32)
@@ -226,9 +235,8 @@ def alpha_shape(
     parts = frame.to_delayed()
     meta = pd.DataFrame(
         {
-            "column": pd.Series(dtype=np.int64),
-            "row": pd.Series(dtype=np.int64),
-            "id": pd.Series(dtype=np.int64),
+            "tile": pd.Series(dtype=np.int64),
+            "id": pd.Series(dtype=np.uint32),
             "x": pd.Series(dtype=np.float64),
             "y": pd.Series(dtype=np.float64),
         }
@@ -237,18 +245,17 @@ def alpha_shape(
 
     pieces_of_parts = [dask.delayed(_explode)(p, int(f), bounds, tile_size, halo) for p, f in zip(parts, firsts)]
     exploded = dd.from_delayed(pieces_of_parts, meta=meta, verify_meta=False)
-    # Every tile's rows in one partition.
-    exploded["tile"] = exploded["column"] * (1 << 32) + exploded["row"]
     # Partitions of about two million rows (the points with their halo copies), at most one a
     # tile.
     (x0, y0), (x1, y1) = bounds
     cells = int(np.ceil(max(x1 - x0, tile_size) / tile_size) * np.ceil(max(y1 - y0, tile_size) / tile_size))
     copies = min(((tile_size + 2 * halo) / tile_size) ** 2, cells)
     npartitions = int(np.clip(np.ceil(total * copies / 2e6), exploded.npartitions, max(cells, 1)))
+    # Every tile's rows in one partition.
     shuffled = exploded.shuffle(on="tile", npartitions=npartitions)
     kernels = [
         dask.delayed(_kernel)(p, bounds, tile_size, halo, radii, mode, max_tile_points)
-        for p in shuffled.drop(columns="tile").to_delayed()
+        for p in shuffled.to_delayed()
     ]
     # Each tile's rows counted beside the shuffle (one graph: the partitions are exploded
     # once), so that a tile lost or repeated on the way is an error, not a missing region.

@@ -172,9 +172,8 @@ def test_the_kernel_keeps_the_triangles_on_the_worker() -> None:
     bounds = ((0.0, 0.0), (1.0, 1.0))
     halo = alphashade.tiles.margin(bounds, 0.5, 0.05)
     rows = alphashade.tiles.assignment(points, bounds, 0.5, halo)
-    part = pd.DataFrame(
-        {"column": rows[:, 1], "row": rows[:, 2], "id": rows[:, 0], "x": points[rows[:, 0], 0], "y": points[rows[:, 0], 1]}
-    )
+    part = alphashade.dask._explode(pd.DataFrame(points, columns=["x", "y"]), 0, bounds, 0.5, halo)
+    assert len(part) == len(rows) and part.memory_usage(index=False).sum() == 28 * len(rows)
     out = alphashade.dask._kernel(part, bounds, 0.5, halo, [0.05], "regularized", 10_000)
     assert sorted(cell for cell, _, _ in out) == [(0, 0), (0, 1), (1, 0), (1, 1)]
     assert sum(count for _, count, _ in out) == len(part)

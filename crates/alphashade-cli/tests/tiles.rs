@@ -303,6 +303,34 @@ fn tiles_refuse_what_they_cannot_do_and_leave_nothing() {
         assert!(stderr.contains(expect), "{args:?}: {stderr}");
         assert!(!out.exists(), "{args:?}: something written");
     };
+    // The summary counts the triangles whose list a GeoJSON output does not keep.
+    let summary = tmp.path().join("runs.json");
+    let whole = tmp.path().join("whole.json");
+    ok(&bin()
+        .args(["shape", "-q", "--alpha", "0.05", "-o"])
+        .arg(&whole)
+        .arg(&input)
+        .output()
+        .unwrap());
+    ok(&bin()
+        .args([
+            "shape",
+            "-q",
+            "--alpha",
+            "0.05",
+            "--tiles",
+            "0.3",
+            "--summary",
+        ])
+        .arg(&summary)
+        .arg("-o")
+        .arg(tmp.path().join("tiled.geojson"))
+        .arg(&input)
+        .output()
+        .unwrap());
+    let runs = json(&summary);
+    let triangles = json(&whole)["triangles"].as_array().unwrap().len();
+    assert_eq!(runs["runs"][0]["triangles"], triangles, "{runs}");
     refused(&["--weights"], "weights");
     refused(&["--backend", "gpu"], "CPU");
     refused(&["--no-holes"], "--no-holes");

@@ -369,7 +369,7 @@ impl Batch<'_> {
                     ..base()
                 };
                 let shape = &merged.shape;
-                run.triangles = Some(shape.triangles.len());
+                run.triangles = Some(merged.counts[2] as usize);
                 let doc = ShapeDocument {
                     shape,
                     points: DocumentPoints::Used {

@@ -507,6 +507,9 @@ pub struct Merged {
     pub points: HashMap<u32, [f64; 2]>,
     /// Distinct positions among the points.
     pub unique_points: u64,
+    /// The complex's vertices, edges and triangles (the triangles counted whether or not
+    /// their list was kept).
+    pub counts: [u64; 3],
     /// Groups of identical points (global indices ascending, groups by their first), as
     /// [`Triangulation::duplicate_groups`](crate::Triangulation::duplicate_groups).
     pub duplicates: Vec<Vec<u32>>,
@@ -649,6 +652,9 @@ pub fn merge(pieces: Vec<TilePieces>) -> Result<Merged> {
         shape,
         points: coordinates,
         unique_points: pieces.iter().map(|p| p.unique_points).sum(),
+        counts: pieces.iter().fold([0; 3], |s, p| {
+            [s[0] + p.counts[0], s[1] + p.counts[1], s[2] + p.counts[2]]
+        }),
         duplicates,
     })
 }
