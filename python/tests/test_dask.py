@@ -36,16 +36,20 @@ def frame(points: np.ndarray, parts: int = 3):
     return dd.from_pandas(pd.DataFrame(points, columns=["x", "y"]), npartitions=parts)
 
 
-def one_machine_rings(points: np.ndarray, radius: float, mode: str) -> list[np.ndarray]:
+def one_machine_polygons(points: np.ndarray, radius: float, mode: str) -> list[tuple[np.ndarray, list[np.ndarray]]]:
     doc = json.loads(alphashade.AlphaShape(points, backend="cpu").shape(radius, mode=mode).to_json())
-    return [points[p["exterior"]] for p in doc["polygons"]]
+    return [(points[p["exterior"]], [points[h] for h in p["holes"]]) for p in doc["polygons"]]
 
 
 def assert_rows_are(rows, points: np.ndarray, radius: float, mode: str, what: str) -> None:
-    rings = one_machine_rings(points, radius, mode)
-    assert len(rows) == len(rings), what
-    for geometry, ring in zip(rows.geometry, rings):
-        assert np.array_equal(np.asarray(geometry.exterior.coords)[:-1], ring), what
+    """Each row's polygon is one machine's: its exterior and its holes, vertex for vertex."""
+    polygons = one_machine_polygons(points, radius, mode)
+    assert len(rows) == len(polygons), what
+    for geometry, (exterior, holes) in zip(rows.geometry, polygons):
+        assert np.array_equal(np.asarray(geometry.exterior.coords)[:-1], exterior), what
+        assert len(geometry.interiors) == len(holes), what
+        for interior, hole in zip(geometry.interiors, holes):
+            assert np.array_equal(np.asarray(interior.coords)[:-1], hole), what
 
 
 DATASETS = sorted({c["dataset"] for c in CASES if c["input_points"] >= 3})

@@ -198,6 +198,42 @@ fn polygon_formats_are_the_one_machine_files() {
                 .output()
                 .unwrap());
         };
+        // GENERAL mode: the polygons byte for byte, the singular parts (in index order from
+        // the tiles) as sets of coordinates.
+        let general = |dir: &str, tiles: &[&str]| {
+            let out = tmp.path().join(dir);
+            ok(&bin()
+                .args(["shape", "-q", "--mode", "general", "--alpha", "0.02"])
+                .args(tiles)
+                .arg("-o")
+                .arg(&out)
+                .arg(&input)
+                .output()
+                .unwrap());
+            let v: Value =
+                serde_json::from_slice(&without_measures(&std::fs::read(&out).unwrap(), "geojson"))
+                    .unwrap();
+            v["features"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|f| match f["properties"]["part"].as_str().unwrap() {
+                    "polygons" => f["geometry"].to_string(),
+                    _ => format!("{:?}", sorted(&f["geometry"]["coordinates"])),
+                })
+                .collect::<Vec<_>>()
+        };
+        let whole = general(&format!("{dataset}-general.geojson"), &[]);
+        let tiled = general(
+            &format!("{dataset}-general-t.geojson"),
+            &["--tiles", "0.15"],
+        );
+        assert_eq!(
+            whole.len(),
+            3,
+            "{dataset}: polygons, singular edges and vertices"
+        );
+        assert_eq!(whole, tiled, "{dataset}: GENERAL mode GeoJSON");
         for format in ["geojson", "wkt", "fgb"] {
             let (whole, tiled) = (
                 format!("{dataset}-{format}"),
@@ -242,7 +278,16 @@ fn without_measures(bytes: &[u8], format: &str) -> Vec<u8> {
 fn lidar_and_thinning_through_tiles() {
     let tmp = tempfile::tempdir().unwrap();
     let lidar = support::root().join("data").join("lidar");
+    // A text file of many blocks (the reader's are 1 MiB): thinning counts across them.
+    let many = tmp.path().join("many.txt");
+    ok(&bin()
+        .args(["generate", "uniform", "--points", "200000", "-o"])
+        .arg(&many)
+        .output()
+        .unwrap());
+    assert!(std::fs::metadata(&many).unwrap().len() > 4 << 20);
     for (input, alpha, size, extra) in [
+        (many.clone(), "0.006", "0.15", vec!["--every", "7"]),
         (lidar.join("letter_a_utm.laz"), "30", "250", vec![]),
         (
             lidar.join("letter_a_utm.las"),

@@ -19,7 +19,11 @@ use crate::io::Crs;
 pub const TILE_POINTS: f64 = (1 << 20) as f64;
 
 /// The most cells a file is cut into (each has a spill buffer and a file).
-pub const MAX_FILE_CELLS: u64 = 1 << 20;
+pub const MAX_FILE_CELLS: u64 = 1 << 16;
+
+/// The most points (with its halo) a tile may hold: what one triangulation of the kernel
+/// takes at once, about 6.6 GB.
+pub const MAX_TILE_POINTS: usize = 20_000_000;
 
 /// Memory the spill buffers share, in bytes.
 const SPILL_BUFFERS_BYTES: usize = 256 << 20;
@@ -167,6 +171,16 @@ pub fn shapes_of_file(
     let mut pieces: Vec<Vec<TilePieces>> = alphas.iter().map(|_| Vec::new()).collect();
     for (k, cell) in grid.cells().enumerate() {
         progress(format!("{name}: tile {} of {cells}", k + 1));
+        let held = spill.len(cell_index(&grid, cell))?;
+        if held > MAX_TILE_POINTS as u64 {
+            return Err(Error::Tiles(format!(
+                "tile {:?} holds {held} points with its halo, more than the {MAX_TILE_POINTS} \
+                 a tile may: the points are not spread evenly; choose smaller tiles (a side \
+                 below {})",
+                (cell.column, cell.row),
+                grid.size()
+            )));
+        }
         let (points, ids) = spill.take(cell_index(&grid, cell))?;
         let tile = tile_pieces(&points, &ids, &grid, cell, margin, alphas, mode)?;
         for (list, mut p) in pieces.iter_mut().zip(tile) {
@@ -228,7 +242,8 @@ impl Spill {
             .prefix("alphashade-tiles-")
             .tempdir_in(&parent)
             .map_err(|e| Error::io(&parent, e))?;
-        let records = (SPILL_BUFFERS_BYTES / cells.max(1) / RECORD_BYTES).clamp(256, 1 << 16);
+        // (At least 128 records a buffer: at most MAX_FILE_CELLS · 2.5 KiB in all.)
+        let records = (SPILL_BUFFERS_BYTES / cells.max(1) / RECORD_BYTES).clamp(128, 1 << 16);
         Ok(Spill {
             dir,
             buffers: HashMap::new(),
@@ -242,13 +257,17 @@ impl Spill {
     }
 
     fn push(&mut self, tile: usize, id: u32, p: [f64; 2]) -> Result<()> {
-        let buffer = self.buffers.entry(tile).or_default();
+        let flush_at = self.flush_at;
+        let buffer = self
+            .buffers
+            .entry(tile)
+            .or_insert_with(|| Vec::with_capacity(flush_at));
         buffer.extend_from_slice(&id.to_le_bytes());
         buffer.extend_from_slice(&p[0].to_le_bytes());
         buffer.extend_from_slice(&p[1].to_le_bytes());
         self.bytes += RECORD_BYTES as u64;
         if buffer.len() >= self.flush_at {
-            let full = std::mem::take(buffer);
+            let full = std::mem::replace(buffer, Vec::with_capacity(flush_at));
             self.append(tile, &full)?;
         }
         Ok(())
@@ -264,6 +283,18 @@ impl Spill {
             .open(&path)
             .map_err(|e| Error::io(&path, e))?;
         file.write_all(bytes).map_err(|e| Error::io(&path, e))
+    }
+
+    /// How many points a tile holds (spilled and buffered).
+    fn len(&self, tile: usize) -> Result<u64> {
+        let path = self.path(tile);
+        let spilled = match std::fs::metadata(&path) {
+            Ok(m) => m.len(),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => 0,
+            Err(e) => return Err(Error::io(&path, e)),
+        };
+        let buffered = self.buffers.get(&tile).map_or(0, |b| b.len() as u64);
+        Ok((spilled + buffered) / RECORD_BYTES as u64)
     }
 
     /// A tile's points and their indices, in the order spilled; its file is removed.
