@@ -193,6 +193,7 @@ def alpha_shape(
     x: str = "x",
     y: str = "y",
     max_tile_points: int = MAX_TILE_POINTS,
+    crs: Any = None,
 ) -> Any:
     """The α-shape of `points` at `radius` (or at each of several radii, sharing one tiling),
     exact, as a GeoDataFrame with one row per region (its polygon, area, perimeter, holes and
@@ -202,7 +203,9 @@ def alpha_shape(
     CSV or other delimited text — a header names the columns, a file of numbers alone has x
     and y first —, LAS/LAZ) read on the workers. `tile_size` defaults to one chosen from
     the data (about a million points a tile); a tile whose points and halo exceed
-    `max_tile_points` is refused. `client` defaults to the current Dask client.
+    `max_tile_points` is refused. `client` defaults to the current Dask client. `crs` (anything
+    GeoPandas takes: `"EPSG:25832"`, a pyproj CRS) is the points' CRS, put on the result (the
+    files' own, a LAS header's included, are not read for it).
     """
     import dask
     import geopandas
@@ -277,7 +280,7 @@ def alpha_shape(
     for k, r in enumerate(radii):
         shape = tiles.merge([tile[k] for tile in per_tile])
         frames.append(shape.to_geodataframe())
-    result = geopandas.GeoDataFrame(pd.concat(frames, ignore_index=True), geometry="geometry")
+    result = geopandas.GeoDataFrame(pd.concat(frames, ignore_index=True), geometry="geometry", crs=crs)
     if out is not None:
         result.to_parquet(out)
         return None

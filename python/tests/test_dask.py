@@ -150,8 +150,14 @@ def test_lidar_and_headerless_text_are_read_on_the_workers(client, tmp_path) -> 
     points, crs = alphashade._alphashade.read_points(str(lidar / "letter_a_utm.laz"))
     assert crs is not None and len(points) == 3000
     for name in ("letter_a_utm.laz", "letter_a_utm.las"):
-        result = alphashade.dask.alpha_shape([str(lidar / name)], 30.0, tile_size=250.0, client=client)
+        result = alphashade.dask.alpha_shape([str(lidar / name)], 30.0, tile_size=250.0, client=client, crs=crs)
         assert_rows_are(result, points, 30.0, "regularized", name)
+        assert result.crs is not None and result.crs.to_epsg() == 25832, name
+    out = tmp_path / "letter.parquet"
+    alphashade.dask.alpha_shape([str(lidar / "letter_a_utm.laz")], 30.0, client=client, crs=crs, out=str(out))
+    import geopandas
+
+    assert geopandas.read_parquet(out).crs.to_epsg() == 25832
     # An .xyz file without a header (x, y, z in white space) and a CSV with one.
     points = load_points("uniform_1e4")
     xyz = tmp_path / "scan.xyz"
